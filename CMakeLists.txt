@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(demcrete VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DEMCRETE_OPENMP "Build with OpenMP" ON)
+option(DEMCRETE_TESTS "Build the tests" ON)
+option(DEMCRETE_BENCH "Build the micro-benchmarks" ON)
+
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+if(DEMCRETE_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+# bitwise reproducibility: no FMA contraction, never -ffast-math (docs/ARCHITECTURE.md)
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+add_library(demcrete_lib
+  src/laws/material_laws.cpp
+  src/record/atomic_file.cpp
+  src/record/pair_csv.cpp
+  src/setup/config_reader.cpp
+  src/setup/law_config.cpp
+  src/setup/material_config.cpp
+  src/setup/units.cpp
+  src/sim/pair_driver.cpp
+)
+target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
+if(DEMCRETE_OPENMP)
+  target_link_libraries(demcrete_lib PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+add_executable(demcrete app/main.cpp app/law_command.cpp)
+target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(demcrete PRIVATE demcrete_lib CLI11::CLI11)
+
+if(DEMCRETE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DEMCRETE_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,35 @@
+#pragma once
+// ContactLaw: a frictional contact (SPEC sections 4.2-4.4): repulsive linear normal
+// spring Fn = Kn (R_a + R_b - D_ab), Coulomb friction Fs_max = Fn tan(phi_c), rolling and
+// twisting moments capped at eta Fn R_avg. A pair apart carries nothing and forgets its
+// history. Also the law of a link once it broke. [SI]
+#include "laws/tangential.hpp"
+
+namespace demcrete {
+
+struct ContactLaw {
+  StiffnessCoefficients stiffness;
+  double tanPhi = 0;             // tan(phi_c) [-]
+  double rollingPlasticity = 0;  // eta [-]
+
+  LawResult operator()(const PairKinematics& k, TangentialState& t) const {
+    const PairConstants c = pairConstants(stiffness, k.radiusA, k.radiusB);
+    advanceTangential(k, c, t);
+    return settle(k, c, t);
+  }
+
+  // normal force and caps on an already advanced history
+  LawResult settle(const PairKinematics& k, const PairConstants& c, TangentialState& t) const {
+    const double overlap = k.radiusA + k.radiusB - k.distance;
+    if (overlap < 0) {
+      t = TangentialState{};
+      return {};
+    }
+    const double fn = c.kn * overlap;
+    capShear(t, fn * tanPhi);
+    capMoment(t, rollingPlasticity * fn * c.rAvg);
+    return {fn, t.shear, momentOf(t), InteractionState::contact, false};
+  }
+};
+
+}  // namespace demcrete

@@ -1,0 +1,78 @@
+#pragma once
+// LinkLaw: a cohesive link (SPEC section 4): the normal law of LinkNormal, incremental
+// shear capped by the modified Mohr-Coulomb criterion with the lambda cap
+//   Fs_max = Fn tan(phi_i) + C A_int   if Fn tan(phi_i) < (lambda - 1) C A_int
+//          = lambda C A_int            otherwise            (never below 0),
+// and rolling/twisting moments capped at eta Fn R_avg. On shear failure the link slides
+// (`slide`) or breaks (`break`). A broken link is a contact from the same step on, keeping
+// its shear force and moment capped at the contact's limits; once apart it is `broken`. [SI]
+#include <algorithm>
+
+#include "laws/contact_law.hpp"
+#include "laws/normal_link.hpp"
+
+namespace demcrete {
+
+struct LinkState {
+  LinkNormalState normal;
+  TangentialState tangential;
+  bool broken = false;
+};
+
+struct LinkLaw {
+  StiffnessCoefficients stiffness;
+  LinkNormal normalLaw;
+  double cohesion = 0;           // C [Pa]
+  double tanPhi = 0;             // tan(phi_i) [-]
+  double lambda = 1;             // [-]
+  double rollingPlasticity = 0;  // eta [-]
+  LinkShearFailure shearFailure = LinkShearFailure::slide;
+  ContactLaw afterBreak;  // the contact law a broken link follows
+
+  static LinkState newState(double dEq) { return {LinkNormal::newState(dEq), {}, false}; }
+
+  // the link's shear strength at normal force fn [N]
+  double shearLimit(double fn, double area) const {
+    const double friction = fn * tanPhi, ca = cohesion * area;
+    const double limit = friction < (lambda - 1.0) * ca ? friction + ca : lambda * ca;
+    return std::max(limit, 0.0);
+  }
+
+  LawResult operator()(const PairKinematics& k, LinkState& s) const {
+    const PairConstants c = pairConstants(stiffness, k.radiusA, k.radiusB);
+    advanceTangential(k, c, s.tangential);
+    if (s.broken) return brokenResult(k, c, s, false);
+
+    const LinkNormal::Result fn = normalLaw(k.distance, c.kn, c.area, s.normal);
+    if (fn.ruptured) return brokenResult(k, c, s, true);
+    if (capShear(s.tangential, shearLimit(fn.force, c.area)) &&
+        shearFailure == LinkShearFailure::breakLink)
+      return brokenResult(k, c, s, true);
+    capMoment(s.tangential, rollingPlasticity * std::max(fn.force, 0.0) * c.rAvg);
+    return {fn.force, s.tangential.shear, momentOf(s.tangential),
+            intactState(fn.force, k.distance, c, s.normal), false};
+  }
+
+ private:
+  InteractionState intactState(double fn, double distance, const PairConstants& c,
+                               const LinkNormalState& s) const {
+    if (fn < 0) {
+      const double uPeak = normalLaw.tensileStrength * c.area / c.kn;
+      return s.maxOpening > uPeak ? InteractionState::softening : InteractionState::tension;
+    }
+    const double eps = (s.dEq - distance) / s.dEq;
+    return eps > normalLaw.envelope.epsMax ? InteractionState::compressionHardening
+                                           : InteractionState::compressionLinear;
+  }
+
+  LawResult brokenResult(const PairKinematics& k, const PairConstants& c, LinkState& s,
+                         bool now) const {
+    s.broken = true;
+    LawResult r = afterBreak.settle(k, c, s.tangential);
+    if (r.state == InteractionState::none) r.state = InteractionState::broken;
+    r.broke = now;
+    return r;
+  }
+};
+
+}  // namespace demcrete

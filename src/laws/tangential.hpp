@@ -1,0 +1,55 @@
+#pragma once
+// Tangential history shared by links and contacts (SPEC sections 4.3, 4.4): the incremental
+// shear force and the rolling (bending) and twisting moments, carried into each step's frame
+// by an exact rotation, incremented by the step's relative motion, then capped.
+#include <cmath>
+
+#include "core/rotation.hpp"
+#include "laws/pair_constants.hpp"
+#include "laws/pair_kinematics.hpp"
+
+namespace demcrete {
+
+struct TangentialState {
+  Vec3 shear;           // Fs on b [N], tangential
+  Vec3 bending;         // rolling moment on b [N m], tangential
+  double twisting = 0;  // twisting moment on b about n [N m]
+  Vec3 normal;          // n of the last step (zero before the first)
+};
+
+// rotate the stored history into the current frame, then add dFs = -Ks dUs and
+// dM = -Kr dtheta (bending and twisting parts of the relative rotation)
+inline void advanceTangential(const PairKinematics& k, const PairConstants& c, TangentialState& t) {
+  const Vec3& n = k.normal;
+  if (t.normal != Vec3{}) {
+    const FrameRotation carry(t.normal, n, k.twistAngle);
+    t.shear = tangentialPart(carry(t.shear), n);
+    t.bending = tangentialPart(carry(t.bending), n);
+  }
+  t.normal = n;
+  t.shear -= c.ks * k.shearIncrement;
+  const double twist = dot(k.rotationIncrement, n);
+  t.bending -= c.kr * (k.rotationIncrement - twist * n);
+  t.twisting -= c.kr * twist;
+}
+
+// scale the shear force back to `limit` [N] (>= 0); true when it had to
+inline bool capShear(TangentialState& t, double limit) {
+  const double s2 = squaredNorm(t.shear);
+  if (s2 <= limit * limit) return false;
+  t.shear *= s2 > 0 ? limit / std::sqrt(s2) : 0.0;
+  return true;
+}
+
+// scale the moment (bending and twisting together) back to `limit` [N m] (>= 0)
+inline void capMoment(TangentialState& t, double limit) {
+  const double m2 = squaredNorm(t.bending) + t.twisting * t.twisting;
+  if (m2 <= limit * limit) return;
+  const double scale = m2 > 0 ? limit / std::sqrt(m2) : 0.0;
+  t.bending *= scale;
+  t.twisting *= scale;
+}
+
+inline Vec3 momentOf(const TangentialState& t) { return t.bending + t.twisting * t.normal; }
+
+}  // namespace demcrete

@@ -1,0 +1,83 @@
+#include "setup/material_config.hpp"
+
+#include <fmt/format.h>
+
+#include "setup/config_reader.hpp"
+
+namespace demcrete {
+
+Material readMaterial(const toml::table* table) {
+  Material m;
+  if (!table) return m;
+  TableReader r(*table, "material");
+  const Allowed angle = halfOpen(0, 90);
+  m.young = r.quantity("young", Dimension::stress, m.young, positive());
+  m.alpha = r.quantity("alpha", Dimension::none, m.alpha, positive());
+  m.beta = r.quantity("beta", Dimension::none, m.beta, nonNegative());
+  m.eps_max = r.quantity("eps_max", Dimension::none, m.eps_max, positive());
+  m.tensile_strength =
+      r.quantity("tensile_strength", Dimension::stress, m.tensile_strength, nonNegative());
+  m.cohesion = r.quantity("cohesion", Dimension::stress, m.cohesion, nonNegative());
+  m.softening = r.quantity("softening", Dimension::none, m.softening, nonNegative());
+  m.friction_angle_link =
+      r.quantity("friction_angle_link", Dimension::angle, m.friction_angle_link, angle);
+  m.friction_angle_contact =
+      r.quantity("friction_angle_contact", Dimension::angle, m.friction_angle_contact, angle);
+  m.zeta1 = r.quantity("zeta1", Dimension::none, m.zeta1, nonNegative());
+  m.zeta2 = r.quantity("zeta2", Dimension::none, m.zeta2, nonNegative());
+  m.zeta3 = r.quantity("zeta3", Dimension::none, m.zeta3, nonNegative());
+  if (m.zeta1 + m.zeta3 <= 0)
+    throw ConfigError(fmt::format(
+        "material.zeta1 + material.zeta3 = {}: allowed: > 0 (the compaction envelope must rise)",
+        m.zeta1 + m.zeta3));
+  m.lambda = r.quantity("lambda", Dimension::none, m.lambda, atLeast(1));
+  m.interaction_range =
+      r.quantity("interaction_range", Dimension::none, m.interaction_range, atLeast(1));
+  m.rolling_plasticity =
+      r.quantity("rolling_plasticity", Dimension::none, m.rolling_plasticity, nonNegative());
+  m.rolling_stiffness =
+      r.quantity("rolling_stiffness", Dimension::none, m.rolling_stiffness, nonNegative());
+  m.density = r.quantity("density", Dimension::density, m.density, positive());
+  m.damping = r.quantity("damping", Dimension::none, m.damping, halfOpen(0, 1));
+  m.platen_friction =
+      r.quantity("platen_friction", Dimension::none, m.platen_friction, nonNegative());
+  m.link_shear_failure = r.choice("link_shear_failure", std::string(name(m.link_shear_failure)),
+                                  {"slide", "break"}) == "slide"
+                             ? LinkShearFailure::slide
+                             : LinkShearFailure::breakLink;
+  m.compaction_unloading =
+      r.choice("compaction_unloading", std::string(name(m.compaction_unloading)),
+               {"plastic", "elastic"}) == "plastic"
+          ? CompactionUnloading::plastic
+          : CompactionUnloading::elastic;
+  r.finish();
+  return m;
+}
+
+toml::table materialTable(const Material& m) {
+  return toml::table{
+      {"young", m.young},
+      {"alpha", m.alpha},
+      {"beta", m.beta},
+      {"eps_max", m.eps_max},
+      {"tensile_strength", m.tensile_strength},
+      {"cohesion", m.cohesion},
+      {"softening", m.softening},
+      {"friction_angle_link", m.friction_angle_link},
+      {"friction_angle_contact", m.friction_angle_contact},
+      {"zeta1", m.zeta1},
+      {"zeta2", m.zeta2},
+      {"zeta3", m.zeta3},
+      {"lambda", m.lambda},
+      {"interaction_range", m.interaction_range},
+      {"rolling_plasticity", m.rolling_plasticity},
+      {"rolling_stiffness", m.rolling_stiffness},
+      {"density", m.density},
+      {"damping", m.damping},
+      {"platen_friction", m.platen_friction},
+      {"link_shear_failure", std::string(name(m.link_shear_failure))},
+      {"compaction_unloading", std::string(name(m.compaction_unloading))},
+  };
+}
+
+}  // namespace demcrete
