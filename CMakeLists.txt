@@ -19,15 +19,29 @@ if(DEMCRETE_OPENMP)
 endif()
 
 # bitwise reproducibility: no FMA contraction, never -ffast-math (docs/ARCHITECTURE.md)
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -fno-math-errno only drops errno setting of sqrt/exp: results are unchanged
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
 
 add_library(demcrete_lib
+  src/detect/cell_grid.cpp
+  src/detect/contact_detection.cpp
+  src/detect/incidence.cpp
+  src/sim/simulation.cpp
+  src/sim/time_step.cpp
+  src/setup/link_detection.cpp
+  src/setup/spatial_order.cpp
   src/laws/material_laws.cpp
   src/record/atomic_file.cpp
   src/record/pair_csv.cpp
+  src/record/sample_report.cpp
   src/setup/config_reader.cpp
   src/setup/law_config.cpp
   src/setup/material_config.cpp
+  src/setup/overlap_relaxation.cpp
+  src/setup/pack_config.cpp
+  src/setup/packing.cpp
+  src/setup/sample_file.cpp
+  src/setup/sample_measures.cpp
   src/setup/units.cpp
   src/sim/pair_driver.cpp
 )
@@ -37,7 +51,7 @@ if(DEMCRETE_OPENMP)
   target_link_libraries(demcrete_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-add_executable(demcrete app/main.cpp app/law_command.cpp)
+add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demcrete PRIVATE demcrete_lib CLI11::CLI11)

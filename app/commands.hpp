@@ -1,9 +1,27 @@
 #pragma once
 // The subcommands of demcrete, one function each; they return the exit status.
+#include <cstdint>
 #include <string>
 
 namespace demcrete {
 
 int runLaw(const std::string& config, const std::string& out);
+
+// config "" for the defaults; exportText and importText "" when not asked for
+int runPack(const std::string& config, const std::string& out, const std::string& exportText,
+            const std::string& importText);
+
+struct BenchOptions {
+  std::int64_t steps = 1000;
+  int threads = 0;                 // 0: OpenMP's default
+  std::string sample;              // a demcrete sample file; "" with importText "": generate
+  std::string importText;          // an `x y z r` text (or YADE's SpherePack text)
+  std::int64_t particles = 10000;  // for a generated sample
+  std::uint64_t seed = 1;
+  double meanLinks = 12;  // gamma solved for it, unless interactionRange > 0
+  double interactionRange = 0;
+  double strainRate = 10.0;  // affine axial compression [1/s]
+};
+int runBench(const BenchOptions& options);
 
 }  // namespace demcrete

@@ -22,9 +22,36 @@ int main(int argc, char** argv) {
       ->required();
   law->add_option("--out", lawOut, "output CSV file")->required();
 
+  std::string packConfig, packOut, packExport, packImport;
+  CLI::App* pack = app.add_subcommand(
+      "pack", "generate a dense isotropic sample (or import one); print its JSON report");
+  pack->add_option("config", packConfig, "pack config (TOML: [pack]); absent: the defaults");
+  pack->add_option("--out", packOut, "sample file to write (demcrete sample format)")->required();
+  pack->add_option("--export-text", packExport, "also write the spheres as 'x y z r' lines");
+  pack->add_option("--import", packImport, "read the spheres from 'x y z r' text (or YADE's)");
+
+  demcrete::BenchOptions bench;
+  CLI::App* benchCommand = app.add_subcommand(
+      "bench", "time full steps on the paper's 10,000-sphere sample; print JSON");
+  benchCommand->add_option("--steps", bench.steps, "steps to time")->check(CLI::PositiveNumber);
+  benchCommand->add_option("--threads", bench.threads, "OpenMP threads")
+      ->check(CLI::PositiveNumber);
+  benchCommand->add_option("--sample", bench.sample, "sample file (default: generate one)");
+  benchCommand->add_option("--import", bench.importText, "spheres as 'x y z r' text (or YADE's)");
+  benchCommand->add_option("--particles", bench.particles, "spheres of a generated sample")
+      ->check(CLI::PositiveNumber);
+  benchCommand->add_option("--seed", bench.seed, "seed of a generated sample");
+  benchCommand->add_option("--mean-links", bench.meanLinks, "links per sphere (solves gamma)")
+      ->check(CLI::PositiveNumber);
+  benchCommand->add_option("--interaction-range", bench.interactionRange,
+                           "gamma (instead of --mean-links)");
+  benchCommand->add_option("--strain-rate", bench.strainRate, "affine axial compression [1/s]");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (law->parsed()) return demcrete::runLaw(lawConfig, lawOut);
+    if (pack->parsed()) return demcrete::runPack(packConfig, packOut, packExport, packImport);
+    if (benchCommand->parsed()) return demcrete::runBench(bench);
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());
     return 2;

@@ -4,13 +4,25 @@ include(GoogleTest)
 function(demcrete_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE demcrete_lib GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # one OpenMP thread unless a test asks for more: the 2 cores are shared by ctest -j
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 demcrete_test(law_tests law
   laws/normal_branches_test.cpp
   laws/shear_and_moment_test.cpp
   laws/objectivity_test.cpp
+)
+demcrete_test(sim_tests unit
+  sim/simulation_test.cpp
+)
+demcrete_test(sample_tests unit
+  unit/detect/cell_grid_test.cpp
+  unit/setup/pack_config_test.cpp
+  unit/setup/packing_test.cpp
+  unit/setup/sample_file_test.cpp
+  unit/setup/sample_measures_test.cpp
 )
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
@@ -20,3 +32,6 @@ demcrete_test(unit_tests unit
 add_test(NAME cli.law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/law_cli.sh
          $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.law PROPERTIES LABELS regression)
+add_test(NAME cli.pack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/pack_cli.sh
+         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.pack PROPERTIES LABELS regression)

@@ -12,7 +12,7 @@ struct ContactLaw {
   double tanPhi = 0;             // tan(phi_c) [-]
   double rollingPlasticity = 0;  // eta [-]
 
-  LawResult operator()(const PairKinematics& k, TangentialState& t) const {
+  [[gnu::always_inline]] LawResult operator()(const PairKinematics& k, TangentialState& t) const {
     const PairConstants c = pairConstants(stiffness, k.radiusA, k.radiusB);
     advanceTangential(k, c, t);
     return settle(k, c, t);

@@ -13,12 +13,6 @@
 
 namespace demcrete {
 
-struct LinkState {
-  LinkNormalState normal;
-  TangentialState tangential;
-  bool broken = false;
-};
-
 struct LinkLaw {
   StiffnessCoefficients stiffness;
   LinkNormal normalLaw;
@@ -38,7 +32,7 @@ struct LinkLaw {
     return std::max(limit, 0.0);
   }
 
-  LawResult operator()(const PairKinematics& k, LinkState& s) const {
+  [[gnu::always_inline]] LawResult operator()(const PairKinematics& k, LinkState& s) const {
     const PairConstants c = pairConstants(stiffness, k.radiusA, k.radiusB);
     advanceTangential(k, c, s.tangential);
     if (s.broken) return brokenResult(k, c, s, false);
@@ -60,9 +54,8 @@ struct LinkLaw {
       const double uPeak = normalLaw.tensileStrength * c.area / c.kn;
       return s.maxOpening > uPeak ? InteractionState::softening : InteractionState::tension;
     }
-    const double eps = (s.dEq - distance) / s.dEq;
-    return eps > normalLaw.envelope.epsMax ? InteractionState::compressionHardening
-                                           : InteractionState::compressionLinear;
+    return distance < normalLaw.linearEnd(s) ? InteractionState::compressionHardening
+                                             : InteractionState::compressionLinear;
   }
 
   LawResult brokenResult(const PairKinematics& k, const PairConstants& c, LinkState& s,

@@ -5,18 +5,9 @@
 // Sign: Fn > 0 in compression. Distances in m, forces in N.
 #include "laws/compaction_envelope.hpp"
 #include "model/material.hpp"
+#include "model/pair_state.hpp"
 
 namespace demcrete {
-
-struct LinkNormalState {
-  double dEq = 0;          // D_eq: distance at creation [m]
-  double epsPm = 0;        // largest compressive strain reached [-]
-  double dRef = 0;         // D_ref: zero-force distance of the unloading line [m]
-  double unloadRatio = 1;  // K_u / Kn [-]
-  double maxOpening = 0;   // largest D - D_ref reached in tension [m]
-  // dRef and unloadRatio are functions of epsPm, cached so that an unloaded link costs
-  // no exp per step.
-};
 
 struct LinkNormal {
   CompactionEnvelope envelope;
@@ -29,19 +20,34 @@ struct LinkNormal {
     bool ruptured;
   };
 
-  static LinkNormalState newState(double dEq) { return {dEq, 0.0, dEq, 1.0, 0.0}; }
+  static LinkNormalState newState(double dEq) { return {dEq, dEq, dEq, 1.0, 0.0}; }
 
-  // distance D_ab, stiffness Kn, surface A_int; updates the history in s
+  // D1 = D_eq (1 - eps_max): below it, compression is on the compaction envelope
+  double linearEnd(const LinkNormalState& s) const { return s.dEq * (1.0 - envelope.epsMax); }
+
+  // the current normal stiffness over Kn: the tangent of the branch the link is on (an
+  // upper bound in tension, where softening and secants are softer), for time steps
+  double stiffnessRatio(double distance, const LinkNormalState& s) const {
+    const bool onEnvelope =
+        unloading == CompactionUnloading::elastic ? distance <= s.dEq : distance <= s.dMin;
+    if (onEnvelope)
+      return distance >= linearEnd(s) ? 1.0 : envelope.at((s.dEq - distance) / s.dEq).tangent;
+    if (distance <= s.dRef) return s.unloadRatio;
+    return 1.0;
+  }
+
+  // distance D_ab, stiffness Kn, surface A_int; updates the history in s. Comparisons are
+  // on distances, so that the common linear branch costs no division.
   Result operator()(double distance, double kn, double area, LinkNormalState& s) const {
-    const double eps = (s.dEq - distance) / s.dEq;
     if (unloading == CompactionUnloading::elastic) {
-      if (eps >= 0) return {envelopeForce(eps, distance, kn, s.dEq), false};
+      if (distance <= s.dEq) return {envelopeForce(distance, kn, s), false};
       return tension(distance - s.dEq, kn, area, s);
     }
-    // loading on the envelope: the history follows eps
-    if (eps >= s.epsPm) {
-      s.epsPm = eps;
-      if (eps <= envelope.epsMax) return {kn * (s.dEq - distance), false};
+    // loading on the envelope: the history follows
+    if (distance <= s.dMin) {
+      s.dMin = distance;
+      if (distance >= linearEnd(s)) return {kn * (s.dEq - distance), false};
+      const double eps = (s.dEq - distance) / s.dEq;
       const CompactionEnvelope::Point p = envelope.at(eps);
       s.unloadRatio = p.tangent > 1.0 ? p.tangent : 1.0;
       s.dRef = s.dEq * (1.0 - eps + p.force / s.unloadRatio);
@@ -53,9 +59,9 @@ struct LinkNormal {
   }
 
  private:
-  double envelopeForce(double eps, double distance, double kn, double dEq) const {
-    if (eps <= envelope.epsMax) return kn * (dEq - distance);
-    return kn * dEq * envelope.at(eps).force;
+  double envelopeForce(double distance, double kn, const LinkNormalState& s) const {
+    if (distance >= linearEnd(s)) return kn * (s.dEq - distance);
+    return kn * s.dEq * envelope.at((s.dEq - distance) / s.dEq).force;
   }
 
   // opening u = D - D_ref > 0: linear to the peak, softening line, secant back to D_ref

@@ -7,19 +7,14 @@
 #include "core/rotation.hpp"
 #include "laws/pair_constants.hpp"
 #include "laws/pair_kinematics.hpp"
+#include "model/pair_state.hpp"
 
 namespace demcrete {
 
-struct TangentialState {
-  Vec3 shear;           // Fs on b [N], tangential
-  Vec3 bending;         // rolling moment on b [N m], tangential
-  double twisting = 0;  // twisting moment on b about n [N m]
-  Vec3 normal;          // n of the last step (zero before the first)
-};
-
 // rotate the stored history into the current frame, then add dFs = -Ks dUs and
 // dM = -Kr dtheta (bending and twisting parts of the relative rotation)
-inline void advanceTangential(const PairKinematics& k, const PairConstants& c, TangentialState& t) {
+[[gnu::always_inline]] inline void advanceTangential(const PairKinematics& k,
+                                                     const PairConstants& c, TangentialState& t) {
   const Vec3& n = k.normal;
   if (t.normal != Vec3{}) {
     const FrameRotation carry(t.normal, n, k.twistAngle);

@@ -1,0 +1,77 @@
+// demcrete bench: times full steps of the time loop on the paper's 10,000-sphere sample
+// (or a given one), under an affine axial compression so that links load; JSON on stdout.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "setup/link_detection.hpp"
+#include "setup/packing.hpp"
+#include "setup/sample_file.hpp"
+#include "sim/simulation.hpp"
+#include "sim/state_hash.hpp"
+
+namespace demcrete {
+
+int runBench(const BenchOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+
+  // the sample: a file, an imported text, or the default packing
+  const auto t0 = Clock::now();
+  Sample sample;
+  if (!o.sample.empty()) {
+    sample = readSample(o.sample);
+  } else if (!o.importText.empty()) {
+    sample = importSphereText(o.importText);
+  } else {
+    PackSettings pack;
+    pack.n_particles = o.particles;
+    pack.seed = o.seed;
+    sample = generatePacking(pack);
+  }
+  const double sampleSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  Material material;
+  material.interaction_range =
+      o.interactionRange > 0 ? o.interactionRange : interactionRangeFor(sample, o.meanLinks);
+  Simulation sim(sample, material, SimulationSettings{});
+
+  // affine axial compression about the centre: v_y = -rate (y - y_centre)
+  const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    sim.particles.velocity[i].y = -o.strainRate * (sim.particles.position[i].y - yCentre);
+
+  const std::size_t links = sim.links.size();
+  const auto t1 = Clock::now();
+  for (std::int64_t s = 0; s < o.steps; ++s) sim.step();
+  const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
+
+  const double steps = double(o.steps);
+  nlohmann::json report = {
+      {"n_particles", sim.particles.size()},
+      {"n_links", links},
+      {"n_contacts", sim.contacts.size()},
+      {"steps", o.steps},
+      {"threads", omp_get_max_threads()},
+      {"wall_s", wall},
+      {"steps_per_s", steps / wall},
+      {"link_updates_per_s", double(links) * steps / wall},
+      {"particle_steps_per_s", double(sim.particles.size()) * steps / wall},
+      {"dt", sim.timeStep()},
+      {"interaction_range", material.interaction_range},
+      {"mean_links", 2.0 * double(links) / double(sim.particles.size())},
+      {"broken_links", sim.brokenLinks()},
+      {"contact_rebuilds", sim.detection().rebuilds()},
+      {"sample_s", sampleSeconds},
+      {"state_hash", fmt::format("{:016x}", stateHash(sim.particles))},
+  };
+  std::printf("%s\n", report.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace demcrete

@@ -1,0 +1,63 @@
+#include "detect/contact_detection.hpp"
+
+#include <algorithm>
+
+#include "core/parallel.hpp"
+#include "detect/cell_grid.hpp"
+#include "detect/incidence.hpp"
+
+namespace demcrete {
+
+bool ContactDetection::stale(const Particles& particles) const {
+  if (positionAtBuild_.size() != particles.size()) return true;
+  const long n = long(particles.size());
+  double moved2 = 0;  // a max reduction is exact: deterministic for any thread count
+#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= minParallelItems)
+  for (long i = 0; i < n; ++i)
+    moved2 = std::max(moved2, squaredNorm(particles.position[i] - positionAtBuild_[i]));
+  return 4.0 * moved2 > skin_ * skin_;
+}
+
+void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts) {
+  const std::vector<IndexPair> near = pairsWithin(particles.position, particles.radius, 1.0, skin_);
+  Contacts next;
+  std::size_t l = 0, c = 0;  // cursors in the sorted link and old contact lists
+  for (const IndexPair& p : near) {
+    // skip pairs with a link
+    while (l < links.size() && IndexPair{links.a[l], links.b[l]} < p) ++l;
+    if (l < links.size() && links.a[l] == p.a && links.b[l] == p.b) continue;
+    // carry the history of a contact already known
+    while (c < contacts.size() && IndexPair{contacts.a[c], contacts.b[c]} < p) ++c;
+    const bool known = c < contacts.size() && contacts.a[c] == p.a && contacts.b[c] == p.b;
+    next.a.push_back(p.a);
+    next.b.push_back(p.b);
+    next.state.push_back(known ? contacts.state[c] : TangentialState{});
+  }
+  next.results.resize(next.size());
+  next.incidence = buildIncidence(particles.size(), next.a, next.b);
+  contacts = std::move(next);
+  positionAtBuild_ = particles.position;
+  ++rebuilds_;
+}
+
+std::size_t compactBrokenLinks(Links& links, std::size_t particles) {
+  std::size_t kept = 0;
+  const std::size_t n = links.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const LinkState& s = links.state[k];
+    if (s.broken && s.tangential.normal == Vec3{}) continue;  // separated: nothing to carry
+    links.a[kept] = links.a[k];
+    links.b[kept] = links.b[k];
+    links.state[kept] = links.state[k];
+    ++kept;
+  }
+  if (kept == n) return 0;
+  links.a.resize(kept);
+  links.b.resize(kept);
+  links.state.resize(kept);
+  links.results.resize(kept);
+  links.incidence = buildIncidence(particles, links.a, links.b);
+  return n - kept;
+}
+
+}  // namespace demcrete

@@ -1,0 +1,118 @@
+#include "setup/pack_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "setup/config_reader.hpp"
+
+namespace demcrete {
+namespace {
+
+constexpr std::int64_t maxParticles = 100'000'000;  // indices are 32-bit; memory runs out first
+
+const char* const generationOnly[] = {"n_particles", "radius_ratio", "compacity",        "r_min",
+                                      "r_max",       "seed",         "overlap_tolerance"};
+
+}  // namespace
+
+PackConfig readPackTable(const toml::table* table) {
+  PackConfig c;
+  if (!table) return c;
+  PackSettings& s = c.settings;
+  TableReader r(*table, "pack");
+  // a value as the user wrote it; an array element by element ("[0.07, \"14 cm\", 0.07]")
+  auto written = [&](std::string_view key) {
+    const toml::node& node = *table->get(key);
+    const toml::array* a = node.as_array();
+    if (!a) return describe(node);
+    std::string text;
+    for (const toml::node& element : *a) text += (text.empty() ? "" : ", ") + describe(element);
+    return "[" + text + "]";
+  };
+  for (const char* key : generationOnly)
+    if (r.has(key)) c.generationKeys.emplace_back(key);
+
+  // count and box
+  s.n_particles = r.positiveInteger("n_particles", s.n_particles);
+  if (s.n_particles > maxParticles)
+    throw ConfigError(fmt::format("pack.n_particles = {}: allowed: an integer in [1, {}]",
+                                  s.n_particles, maxParticles));
+  c.boxGiven = r.has("box");
+  if (c.boxGiven && !(table->get("box")->is_array() && table->get("box")->as_array()->size() == 3))
+    throw ConfigError(
+        fmt::format("pack.box = {}: allowed: an array of 3 numbers (m)", written("box")));
+  s.box = r.vector("box", Dimension::length, s.box);
+  if (!(s.box.x > 0 && s.box.y > 0 && s.box.z > 0))
+    throw ConfigError(
+        fmt::format("pack.box = {}: allowed: three side lengths > 0 (m)", written("box")));
+
+  // radii: from the compacity and the radius ratio, or given
+  const Allowed compacityRange{[](double v) { return v > 0 && v <= maxCompacity; },
+                               fmt::format("a number in (0, {}]", maxCompacity)};
+  s.radius_ratio = r.quantity("radius_ratio", Dimension::none, s.radius_ratio, atLeast(1));
+  s.compacity = r.quantity("compacity", Dimension::none, s.compacity, compacityRange);
+  s.r_min = r.quantity("r_min", Dimension::length, 0.0, positive());
+  s.r_max = r.quantity("r_max", Dimension::length, 0.0, positive());
+  const bool radiiGiven = r.has("r_min") || r.has("r_max");
+  if (radiiGiven) {
+    for (const char* key : {"compacity", "radius_ratio"})
+      if (r.has(key))
+        throw ConfigError(fmt::format(
+            "pack.{} = {}: not with pack.r_min and pack.r_max, which set the radii; allowed: "
+            "compacity and radius_ratio, or r_min and r_max",
+            key, written(key)));
+    for (const auto& [given, other] : {std::pair{"r_min", "r_max"}, std::pair{"r_max", "r_min"}})
+      if (r.has(given) && !r.has(other))
+        throw ConfigError(fmt::format("pack.{} = {} without pack.{}; allowed: both or neither",
+                                      given, written(given), other));
+    if (s.r_min > s.r_max)
+      throw ConfigError(
+          fmt::format("pack.r_min = {}: larger than pack.r_max = {}; allowed: r_min "
+                      "<= r_max",
+                      written("r_min"), written("r_max")));
+    const double filled =
+        expectedSolidVolume(s.n_particles, s.r_min, s.r_max) / (s.box.x * s.box.y * s.box.z);
+    if (filled > maxCompacity)
+      throw ConfigError(fmt::format(
+          "pack.r_max = {}: {} spheres with radii in [r_min, r_max] would fill {:.3f} of the box; "
+          "allowed: radii that fill at most {} (the densest this method packs)",
+          written("r_max"), s.n_particles, filled, maxCompacity));
+  }
+
+  // a box that holds the largest sphere (its expected size when the radii follow compacity)
+  const double volume = s.box.x * s.box.y * s.box.z;
+  const double rMax =
+      radiiGiven
+          ? s.r_max
+          : s.radius_ratio * std::cbrt(s.compacity * volume /
+                                       expectedSolidVolume(s.n_particles, 1.0, s.radius_ratio));
+  if (std::min({s.box.x, s.box.y, s.box.z}) <= 2 * rMax)
+    throw ConfigError(fmt::format(
+        "pack.box = {}: smaller than a sphere (R_max = {:.4g} m); allowed: every side > 2 R_max",
+        c.boxGiven ? written("box") : fmt::format("[{}, {}, {}]", s.box.x, s.box.y, s.box.z),
+        rMax));
+
+  // the rest
+  s.seed = static_cast<std::uint64_t>(r.positiveInteger("seed", std::int64_t(s.seed)));
+  c.mean_links = r.quantity("mean_links", Dimension::none, c.mean_links, positive());
+  const Allowed toleranceRange{[](double v) { return v > 0 && v <= maxOverlapTolerance; },
+                               fmt::format("a number in (0, {}]", maxOverlapTolerance)};
+  s.overlap_tolerance =
+      r.quantity("overlap_tolerance", Dimension::none, s.overlap_tolerance, toleranceRange);
+  r.finish();
+  return c;
+}
+
+PackConfig readPackConfig(const std::string& file) {
+  if (file.empty()) return {};
+  const toml::table root = parseConfigFile(file);
+  TableReader top(root, "");
+  PackConfig c = readPackTable(top.subtable("pack"));
+  top.finish();
+  return c;
+}
+
+}  // namespace demcrete

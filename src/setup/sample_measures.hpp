@@ -1,0 +1,16 @@
+#pragma once
+// Measures a sample for its report: radii, compacity, overlaps, and the links at the
+// interaction range gamma that gives the requested mean number of links per sphere
+// (setup/link_detection.hpp), with their fabric and orientation histogram.
+#include "model/sample.hpp"
+#include "record/sample_report.hpp"
+
+namespace demcrete {
+
+constexpr int radiusHistogramBins = 20;       // over [r_min, r_max]
+constexpr int orientationHistogramBins = 10;  // over |cos theta| in [0, 1]
+
+// every field but source, generation_seconds and relaxation_iterations
+SampleReport measureSample(const Sample& sample, double meanLinks);
+
+}  // namespace demcrete

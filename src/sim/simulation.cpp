@@ -1,0 +1,129 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "detect/incidence.hpp"
+#include "laws/material_laws.hpp"
+#include "setup/link_detection.hpp"
+#include "setup/spatial_order.hpp"
+#include "sim/gather.hpp"
+#include "sim/integrator.hpp"
+#include "sim/interaction_loop.hpp"
+
+namespace demcrete {
+
+namespace {
+
+Particles particlesOf(const Sample& sample, const std::vector<Index>& order, double density) {
+  Particles p;
+  p.sampleIndex = order;
+  const std::size_t n = sample.size();
+  p.position = sample.position;
+  p.radius = sample.radius;
+  p.velocity.assign(n, {});
+  p.spin.assign(n, {});
+  p.force.assign(n, {});
+  p.torque.assign(n, {});
+  p.densityScale.assign(n, 1.0);
+  for (double r : sample.radius) {
+    const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    p.mass.push_back(m);
+    p.inertia.push_back(0.4 * m * r * r);
+  }
+  return p;
+}
+
+Links linksOf(const Sample& sample, double interactionRange) {
+  Links links;
+  for (const IndexPair& pair : linkPairs(sample, interactionRange)) {
+    links.a.push_back(pair.a);
+    links.b.push_back(pair.b);
+    links.state.push_back(
+        LinkLaw::newState(norm(sample.position[pair.b] - sample.position[pair.a])));
+  }
+  links.results.resize(links.size());
+  links.incidence = buildIncidence(sample.size(), links.a, links.b);
+  return links;
+}
+
+}  // namespace
+
+Simulation::StoredSample Simulation::store(const Sample& sample, bool spatialOrder) {
+  StoredSample stored;
+  if (spatialOrder) {
+    stored.order = mortonOrder(sample);
+  } else {
+    stored.order.resize(sample.size());
+    for (std::size_t i = 0; i < sample.size(); ++i) stored.order[i] = Index(i);
+  }
+  stored.sample = reordered(sample, stored.order);
+  return stored;
+}
+
+Simulation::Simulation(const Sample& sample, const Material& material,
+                       const SimulationSettings& settings)
+    : Simulation(store(sample, settings.spatialOrder), material, settings) {}
+
+Simulation::Simulation(const StoredSample& stored, const Material& material,
+                       const SimulationSettings& settings)
+    : particles(particlesOf(stored.sample, stored.order, material.density)),
+      links(linksOf(stored.sample, material.interaction_range)),
+      linkLaw_(linkLawOf(material)),
+      contactLaw_(contactLawOf(material)),
+      detection_(settings.skinFraction *
+                 (particles.size()
+                      ? *std::min_element(particles.radius.begin(), particles.radius.end())
+                      : 0.0)),
+      damping_(material.damping) {
+  initialLinks_ = links.size();
+  detection_.rebuild(particles, links, contacts);
+  std::vector<double> critical =
+      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
+  if (critical.empty()) throw std::runtime_error("the sample has no sphere");
+  criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
+  if (settings.timeStep > 0) {
+    dt_ = settings.timeStep;
+  } else if (settings.densityScaling) {
+    double target = settings.targetTimeStep;
+    if (target <= 0) {
+      std::vector<double> sorted = critical;
+      std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+      target = settings.timeStepSafety * sorted[sorted.size() / 2];
+    }
+    scaling_ = scaleDensity(particles, critical, settings.timeStepSafety, target);
+    dt_ = target;
+  } else {
+    dt_ = settings.timeStepSafety * criticalTimeStep_;
+  }
+  if (!(dt_ > 0) || dt_ == std::numeric_limits<double>::infinity())
+    throw std::runtime_error("no interaction in the sample: no time step can be estimated");
+}
+
+void Simulation::step() {
+  // refresh the contact candidates once some sphere moved more than half the skin
+  if (detection_.stale(particles)) {
+    removedLinks_ += compactBrokenLinks(links, particles.size());
+    detection_.rebuild(particles, links, contacts);
+  }
+
+  // forces: every interaction writes its own result, then every sphere gathers its own
+  evaluatePairs(links, linkLaw_, particles, dt_);
+  evaluatePairs(contacts, contactLaw_, particles, dt_);
+  gatherForces(particles, links, contacts);
+
+  // motion
+  integrate(particles, damping_, dt_);
+  time_ += dt_;
+  ++steps_;
+}
+
+std::size_t Simulation::brokenLinks() const {
+  return removedLinks_ +
+         static_cast<std::size_t>(std::count_if(links.state.begin(), links.state.end(),
+                                                [](const LinkState& s) { return s.broken; }));
+}
+
+}  // namespace demcrete

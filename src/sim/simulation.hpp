@@ -1,0 +1,70 @@
+#pragma once
+// Simulation: spheres, their links and contacts, and the time loop that moves them.
+// `step()` is the architecture: detection, forces (per interaction, then gathered per
+// sphere), motion. The spheres are stored in Morton order of their initial positions
+// (setup/spatial_order.hpp); particles.sampleIndex maps them back to the sample.
+#include <cstdint>
+
+#include "detect/contact_detection.hpp"
+#include "laws/contact_law.hpp"
+#include "laws/link_law.hpp"
+#include "model/interactions.hpp"
+#include "model/material.hpp"
+#include "model/particles.hpp"
+#include "model/sample.hpp"
+#include "sim/time_step.hpp"
+
+namespace demcrete {
+
+struct SimulationSettings {
+  double timeStepSafety = 0.5;  // dt = safety * min over spheres of sqrt(m / K) [-]
+  double skinFraction = 0.2;    // Verlet skin of contact detection, in R_min [-]
+  bool densityScaling = false;  // per-sphere mass scaling to a common target step
+  double targetTimeStep = 0;    // with densityScaling [s]; 0: safety * median of dt_i
+  double timeStep = 0;          // imposed step [s]; 0: from the estimate
+  bool spatialOrder = true;     // store the spheres in Morton order (false: sample order)
+};
+
+class Simulation {
+ public:
+  Simulation(const Sample& sample, const Material& material, const SimulationSettings& settings);
+
+  void step();
+
+  Particles particles;
+  Links links;
+  Contacts contacts;
+
+  double timeStep() const { return dt_; }
+  double criticalTimeStep() const { return criticalTimeStep_; }
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  const DensityScaling& densityScaling() const { return scaling_; }
+  const ContactDetection& detection() const { return detection_; }
+  const LinkLaw& linkLaw() const { return linkLaw_; }
+  const ContactLaw& contactLaw() const { return contactLaw_; }
+  // links broken so far: flagged in the list plus those compacted away
+  std::size_t brokenLinks() const;
+  std::size_t initialLinks() const { return initialLinks_; }
+
+ private:
+  // the sample in storage order; order[k] = sample index of sphere k
+  struct StoredSample {
+    Sample sample;
+    std::vector<Index> order;
+  };
+  static StoredSample store(const Sample& sample, bool spatialOrder);
+  Simulation(const StoredSample& stored, const Material& material,
+             const SimulationSettings& settings);
+
+  LinkLaw linkLaw_;
+  ContactLaw contactLaw_;
+  ContactDetection detection_;
+  double damping_;
+  double dt_ = 0, criticalTimeStep_ = 0, time_ = 0;
+  std::int64_t steps_ = 0;
+  std::size_t removedLinks_ = 0, initialLinks_ = 0;
+  DensityScaling scaling_;
+};
+
+}  // namespace demcrete

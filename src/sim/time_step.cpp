@@ -1,0 +1,77 @@
+#include "sim/time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace demcrete {
+
+namespace {
+
+struct Stiffness {
+  std::vector<double> translation, rotation;
+};
+
+template <class State, class Ratio>
+void addStiffness(const PairList<State>& list, const Particles& p,
+                  const StiffnessCoefficients& coefficients, Ratio normalRatio, Stiffness& k) {
+  for (std::size_t c = 0; c < list.size(); ++c) {
+    const Index i = list.a[c], j = list.b[c];
+    const double distance = norm(p.position[j] - p.position[i]);
+    const double ratio = normalRatio(c, distance, p.radius[i] + p.radius[j]);
+    if (ratio <= 0) continue;
+    const PairConstants pc = pairConstants(coefficients, p.radius[i], p.radius[j]);
+    const double kn = ratio * pc.kn, armA = armOfA(distance, p.radius[i], p.radius[j]);
+    k.translation[i] += std::max(kn, pc.ks);
+    k.translation[j] += std::max(kn, pc.ks);
+    k.rotation[i] += pc.ks * armA * armA + pc.kr;
+    k.rotation[j] += pc.ks * (distance - armA) * (distance - armA) + pc.kr;
+  }
+}
+
+}  // namespace
+
+std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
+                                      const Contacts& contacts, const LinkLaw& linkLaw,
+                                      const ContactLaw& contactLaw) {
+  Stiffness k{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
+  addStiffness(
+      links, p, linkLaw.stiffness,
+      [&](std::size_t c, double distance, double touching) {
+        const LinkState& s = links.state[c];
+        if (s.broken) return distance <= touching ? 1.0 : 0.0;
+        return linkLaw.normalLaw.stiffnessRatio(distance, s.normal);
+      },
+      k);
+  addStiffness(
+      contacts, p, contactLaw.stiffness,
+      [](std::size_t, double distance, double touching) {
+        return distance <= touching ? 1.0 : 0.0;
+      },
+      k);
+  std::vector<double> dt(p.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (k.translation[i] > 0) dt[i] = std::sqrt(p.mass[i] / k.translation[i]);
+    if (k.rotation[i] > 0) dt[i] = std::min(dt[i], std::sqrt(p.inertia[i] / k.rotation[i]));
+  }
+  return dt;
+}
+
+DensityScaling scaleDensity(Particles& p, const std::vector<double>& critical, double safety,
+                            double target) {
+  DensityScaling s;
+  double sum = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double stable = safety * critical[i];
+    const double factor = stable < target ? (target / stable) * (target / stable) : 1.0;
+    p.mass[i] *= factor;
+    p.inertia[i] *= factor;
+    p.densityScale[i] *= factor;
+    s.maxFactor = std::max(s.maxFactor, p.densityScale[i]);
+    sum += p.densityScale[i];
+  }
+  s.meanFactor = p.size() ? sum / double(p.size()) : 1.0;
+  return s;
+}
+
+}  // namespace demcrete

@@ -1,0 +1,27 @@
+#pragma once
+// The critical time step of each sphere, sqrt(m / K) over its summed translational
+// stiffness and sqrt(I / K_rot) over its rotational one (SPEC section 5), and density
+// scaling: the per-sphere mass factor that makes every sphere stable at a target step.
+#include <vector>
+
+#include "laws/contact_law.hpp"
+#include "laws/link_law.hpp"
+#include "model/interactions.hpp"
+#include "model/particles.hpp"
+
+namespace demcrete {
+
+// dt_i for every sphere (no safety factor); a sphere with no interaction gets +infinity
+std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
+                                      const Contacts& contacts, const LinkLaw& linkLaw,
+                                      const ContactLaw& contactLaw);
+
+struct DensityScaling {
+  double maxFactor = 1, meanFactor = 1;
+};
+
+// multiplies mass and inertia of each sphere by max(1, (target / (safety dt_i))^2)
+DensityScaling scaleDensity(Particles& p, const std::vector<double>& critical, double safety,
+                            double target);
+
+}  // namespace demcrete

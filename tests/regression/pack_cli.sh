@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# `demcrete pack` end to end: the small example generates a sample and its report, the same
+# config gives the same file, export and import round trip, bad configs exit 2 with a
+# one-line error naming the key, and a failed run leaves an existing output untouched.
+set -u
+bin=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# generate, with the report on stdout
+"$bin" pack "$root/examples/pack/small.toml" --out "$work/a.sample" --export-text "$work/a.txt" \
+  > "$work/report.json" || fail "the small example did not run"
+for key in n_particles compacity r_min r_max r_mean interaction_range mean_links isotropy \
+  radius_histogram orientation_histogram generation_seconds; do
+  grep -q "\"$key\":" "$work/report.json" || fail "report has no $key"
+done
+grep -q '"n_particles": 2000,' "$work/report.json" || fail "report: n_particles"
+grep -q '"compacity": 0.5[89]' "$work/report.json" || fail "report: compacity"
+grep -q '"max_wall_overlap": 0.0,' "$work/report.json" || fail "a sphere crosses a wall"
+head -1 "$work/a.sample" | grep -qx 'demcrete-sample 1' || fail "sample header"
+tail -1 "$work/a.sample" | grep -qx 'end' || fail "sample end marker"
+[ "$(wc -l < "$work/a.sample")" -eq 2005 ] || fail "sample has $(wc -l < "$work/a.sample") lines"
+[ "$(wc -l < "$work/a.txt")" -eq 2000 ] || fail "export has $(wc -l < "$work/a.txt") lines"
+
+# reproducible: the same config gives the same bits
+"$bin" pack "$root/examples/pack/small.toml" --out "$work/b.sample" > /dev/null ||
+  fail "second run"
+cmp -s "$work/a.sample" "$work/b.sample" || fail "same config, different sample"
+
+# import of the export, in the config's box: the same spheres, seed 0
+printf '[pack]\nbox = [0.07, 0.14, 0.07]\nmean_links = 12\n' > "$work/import.toml"
+"$bin" pack "$work/import.toml" --import "$work/a.txt" --out "$work/c.sample" \
+  > "$work/import.json" || fail "import did not run"
+cmp -s <(sed '3d' "$work/a.sample") <(sed '3d' "$work/c.sample") || fail "import changed spheres"
+sed -n 3p "$work/c.sample" | grep -qx 'seed 0' || fail "imported sample seed"
+grep -q '"interaction_range"' "$work/import.json" || fail "import report"
+
+# bad input: one line on stderr naming key and value, exit 2, earlier output intact
+cp "$work/a.sample" "$work/keep.sample"
+sed 's/^compacity = .*/compacity = 0.7/' "$root/examples/pack/small.toml" > "$work/bad.toml"
+"$bin" pack "$work/bad.toml" --out "$work/a.sample" 2> "$work/stderr" && fail "accepted compacity 0.7"
+[ "$(wc -l < "$work/stderr")" -eq 1 ] || fail "error is not one line: $(cat "$work/stderr")"
+grep -q 'pack.compacity = 0.7' "$work/stderr" || fail "error does not name key and value"
+grep -q '(0, 0.64]' "$work/stderr" || fail "error does not say what is allowed"
+cmp -s "$work/a.sample" "$work/keep.sample" || fail "failed run changed the earlier output"
+ls "$work" | grep -q tmp && fail "temporary file left behind"
+
+"$bin" pack "$root/examples/pack/small.toml" --import "$work/a.txt" --out "$work/d.sample" \
+  2> "$work/stderr" && fail "accepted generation keys with --import"
+grep -q 'not used with --import' "$work/stderr" || fail "import conflict message"
+printf '0.1 0.2\n' > "$work/bad.txt"
+"$bin" pack --import "$work/bad.txt" --out "$work/d.sample" 2> "$work/stderr" &&
+  fail "accepted a bad text file"
+grep -q "bad.txt: line 1" "$work/stderr" || fail "bad text message: $(cat "$work/stderr")"
+[ -e "$work/d.sample" ] && fail "a failed import still wrote output"
+echo "cli.pack: ok"

@@ -1,0 +1,79 @@
+// pairsWithin against an all-pairs search: the same pairs, in (i, j) order, for clouds of
+// several shapes and densities, polydisperse radii, and several factors and margins.
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/random.hpp"
+#include "detect/cell_grid.hpp"
+
+namespace demcrete {
+namespace {
+
+struct Cloud {
+  std::vector<Vec3> position;
+  std::vector<double> radius;
+};
+
+// n spheres uniform in [0, size], radii uniform in [rMin, rMax]
+Cloud randomCloud(std::uint64_t seed, std::size_t n, Vec3 size, double rMin, double rMax) {
+  Random random(seed);
+  Cloud c;
+  for (std::size_t i = 0; i < n; ++i) {
+    c.position.push_back(
+        {random.uniform(0, size.x), random.uniform(0, size.y), random.uniform(0, size.z)});
+    c.radius.push_back(random.uniform(rMin, rMax));
+  }
+  return c;
+}
+
+std::vector<IndexPair> allPairsWithin(const Cloud& c, double factor, double margin) {
+  std::vector<IndexPair> pairs;
+  for (std::size_t i = 0; i < c.position.size(); ++i)
+    for (std::size_t j = i + 1; j < c.position.size(); ++j) {
+      const double reach = factor * (c.radius[i] + c.radius[j]) + margin;
+      if (squaredNorm(c.position[j] - c.position[i]) <= reach * reach)
+        pairs.push_back({Index(i), Index(j)});
+    }
+  return pairs;
+}
+
+TEST(PairsWithin, SameAsAllPairs) {
+  struct Case {
+    std::size_t n;
+    Vec3 size;
+    double rMin, rMax, factor, margin;
+  };
+  const Case cases[] = {
+      {600, {1, 1, 1}, 0.02, 0.04, 1.0, 0.0},        // dense, contacts only
+      {600, {1, 1, 1}, 0.02, 0.04, 1.37, 0.0},       // the paper's link range
+      {600, {1, 2, 1}, 0.01, 0.05, 1.0, 0.03},       // wide polydispersity, Verlet skin
+      {400, {3, 0.2, 0.2}, 0.005, 0.02, 2.0, 0.01},  // elongated
+      {300, {10, 10, 10}, 0.1, 0.2, 1.0, 0.0},       // sparse: few pairs
+      {500, {0.3, 0.3, 0.3}, 0.02, 0.06, 1.0, 0.0},  // overlapping everywhere
+      {200, {1, 1, 1}, 0.0, 0.0, 1.0, 0.15},         // points: margin only
+  };
+  std::uint64_t seed = 1;
+  for (const Case& k : cases) {
+    const Cloud c = randomCloud(seed++, k.n, k.size, k.rMin, k.rMax);
+    const std::vector<IndexPair> expected = allPairsWithin(c, k.factor, k.margin);
+    EXPECT_EQ(pairsWithin(c.position, c.radius, k.factor, k.margin), expected)
+        << "n " << k.n << " factor " << k.factor << " margin " << k.margin;
+    EXPECT_GT(expected.size(), 0u);
+  }
+}
+
+TEST(PairsWithin, PairsAtExactlyTheReachAreIn) {
+  const std::vector<Vec3> position = {{0, 0, 0}, {0.25, 0, 0}, {0.75, 0, 0}};
+  const std::vector<double> radius = {0.125, 0.125, 0.125};
+  EXPECT_EQ(pairsWithin(position, radius, 1.0, 0.0), (std::vector<IndexPair>{{0, 1}}));
+  EXPECT_EQ(pairsWithin(position, radius, 2.0, 0.0), (std::vector<IndexPair>{{0, 1}, {1, 2}}));
+}
+
+TEST(PairsWithin, FewerThanTwoSpheres) {
+  EXPECT_TRUE(pairsWithin({}, {}, 1.0, 0.0).empty());
+  EXPECT_TRUE(pairsWithin({{0, 0, 0}}, {1.0}, 1.0, 0.0).empty());
+}
+
+}  // namespace
+}  // namespace demcrete
