@@ -3,12 +3,14 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "setup/config_reader.hpp"
 #include "setup/link_detection.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
@@ -17,8 +19,30 @@
 
 namespace demcrete {
 
+namespace {
+
+// one-line errors naming the option, the value and what is allowed
+void checkOptions(const BenchOptions& o) {
+  auto fail = [](const std::string& option, const std::string& value, const char* allowed) {
+    throw ConfigError(fmt::format("bench {} = {}: allowed: {}", option, value, allowed));
+  };
+  if (o.steps <= 0) fail("--steps", std::to_string(o.steps), "an integer > 0");
+  if (o.threads < 0) fail("--threads", std::to_string(o.threads), "an integer > 0");
+  if (o.particles <= 0) fail("--particles", std::to_string(o.particles), "an integer > 0");
+  if (!(o.meanLinks > 0)) fail("--mean-links", fmt::format("{}", o.meanLinks), "a number > 0");
+  if (o.interactionRange != 0 && !(o.interactionRange >= 1))
+    fail("--interaction-range", fmt::format("{}", o.interactionRange), "a number >= 1");
+  if (!std::isfinite(o.strainRate))
+    fail("--strain-rate", fmt::format("{}", o.strainRate), "a finite number [1/s]");
+  if (!o.sample.empty() && !o.importText.empty())
+    fail("--import", o.importText, "either --sample or --import, not both");
+}
+
+}  // namespace
+
 int runBench(const BenchOptions& o) {
   using Clock = std::chrono::steady_clock;
+  checkOptions(o);
   if (o.threads > 0) omp_set_num_threads(o.threads);
 
   // the sample: a file, an imported text, or the default packing
@@ -39,7 +63,9 @@ int runBench(const BenchOptions& o) {
   Material material;
   material.interaction_range =
       o.interactionRange > 0 ? o.interactionRange : interactionRangeFor(sample, o.meanLinks);
-  Simulation sim(sample, material, SimulationSettings{});
+  SimulationSettings settings;
+  settings.densityScaling = o.densityScaling;
+  Simulation sim(sample, material, settings);
 
   // affine axial compression about the centre: v_y = -rate (y - y_centre)
   const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
@@ -63,6 +89,10 @@ int runBench(const BenchOptions& o) {
       {"link_updates_per_s", double(links) * steps / wall},
       {"particle_steps_per_s", double(sim.particles.size()) * steps / wall},
       {"dt", sim.timeStep()},
+      {"critical_dt", sim.criticalTimeStep()},
+      {"density_scaling", o.densityScaling},
+      {"density_scale_max", sim.densityScaling().maxFactor},
+      {"density_scale_mean", sim.densityScaling().meanFactor},
       {"interaction_range", material.interaction_range},
       {"mean_links", 2.0 * double(links) / double(sim.particles.size())},
       {"broken_links", sim.brokenLinks()},

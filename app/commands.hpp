@@ -20,7 +20,8 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   double meanLinks = 12;  // gamma solved for it, unless interactionRange > 0
   double interactionRange = 0;
-  double strainRate = 10.0;  // affine axial compression [1/s]
+  double strainRate = 10.0;     // affine axial compression [1/s]
+  bool densityScaling = false;  // per-sphere mass scaling to the median stable step
 };
 int runBench(const BenchOptions& options);
 

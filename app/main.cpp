@@ -33,19 +33,18 @@ int main(int argc, char** argv) {
   demcrete::BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand(
       "bench", "time full steps on the paper's 10,000-sphere sample; print JSON");
-  benchCommand->add_option("--steps", bench.steps, "steps to time")->check(CLI::PositiveNumber);
-  benchCommand->add_option("--threads", bench.threads, "OpenMP threads")
-      ->check(CLI::PositiveNumber);
+  benchCommand->add_option("--steps", bench.steps, "steps to time");
+  benchCommand->add_option("--threads", bench.threads, "OpenMP threads");
   benchCommand->add_option("--sample", bench.sample, "sample file (default: generate one)");
   benchCommand->add_option("--import", bench.importText, "spheres as 'x y z r' text (or YADE's)");
-  benchCommand->add_option("--particles", bench.particles, "spheres of a generated sample")
-      ->check(CLI::PositiveNumber);
+  benchCommand->add_option("--particles", bench.particles, "spheres of a generated sample");
   benchCommand->add_option("--seed", bench.seed, "seed of a generated sample");
-  benchCommand->add_option("--mean-links", bench.meanLinks, "links per sphere (solves gamma)")
-      ->check(CLI::PositiveNumber);
+  benchCommand->add_option("--mean-links", bench.meanLinks, "links per sphere (solves gamma)");
   benchCommand->add_option("--interaction-range", bench.interactionRange,
                            "gamma (instead of --mean-links)");
   benchCommand->add_option("--strain-rate", bench.strainRate, "affine axial compression [1/s]");
+  benchCommand->add_flag("--density-scaling", bench.densityScaling,
+                         "scale each sphere's mass so that all are stable at the median step");
 
   CLI11_PARSE(app, argc, argv);
   try {

@@ -35,3 +35,6 @@ set_tests_properties(cli.law PROPERTIES LABELS regression)
 add_test(NAME cli.pack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/pack_cli.sh
          $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.pack PROPERTIES LABELS regression)
+add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/bench_cli.sh
+         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.bench PROPERTIES LABELS regression)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# `demcrete bench` end to end on a small generated sample: the documented JSON fields, the
+# same state hash for 1 and 2 threads (bitwise reproducibility), one-line errors.
+set -u
+bin=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$bin" pack "$root/examples/pack/small.toml" --out "$work/s.sample" > /dev/null || fail "pack"
+for t in 1 2; do
+  "$bin" bench --sample "$work/s.sample" --steps 30 --threads "$t" > "$work/b$t.json" ||
+    fail "bench --threads $t"
+done
+for key in n_particles n_links n_contacts steps threads wall_s steps_per_s link_updates_per_s \
+           particle_steps_per_s dt critical_dt state_hash; do
+  grep -q "\"$key\"" "$work/b1.json" || fail "no $key in the report"
+done
+h1=$(grep state_hash "$work/b1.json"); h2=$(grep state_hash "$work/b2.json")
+[ "$h1" = "$h2" ] || fail "1 and 2 threads differ: $h1 / $h2"
+grep -q '"steps": 30' "$work/b1.json" || fail "steps not reported"
+
+"$bin" bench --steps 0 2> "$work/err" && fail "accepted --steps 0"
+[ "$(wc -l < "$work/err")" -eq 1 ] || fail "error not one line"
+grep -q -- '--steps = 0' "$work/err" || fail "error does not name the option and value"
+echo "cli.bench: ok"
