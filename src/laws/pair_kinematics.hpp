@@ -37,10 +37,10 @@ inline PairKinematics pairKinematics(const Vec3& posA, const Vec3& velA, const V
   k.radiusB = radiusB;
   k.armA = armOfA(k.distance, radiusA, radiusB);
   k.armB = k.distance - k.armA;
-  // velocities of the two material points at the contact point
-  const Vec3 atA = velA + cross(spinA, k.armA * k.normal);
-  const Vec3 atB = velB + cross(spinB, -k.armB * k.normal);
-  k.shearIncrement = tangentialPart(atB - atA, k.normal) * dt;
+  // relative velocity of the two material points at the contact point:
+  // (vB + wB x (-armB n)) - (vA + wA x (armA n)) = vB - vA - (armA wA + armB wB) x n
+  const Vec3 relative = velB - velA - cross(k.armA * spinA + k.armB * spinB, k.normal);
+  k.shearIncrement = tangentialPart(relative, k.normal) * dt;
   k.rotationIncrement = (spinB - spinA) * dt;
   k.twistAngle = 0.5 * dot(spinA + spinB, k.normal) * dt;
   return k;

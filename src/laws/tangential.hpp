@@ -12,14 +12,17 @@
 namespace demcrete {
 
 // rotate the stored history into the current frame, then add dFs = -Ks dUs and
-// dM = -Kr dtheta (bending and twisting parts of the relative rotation)
+// dM = -Kr dtheta (bending and twisting parts of the relative rotation). Shear and bending
+// stay tangent: the rotation maps tangent vectors to tangent vectors and the increments are
+// tangential, so no projection is needed (rounding leaves a normal part of order 1e-16
+// relative, which does not grow: the next rotation carries it as it is).
 [[gnu::always_inline]] inline void advanceTangential(const PairKinematics& k,
                                                      const PairConstants& c, TangentialState& t) {
   const Vec3& n = k.normal;
   if (t.normal != Vec3{}) {
-    const FrameRotation carry(t.normal, n, k.twistAngle);
-    t.shear = tangentialPart(carry(t.shear), n);
-    t.bending = tangentialPart(carry(t.bending), n);
+    const TangentRotation carry(t.normal, n, k.twistAngle);
+    t.shear = carry(t.shear);
+    t.bending = carry(t.bending);
   }
   t.normal = n;
   t.shear -= c.ks * k.shearIncrement;
