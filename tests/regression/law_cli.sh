@@ -5,9 +5,7 @@
 set -u
 bin=$1
 root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/common.sh"
 
 for example in fig5_link shear_link; do
   "$bin" law "$root/examples/law/$example.toml" --out "$work/$example.csv" > "$work/stdout" ||
@@ -21,14 +19,9 @@ for state in compression-linear compression-hardening tension softening broken; 
 done
 
 # bad input: one line on stderr naming key and value, exit 2, earlier output intact
-cp "$work/fig5_link.csv" "$work/keep.csv"
 sed 's/^friction_angle_link = .*/friction_angle_link = 95/' "$root/examples/law/fig5_link.toml" > "$work/bad.toml"
-"$bin" law "$work/bad.toml" --out "$work/fig5_link.csv" 2> "$work/stderr" && fail "accepted a 95 degree angle"
-[ "$(wc -l < "$work/stderr")" -eq 1 ] || fail "error is not one line: $(cat "$work/stderr")"
-grep -q 'material.friction_angle_link = 95' "$work/stderr" || fail "error does not name key and value"
-grep -q '\[0, 90)' "$work/stderr" || fail "error does not say what is allowed"
-cmp -s "$work/fig5_link.csv" "$work/keep.csv" || fail "failed run changed the earlier output"
-ls "$work" | grep -q tmp && fail "temporary file left behind"
+expect_refused "$work/fig5_link.csv" 'material.friction_angle_link = 95' '[0, 90)' -- \
+  "$bin" law "$work/bad.toml" --out "$work/fig5_link.csv"
 
 "$bin" law "$work/missing.toml" --out "$work/x.csv" 2> "$work/stderr" && fail "accepted a missing file"
 [ -e "$work/x.csv" ] && fail "missing config still wrote output"

@@ -5,9 +5,7 @@
 set -u
 bin=$1
 root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/common.sh"
 
 # generate, with the report on stdout
 "$bin" pack "$root/examples/pack/small.toml" --out "$work/a.sample" --export-text "$work/a.txt" \
@@ -38,14 +36,9 @@ sed -n 3p "$work/c.sample" | grep -qx 'seed 0' || fail "imported sample seed"
 grep -q '"interaction_range"' "$work/import.json" || fail "import report"
 
 # bad input: one line on stderr naming key and value, exit 2, earlier output intact
-cp "$work/a.sample" "$work/keep.sample"
 sed 's/^compacity = .*/compacity = 0.7/' "$root/examples/pack/small.toml" > "$work/bad.toml"
-"$bin" pack "$work/bad.toml" --out "$work/a.sample" 2> "$work/stderr" && fail "accepted compacity 0.7"
-[ "$(wc -l < "$work/stderr")" -eq 1 ] || fail "error is not one line: $(cat "$work/stderr")"
-grep -q 'pack.compacity = 0.7' "$work/stderr" || fail "error does not name key and value"
-grep -q '(0, 0.64]' "$work/stderr" || fail "error does not say what is allowed"
-cmp -s "$work/a.sample" "$work/keep.sample" || fail "failed run changed the earlier output"
-ls "$work" | grep -q tmp && fail "temporary file left behind"
+expect_refused "$work/a.sample" 'pack.compacity = 0.7' '(0, 0.64]' -- \
+  "$bin" pack "$work/bad.toml" --out "$work/a.sample"
 
 "$bin" pack "$root/examples/pack/small.toml" --import "$work/a.txt" --out "$work/d.sample" \
   2> "$work/stderr" && fail "accepted generation keys with --import"

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config_errors.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/law_config.hpp"
 #include "setup/units.hpp"
@@ -16,30 +17,11 @@ namespace {
 const std::string goodPair = "[pair]\nr1 = \"1.5 mm\"\nr2 = 1.5e-3\ndistance = \"3.3 mm\"\n";
 const std::string goodPath = "[[path]]\nsteps = 10\nnormal = \"-1 um\"\n";
 
-std::string writeConfig(const std::string& text) {
-  static int counter = 0;
-  const auto file = std::filesystem::temp_directory_path() /
-                    ("demcrete_config_test_" + std::to_string(::getpid()) + "_" +
-                     std::to_string(counter++) + ".toml");
-  std::ofstream(file) << text;
-  return file.string();
-}
-
-// the error message of reading `text`, or "" when it reads
-std::string errorOf(const std::string& text) {
-  try {
-    readLawConfig(writeConfig(text));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
+using test::writeConfig;
 
 void expectError(const std::string& text, const std::vector<std::string>& parts) {
-  const std::string message = errorOf(text);
-  ASSERT_FALSE(message.empty()) << "accepted:\n" << text;
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  for (const std::string& part : parts) EXPECT_NE(message.find(part), std::string::npos) << message;
+  test::expectMessage(errorOf([&] { readLawConfig(writeConfig(text)); }), text, parts);
 }
 
 TEST(Units, QuantitiesConvertToSI) {

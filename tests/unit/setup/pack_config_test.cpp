@@ -8,35 +8,19 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "config_errors.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/pack_config.hpp"
 
 namespace demcrete {
 namespace {
 
-std::string writeConfig(const std::string& text) {
-  static int counter = 0;
-  const auto file = std::filesystem::temp_directory_path() /
-                    ("demcrete_pack_config_test_" + std::to_string(::getpid()) + "_" +
-                     std::to_string(counter++) + ".toml");
-  std::ofstream(file) << text;
-  return file.string();
-}
-
-std::string errorOf(const std::string& pack) {
-  try {
-    readPackConfig(writeConfig("[pack]\n" + pack));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
+using test::writeConfig;
 
 void expectError(const std::string& pack, const std::vector<std::string>& parts) {
-  const std::string message = errorOf(pack);
-  ASSERT_FALSE(message.empty()) << "accepted:\n" << pack;
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  for (const std::string& part : parts) EXPECT_NE(message.find(part), std::string::npos) << message;
+  test::expectMessage(errorOf([&] { readPackConfig(writeConfig("[pack]\n" + pack)); }), pack,
+                      parts);
 }
 
 TEST(PackConfig, DefaultsAreThePapersSample) {

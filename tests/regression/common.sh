@@ -1,0 +1,21 @@
+# Sourced by the regression scripts: a scratch folder removed on exit, and `fail`.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# expect_refused FILE FRAGMENT... -- COMMAND...: COMMAND must fail with one line on stderr
+# holding every FRAGMENT, leave FILE (an earlier result) as it was and no temporary file
+expect_refused() {
+  local kept=$1 fragments=()
+  shift
+  while [ "$1" != "--" ]; do fragments+=("$1"); shift; done
+  shift
+  cp "$kept" "$work/kept.copy"
+  "$@" 2> "$work/stderr" && fail "accepted: $*"
+  [ "$(wc -l < "$work/stderr")" -eq 1 ] || fail "error is not one line: $(cat "$work/stderr")"
+  for f in "${fragments[@]}"; do
+    grep -qF -- "$f" "$work/stderr" || fail "error lacks '$f': $(cat "$work/stderr")"
+  done
+  cmp -s "$kept" "$work/kept.copy" || fail "failed run changed the earlier output"
+  ! ls "$work" | grep -q '\.tmp' || fail "temporary file left behind"
+}
