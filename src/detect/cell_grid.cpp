@@ -19,22 +19,27 @@ std::vector<IndexPair> pairsWithin(const std::vector<Vec3>& position,
   double rMax = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = position[i];
+    if (!std::isfinite(p.x + p.y + p.z))
+      throw std::runtime_error(
+          "a sphere has a non-finite position: the motion became unstable (time step too "
+          "large?)");
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     rMax = std::max(rMax, radius[i]);
   }
-  if (!std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z))
-    throw std::runtime_error(
-        "a sphere has a non-finite position: the motion became unstable (time step too large?)");
   // cells at least as large as the longest pair; no more cells than a few per sphere, so a
   // sparse cloud gets larger cells, never wrong ones
   const double maxCells = 8.0 * double(n) + 64.0;
   const Vec3 extent = hi - lo;
   double cell = std::max(2.0 * factor * rMax + margin, std::numeric_limits<double>::min());
-  auto cellsAlong = [&](double e) { return static_cast<long>(e / cell) + 1; };
-  const double cells =
-      double(cellsAlong(extent.x)) * double(cellsAlong(extent.y)) * double(cellsAlong(extent.z));
-  if (cells > maxCells) cell *= std::cbrt(cells / maxCells) * (1.0 + 1e-9);
+  // in double first: e / cell may exceed what a long holds
+  auto cellsAlong = [&](double e) { return static_cast<long>(std::min(e / cell, 1e15)) + 1; };
+  auto cellsIn = [&]() {
+    return double(cellsAlong(extent.x)) * double(cellsAlong(extent.y)) *
+           double(cellsAlong(extent.z));
+  };
+  // a flat or thin cloud may still exceed the budget after one cube-root scaling
+  while (cellsIn() > maxCells) cell *= std::max(1.25, std::cbrt(cellsIn() / maxCells));
   const long nx = cellsAlong(extent.x), ny = cellsAlong(extent.y), nz = cellsAlong(extent.z);
   auto coord = [&](double v, double origin, long count) {
     return std::clamp(static_cast<long>((v - origin) / cell), 0L, count - 1);

@@ -40,12 +40,15 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   ++rebuilds_;
 }
 
-std::size_t compactBrokenLinks(Links& links, std::size_t particles) {
+std::size_t compactBrokenLinks(Links& links, const Particles& particles) {
   std::size_t kept = 0;
   const std::size_t n = links.size();
   for (std::size_t k = 0; k < n; ++k) {
-    const LinkState& s = links.state[k];
-    if (s.broken && s.tangential.normal == Vec3{}) continue;  // separated: nothing to carry
+    const Index a = links.a[k], b = links.b[k];
+    const double touching = particles.radius[a] + particles.radius[b];
+    const bool apart =
+        squaredNorm(particles.position[b] - particles.position[a]) > touching * touching;
+    if (links.state[k].broken && apart) continue;  // nothing left to carry
     links.a[kept] = links.a[k];
     links.b[kept] = links.b[k];
     links.state[kept] = links.state[k];
@@ -56,7 +59,7 @@ std::size_t compactBrokenLinks(Links& links, std::size_t particles) {
   links.b.resize(kept);
   links.state.resize(kept);
   links.results.resize(kept);
-  links.incidence = buildIncidence(particles, links.a, links.b);
+  links.incidence = buildIncidence(particles.size(), links.a, links.b);
   return n - kept;
 }
 

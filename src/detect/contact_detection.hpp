@@ -28,8 +28,10 @@ class ContactDetection {
   std::size_t rebuilds_ = 0;
 };
 
-// removes the links that broke and whose spheres have separated (no history left), keeping
-// the order of the others; returns how many it removed
-std::size_t compactBrokenLinks(Links& links, std::size_t particles);
+// removes the links that broke and whose spheres no longer touch (D > R_a + R_b), keeping
+// the order of the others; returns how many it removed. A broken link whose spheres still
+// touch stays: it is their contact (at its own rest distance), so the pair never enters
+// the contact list twice or with a jump of force.
+std::size_t compactBrokenLinks(Links& links, const Particles& particles);
 
 }  // namespace demcrete

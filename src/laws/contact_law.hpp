@@ -2,7 +2,8 @@
 // ContactLaw: a frictional contact (SPEC sections 4.2-4.4): repulsive linear normal
 // spring Fn = Kn (R_a + R_b - D_ab), Coulomb friction Fs_max = Fn tan(phi_c), rolling and
 // twisting moments capped at eta Fn R_avg. A pair apart carries nothing and forgets its
-// history. Also the law of a link once it broke. [SI]
+// history. Also the law of a link once it broke, with the link's rest distance (see
+// LinkLaw). [SI]
 #include "laws/tangential.hpp"
 
 namespace demcrete {
@@ -18,9 +19,14 @@ struct ContactLaw {
     return settle(k, c, t);
   }
 
-  // normal force and caps on an already advanced history
+  // normal force and caps on an already advanced history; the spring is at rest at
+  // `restDistance` (R_a + R_b for a contact, less for a broken link that was compacted)
   LawResult settle(const PairKinematics& k, const PairConstants& c, TangentialState& t) const {
-    const double overlap = k.radiusA + k.radiusB - k.distance;
+    return settle(k, c, t, k.radiusA + k.radiusB);
+  }
+  LawResult settle(const PairKinematics& k, const PairConstants& c, TangentialState& t,
+                   double restDistance) const {
+    const double overlap = restDistance - k.distance;
     if (overlap < 0) {
       t = TangentialState{};
       return {};

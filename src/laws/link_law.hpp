@@ -5,7 +5,8 @@
 //          = lambda C A_int            otherwise            (never below 0),
 // and rolling/twisting moments capped at eta Fn R_avg. On shear failure the link slides
 // (`slide`) or breaks (`break`). A broken link is a contact from the same step on, keeping
-// its shear force and moment capped at the contact's limits; once apart it is `broken`. [SI]
+// its shear force and moment capped at the contact's limits, at rest at
+// min(R_a + R_b, D_ref); beyond that it is `broken` and carries nothing. [SI]
 #include <algorithm>
 
 #include "laws/contact_law.hpp"
@@ -47,6 +48,14 @@ struct LinkLaw {
             intactState(fn.force, k.distance, c, s.normal), false};
   }
 
+ public:
+  // a broken link is a contact at rest at min(R_a + R_b, D_ref) [choice]: after compaction
+  // (D_ref < D_eq) or when created with an overlap, R_a + R_b would make the force jump
+  // from the rupture's zero to Kn times the overlap in one step
+  static double restDistanceAfterBreak(const PairKinematics& k, const LinkState& s) {
+    return std::min(k.radiusA + k.radiusB, s.normal.dRef);
+  }
+
  private:
   InteractionState intactState(double fn, double distance, const PairConstants& c,
                                const LinkNormalState& s) const {
@@ -61,7 +70,7 @@ struct LinkLaw {
   LawResult brokenResult(const PairKinematics& k, const PairConstants& c, LinkState& s,
                          bool now) const {
     s.broken = true;
-    LawResult r = afterBreak.settle(k, c, s.tangential);
+    LawResult r = afterBreak.settle(k, c, s.tangential, restDistanceAfterBreak(k, s));
     if (r.state == InteractionState::none) r.state = InteractionState::broken;
     r.broke = now;
     return r;

@@ -77,7 +77,10 @@ Simulation::Simulation(const StoredSample& stored, const Material& material,
                  (particles.size()
                       ? *std::min_element(particles.radius.begin(), particles.radius.end())
                       : 0.0)),
-      damping_(material.damping) {
+      damping_(material.damping),
+      safety_(settings.timeStepSafety),
+      timeStepCheckInterval_(
+          settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
   initialLinks_ = links.size();
   detection_.rebuild(particles, links, contacts);
   std::vector<double> critical =
@@ -103,9 +106,13 @@ Simulation::Simulation(const StoredSample& stored, const Material& material,
 }
 
 void Simulation::step() {
+  // a shorter step once compaction has stiffened the links
+  if (timeStepCheckInterval_ > 0 && steps_ > 0 && steps_ % timeStepCheckInterval_ == 0)
+    checkTimeStep();
+
   // refresh the contact candidates once some sphere moved more than half the skin
   if (detection_.stale(particles)) {
-    removedLinks_ += compactBrokenLinks(links, particles.size());
+    removedLinks_ += compactBrokenLinks(links, particles);
     detection_.rebuild(particles, links, contacts);
   }
 
@@ -118,6 +125,16 @@ void Simulation::step() {
   integrate(particles, damping_, dt_);
   time_ += dt_;
   ++steps_;
+}
+
+void Simulation::checkTimeStep() {
+  const std::vector<double> critical =
+      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
+  criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
+  if (safety_ * criticalTimeStep_ < dt_) {
+    dt_ = safety_ * criticalTimeStep_;
+    ++timeStepReductions_;
+  }
 }
 
 std::size_t Simulation::brokenLinks() const {

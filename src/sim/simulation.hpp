@@ -23,6 +23,9 @@ struct SimulationSettings {
   double targetTimeStep = 0;    // with densityScaling [s]; 0: safety * median of dt_i
   double timeStep = 0;          // imposed step [s]; 0: from the estimate
   bool spatialOrder = true;     // store the spheres in Morton order (false: sample order)
+  // re-estimate the critical step this often [steps] and shorten dt when compaction has
+  // stiffened the links (never with an imposed step or density scaling); 0: never
+  std::int64_t timeStepCheckInterval = 1000;
 };
 
 class Simulation {
@@ -41,6 +44,7 @@ class Simulation {
   std::int64_t steps() const { return steps_; }
   const DensityScaling& densityScaling() const { return scaling_; }
   const ContactDetection& detection() const { return detection_; }
+  std::size_t timeStepReductions() const { return timeStepReductions_; }
   const LinkLaw& linkLaw() const { return linkLaw_; }
   const ContactLaw& contactLaw() const { return contactLaw_; }
   // links broken so far: flagged in the list plus those compacted away
@@ -60,7 +64,12 @@ class Simulation {
   LinkLaw linkLaw_;
   ContactLaw contactLaw_;
   ContactDetection detection_;
+  void checkTimeStep();
+
   double damping_;
+  double safety_;
+  std::int64_t timeStepCheckInterval_;
+  std::size_t timeStepReductions_ = 0;
   double dt_ = 0, criticalTimeStep_ = 0, time_ = 0;
   std::int64_t steps_ = 0;
   std::size_t removedLinks_ = 0, initialLinks_ = 0;

@@ -187,6 +187,37 @@ TEST(NormalLink, BrokenForGoodThenOnlyContact) {
   EXPECT_TRUE(near(last.normalForce, p.kn() * (2 * p.r - last.distance), 1e-3));
 }
 
+// a link compacted while its spheres overlap ruptures at a distance where they still
+// overlap; its contact is at rest at D_ref, so the force does not jump at the rupture,
+// and pushing back compresses it from D_ref with Kn
+TEST(NormalLink, RuptureAfterCompactionLeavesAContactAtRestAtDRef) {
+  Pair p;
+  p.dEq = 2 * p.r;  // created touching
+  p.m.cohesion = 1e12;
+  const double epsPm = 0.08, dPm = p.dEq * (1 - epsPm);
+  const double ku = std::max(p.kn(), p.envelopeTangent(dPm));
+  const double dRef = dPm + p.envelope(dPm) / ku;
+  const double uRupture = (1 + p.m.softening) * p.m.tensile_strength * p.area() / p.kn();
+  ASSERT_LT(dRef + uRupture, 2 * p.r);  // the rupture happens with the spheres overlapping
+  const double toRupture = dRef + 1.05 * uRupture - dPm;
+  const auto out = p.drive({normalBy(-epsPm * p.dEq, 400), normalBy(toRupture, 2000),
+                            normalBy(-0.5 * uRupture - 0.05 * uRupture, 100)});
+  size_t i = 401;
+  while (out[i].state != S::broken) ++i;
+  EXPECT_GT(out[i].distance, dRef + uRupture);
+  EXPECT_LT(out[i].distance, 2 * p.r);
+  EXPECT_EQ(out[i].normalForce, 0.0);  // no jump to Kn (R1 + R2 - D)
+  for (; i <= 2400; ++i) EXPECT_EQ(out[i].normalForce, 0.0) << i;
+  // pushed back halfway toward D_ref: still beyond its rest distance, still nothing
+  EXPECT_EQ(out.back().state, S::broken);
+  EXPECT_EQ(out.back().normalForce, 0.0);
+  // and pushed below D_ref it is a contact again, from D_ref
+  const auto again = p.drive({normalBy(-epsPm * p.dEq, 400), normalBy(toRupture, 2000),
+                              normalBy(dRef - 1e-6 - (dPm + toRupture), 200)});
+  EXPECT_EQ(again.back().state, S::contact);
+  EXPECT_TRUE(near(again.back().normalForce, p.kn() * (dRef - again.back().distance), 1e-3));
+}
+
 TEST(NormalLink, ElasticSwitchIsReversible) {
   Pair p;
   p.m.compaction_unloading = CompactionUnloading::elastic;

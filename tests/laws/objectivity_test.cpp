@@ -62,7 +62,7 @@ TEST(Objectivity, RigidTurnAboutAnAxisWithATwistPart) {
   // the true turn at third order in the step: the direction error falls with the square
   // of the step
   const Vec3 expected = rodrigues(loaded.shearVector, axis, angle);
-  EXPECT_LT(norm(out.back().shearVector - expected), 2e-3 * loaded.shearForce);
+  EXPECT_LT(norm(out.back().shearVector - expected), 1e-6 * loaded.shearForce);
   // and is four times smaller when the step halves
   PathSegment load;
   load.steps = 50;
@@ -121,6 +121,26 @@ TEST(Objectivity, LinkLawUnderAnExactRigidRotationOfTwoSpheres) {
   EXPECT_TRUE(near(norm(r.shearForce), norm(loaded.shearForce), 1e-6));
   const Vec3 expected = rodrigues(loaded.shearForce, {0, 0, 1}, 200.0 * dt * 20000);
   EXPECT_LT(norm(r.shearForce - expected), 1e-9 * norm(loaded.shearForce));
+}
+
+// the moment acts on b and its opposite on a, beside the torques of the shear force
+TEST(Balance, MomentActsOnBAndItsOppositeOnA) {
+  PairKinematics k;
+  k.normal = {1, 0, 0};
+  k.distance = 3e-3;
+  k.armA = k.armB = 1.5e-3;
+  LawResult r;
+  r.moment = {0, 0.02, -0.01};
+  const PairForces f = pairForces(k, r);
+  EXPECT_EQ(f.forceOnB, Vec3{});
+  EXPECT_EQ(f.torqueOnB, r.moment);
+  EXPECT_EQ(f.torqueOnA, -r.moment);
+  // a shear force on b along y: torque -arm n x Fs on each sphere
+  r.moment = {};
+  r.shearForce = {0, 2.0, 0};
+  const PairForces g = pairForces(k, r);
+  EXPECT_EQ(g.torqueOnB, (Vec3{0, 0, -1.5e-3 * 2.0}));
+  EXPECT_EQ(g.torqueOnA, (Vec3{0, 0, -1.5e-3 * 2.0}));
 }
 
 TEST(Balance, ForcesAndTorquesOfAPairCancel) {

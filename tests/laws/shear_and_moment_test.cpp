@@ -89,7 +89,8 @@ TEST(LinkShear, BreakModeAcrossAGapLeavesNothing) {
 TEST(LinkShear, BreakModeWithOverlapBecomesAContactKeepingItsShear) {
   Pair p;
   p.m.link_shear_failure = LinkShearFailure::breakLink;
-  p.dEq = 2 * p.r - 4e-6;  // a link created with an overlap of 4 um
+  p.m.friction_angle_contact = 60;  // a contact stronger than the link, to see it keep Fs
+  p.dEq = 2 * p.r - 4e-6;           // a link created with an overlap of 4 um
   const double dn = -2e-6;
   const auto out = p.drive({normalBy(dn, 10), shearBy(3e-5, 600)});
   size_t i = 11;
@@ -102,8 +103,10 @@ TEST(LinkShear, BreakModeWithOverlapBecomesAContactKeepingItsShear) {
   const double strength = linkStrength(p, p.kn() * 2e-6);
   EXPECT_GT(p.ks() * out[i].shearDisplacement, strength);
   const double usAtBreak = out[i].shearDisplacement;
-  // the contact: Fn = Kn (R1 + R2 - D); shear grows from there, capped at Fn tan(phi_c)
-  const double fnContact = p.kn() * (2 * p.r - out[i].distance);
+  // the contact is at rest at min(R1 + R2, D_ref) = D_eq here: Fn = Kn (D_eq - D), the
+  // force the link had (no jump); shear grows from there, capped at Fn tan(phi_c)
+  const double fnContact = p.kn() * (p.dEq - out[i].distance);
+  EXPECT_TRUE(near(fnContact, out[i - 1].normalForce, 1e-6));
   const double capContact = fnContact * p.tanDeg(p.m.friction_angle_contact);
   ASSERT_GT(capContact, strength);
   bool capped = false;
@@ -185,6 +188,23 @@ TEST(RollingMoment, TwistSharesTheCap) {
   EXPECT_TRUE(near(out[110].moment, p.kr() * 1e-4, 1e-9));
   EXPECT_TRUE(near(out[210].moment, std::sqrt(2.0) * p.kr() * 1e-4, 1e-9));
   ASSERT_LT(out[210].moment, cap);
+}
+
+// one cap on bending and twisting together: a per-component cap would leave
+// sqrt(cap^2 + (Kr twist)^2) here, 1.7 % more
+TEST(RollingMoment, TwistAndBendingAreCappedTogether) {
+  Pair p;
+  const double cap = p.m.rolling_plasticity * p.kn() * 2e-6 * p.r;
+  PathSegment twist;
+  twist.steps = 100;
+  twist.twist = 1e-4;  // Kr 1e-4 = 2.1e-3 N m, below the cap alone
+  PathSegment roll;
+  roll.steps = 100;
+  roll.roll = 1e-3;  // Kr 1e-3 = 2.1e-2 N m, beyond it
+  ASSERT_LT(p.kr() * 1e-4, cap);
+  ASSERT_GT(p.kr() * 1e-3, cap);
+  const auto out = p.drive({normalBy(-2e-6, 10), twist, roll});
+  EXPECT_TRUE(near(out.back().moment, cap, 1e-9));
 }
 
 TEST(RollingMoment, NoMomentWithoutCompression) {

@@ -10,6 +10,7 @@
 
 #include "detect/cell_grid.hpp"
 #include "lattice.hpp"
+#include "sim/integrator.hpp"
 #include "sim/simulation.hpp"
 #include "sim/state_hash.hpp"
 
@@ -79,6 +80,59 @@ TEST(TimeLoop, CompressedFreePairHandForcesAndAccelerations) {
   EXPECT_NEAR(sim.particles.position[1].x - (d - delta),
               sim.timeStep() * sim.particles.velocity[1].x,
               1e-12 * sim.timeStep() * sim.particles.velocity[1].x);
+}
+
+// compaction stiffens a link (the envelope tangent grows): the periodic check shortens dt
+TEST(TimeLoop, TimeStepShortensWhenCompactionStiffensTheLinks) {
+  Sample s;
+  const double r = 1e-3, d = 2.0e-3;
+  s.position = {{0, 0, 0}, {d, 0, 0}};
+  s.radius = {r, r};
+  Material m = elasticMaterial();
+  m.eps_max = 0.002;  // the paper's compaction branch
+  m.damping = 0.9;
+  SimulationSettings set = settings(0.5);
+  set.timeStepCheckInterval = 10;
+  Simulation sim(s, m, set);
+  const double dt0 = sim.timeStep();
+  sim.particles.position[1].x = d * (1 - 0.15);  // eps = 15 %: tangent ~ 5 Kn
+  for (int i = 0; i < 11; ++i) {  // held in place: the law sees eps = 15 % every step
+    for (auto& v : sim.particles.velocity) v = {};
+    sim.particles.position = {{0, 0, 0}, {d * (1 - 0.15), 0, 0}};
+    sim.step();
+  }
+  EXPECT_EQ(sim.timeStepReductions(), 1u);
+  EXPECT_LT(sim.timeStep(), 0.6 * dt0);
+  EXPECT_DOUBLE_EQ(sim.timeStep(), 0.5 * sim.criticalTimeStep());
+  // the hand value: sqrt(m / (tangent Kn)) on the translation, the smaller one here
+  const double x = 0.15 - m.eps_max;
+  const double tangent = m.zeta1 * std::exp(m.zeta2 * x) * (1 + m.zeta2 * x) + m.zeta3;
+  const double mass = m.density * 4.0 / 3.0 * M_PI * r * r * r;
+  EXPECT_NEAR(sim.criticalTimeStep(), std::sqrt(mass / (tangent * m.alpha * m.young * r)),
+              1e-9 * sim.criticalTimeStep());
+}
+
+// Cundall's local damping, by hand: each component loses d |F| in the direction of motion
+TEST(TimeLoop, CundallDampingByHand) {
+  Particles p;
+  p.position = {{0, 0, 0}};
+  p.velocity = {{1.0, 1.0, -2.0}};
+  p.spin = {{0.0, -3.0, 1.0}};
+  p.force = {{2.0, -3.0, 0.0}};
+  p.torque = {{1e-3, 1e-3, -1e-3}};
+  p.radius = {1e-3};
+  p.mass = {2.0};
+  p.inertia = {0.5};
+  p.densityScale = {1.0};
+  const double d = 0.3, dt = 0.01;
+  integrate(p, d, dt);
+  EXPECT_DOUBLE_EQ(p.velocity[0].x, 1.0 + dt / 2.0 * (2.0 - d * 2.0));   // along v: reduced
+  EXPECT_DOUBLE_EQ(p.velocity[0].y, 1.0 + dt / 2.0 * (-3.0 - d * 3.0));  // against v: raised
+  EXPECT_DOUBLE_EQ(p.velocity[0].z, -2.0);                               // no force
+  EXPECT_DOUBLE_EQ(p.spin[0].x, dt / 0.5 * 1e-3);                        // at rest: undamped
+  EXPECT_DOUBLE_EQ(p.spin[0].y, -3.0 + dt / 0.5 * (1e-3 + d * 1e-3));
+  EXPECT_DOUBLE_EQ(p.spin[0].z, 1.0 + dt / 0.5 * (-1e-3 - d * 1e-3));
+  EXPECT_DOUBLE_EQ(p.position[0].x, dt * p.velocity[0].x);  // x moves with the new v
 }
 
 TEST(TimeLoop, SphereChainHandForces) {

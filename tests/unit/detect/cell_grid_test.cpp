@@ -1,5 +1,7 @@
 // pairsWithin against an all-pairs search: the same pairs, in (i, j) order, for clouds of
 // several shapes and densities, polydisperse radii, and several factors and margins.
+#include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -73,6 +75,28 @@ TEST(PairsWithin, PairsAtExactlyTheReachAreIn) {
 TEST(PairsWithin, FewerThanTwoSpheres) {
   EXPECT_TRUE(pairsWithin({}, {}, 1.0, 0.0).empty());
   EXPECT_TRUE(pairsWithin({{0, 0, 0}}, {1.0}, 1.0, 0.0).empty());
+}
+
+// a cloud spread along a line over 1e6 sphere diameters (as a run that blew up leaves it):
+// the grid stays within its cell budget and still finds exactly the neighbours
+TEST(PairsWithin, LongThinCloud) {
+  std::vector<Vec3> position;
+  std::vector<double> radius;
+  for (int i = 0; i < 2000; ++i) {
+    position.push_back({i * 1.5e-3, 0, 0});
+    radius.push_back(1e-3);
+  }
+  position.push_back({1e3, 0, 0});  // one far away: extent 1e3 m for R = 1 mm
+  radius.push_back(1e-3);
+  const std::vector<IndexPair> pairs = pairsWithin(position, radius, 1.0, 0.0);
+  ASSERT_EQ(pairs.size(), 1999u);
+  for (Index i = 0; i < 1999; ++i) EXPECT_EQ(pairs[i], (IndexPair{i, i + 1}));
+}
+
+TEST(PairsWithin, NonFinitePositionIsAClearError) {
+  std::vector<Vec3> position{{0, 0, 0}, {std::nan(""), 0, 0}};
+  std::vector<double> radius{1e-3, 1e-3};
+  EXPECT_THROW(pairsWithin(position, radius, 1.0, 0.0), std::runtime_error);
 }
 
 }  // namespace
