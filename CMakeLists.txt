@@ -26,6 +26,7 @@ add_library(demcrete_lib
   src/detect/cell_grid.cpp
   src/detect/contact_detection.cpp
   src/detect/incidence.cpp
+  src/detect/plate_detection.cpp
   src/sim/simulation.cpp
   src/sim/time_step.cpp
   src/setup/link_detection.cpp

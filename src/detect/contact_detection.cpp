@@ -1,21 +1,27 @@
 #include "detect/contact_detection.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/parallel.hpp"
 #include "detect/cell_grid.hpp"
 #include "detect/incidence.hpp"
+#include "detect/plate_detection.hpp"
 
 namespace demcrete {
 
-bool ContactDetection::stale(const Particles& particles) const {
+bool ContactDetection::stale(const Particles& particles, const std::vector<Plate>& plates) const {
   if (positionAtBuild_.size() != particles.size()) return true;
+  if (platePositionAtBuild_.size() != plates.size()) return true;
+  double plateMoved = 0;
+  for (std::size_t k = 0; k < plates.size(); ++k)
+    plateMoved = std::max(plateMoved, std::abs(plates[k].position - platePositionAtBuild_[k]));
   const long n = long(particles.size());
   double moved2 = 0;  // a max reduction is exact: deterministic for any thread count
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= minParallelItems)
   for (long i = 0; i < n; ++i)
     moved2 = std::max(moved2, squaredNorm(particles.position[i] - positionAtBuild_[i]));
-  return 4.0 * moved2 > skin_ * skin_;
+  return 2.0 * (std::sqrt(moved2) + plateMoved) > skin_;
 }
 
 void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts) {
@@ -37,7 +43,15 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   next.incidence = buildIncidence(particles.size(), next.a, next.b);
   contacts = std::move(next);
   positionAtBuild_ = particles.position;
+  platePositionAtBuild_.clear();
   ++rebuilds_;
+}
+
+void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts,
+                               const std::vector<Plate>& plates, PlateContacts& plateContacts) {
+  rebuild(particles, links, contacts);
+  rebuildPlateContacts(particles, plates, skin_, plateContacts);
+  for (const Plate& p : plates) platePositionAtBuild_.push_back(p.position);
 }
 
 std::size_t compactBrokenLinks(Links& links, const Particles& particles) {

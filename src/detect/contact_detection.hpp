@@ -10,6 +10,7 @@
 #include "core/vec3.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
+#include "model/plates.hpp"
 
 namespace demcrete {
 
@@ -18,13 +19,18 @@ class ContactDetection {
   explicit ContactDetection(double skin) : skin_(skin) {}
 
   double skin() const { return skin_; }
-  bool stale(const Particles& particles) const;
+  // stale once the largest sphere displacement plus the largest plate displacement since
+  // the last build exceeds half the skin (then no gap can have closed unseen)
+  bool stale(const Particles& particles, const std::vector<Plate>& plates = {}) const;
   void rebuild(const Particles& particles, const Links& links, Contacts& contacts);
+  void rebuild(const Particles& particles, const Links& links, Contacts& contacts,
+               const std::vector<Plate>& plates, PlateContacts& plateContacts);
   std::size_t rebuilds() const { return rebuilds_; }
 
  private:
   double skin_;
   std::vector<Vec3> positionAtBuild_;
+  std::vector<double> platePositionAtBuild_;
   std::size_t rebuilds_ = 0;
 };
 

@@ -12,6 +12,7 @@
 #include "sim/gather.hpp"
 #include "sim/integrator.hpp"
 #include "sim/interaction_loop.hpp"
+#include "sim/plate_loop.hpp"
 
 namespace demcrete {
 
@@ -82,7 +83,7 @@ Simulation::Simulation(const StoredSample& stored, const Material& material,
       timeStepCheckInterval_(
           settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
   initialLinks_ = links.size();
-  detection_.rebuild(particles, links, contacts);
+  detection_.rebuild(particles, links, contacts, plates, plateContacts);
   std::vector<double> critical =
       criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
   if (critical.empty()) throw std::runtime_error("the sample has no sphere");
@@ -110,19 +111,24 @@ void Simulation::step() {
   if (timeStepCheckInterval_ > 0 && steps_ > 0 && steps_ % timeStepCheckInterval_ == 0)
     checkTimeStep();
 
-  // refresh the contact candidates once some sphere moved more than half the skin
-  if (detection_.stale(particles)) {
+  // refresh the contact candidates once spheres or plates moved more than half the skin
+  if (detection_.stale(particles, plates)) {
     removedLinks_ += compactBrokenLinks(links, particles);
-    detection_.rebuild(particles, links, contacts);
+    detection_.rebuild(particles, links, contacts, plates, plateContacts);
   }
 
   // forces: every interaction writes its own result, then every sphere gathers its own
   evaluatePairs(links, linkLaw_, particles, dt_);
   evaluatePairs(contacts, contactLaw_, particles, dt_);
-  gatherForces(particles, links, contacts);
+  evaluatePlateContacts(plateContacts, plates, contactLaw_, particles, dt_);
+  gatherForces(particles, links, contacts, plateContacts);
 
-  // motion
+  // boundaries: the servo sets each plate's velocity from its measured stress
+  updateServo(plates, plateControls, servo, dt_);
+
+  // motion: spheres, then plates along their normals
   integrate(particles, damping_, dt_);
+  for (Plate& plate : plates) plate.position += dt_ * plate.velocity;
   time_ += dt_;
   ++steps_;
 }
@@ -135,6 +141,22 @@ void Simulation::checkTimeStep() {
     dt_ = safety_ * criticalTimeStep_;
     ++timeStepReductions_;
   }
+}
+
+void Simulation::addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
+                              int loadingAxis) {
+  plates.clear();
+  for (int n = 0; n < 6; ++n) {
+    Plate p;
+    p.axis = plateAxis(n);
+    p.side = plateSide(n);
+    const Vec3& corner = p.side > 0 ? box.hi : box.lo;
+    p.position = p.axis == 0 ? corner.x : (p.axis == 1 ? corner.y : corner.z);
+    p.friction = p.axis == loadingAxis ? platenFriction : lateralFriction;
+    plates.push_back(p);
+  }
+  plateControls.assign(6, PlateControl{});
+  detection_.rebuild(particles, links, contacts, plates, plateContacts);
 }
 
 std::size_t Simulation::brokenLinks() const {

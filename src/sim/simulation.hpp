@@ -5,12 +5,14 @@
 // (setup/spatial_order.hpp); particles.sampleIndex maps them back to the sample.
 #include <cstdint>
 
+#include "boundary/servo.hpp"
 #include "detect/contact_detection.hpp"
 #include "laws/contact_law.hpp"
 #include "laws/link_law.hpp"
 #include "model/interactions.hpp"
 #include "model/material.hpp"
 #include "model/particles.hpp"
+#include "model/plates.hpp"
 #include "model/sample.hpp"
 #include "sim/time_step.hpp"
 
@@ -34,9 +36,19 @@ class Simulation {
 
   void step();
 
+  // six plates at the faces of `box` (x-, x+, y-, y+, z-, z+), fixed until controlled;
+  // the two normal to `loadingAxis` (the platens) carry platenFriction, the others
+  // lateralFriction
+  void addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
+                    int loadingAxis = 1);
+
   Particles particles;
   Links links;
   Contacts contacts;
+  std::vector<Plate> plates;                // empty: a free sample
+  std::vector<PlateControl> plateControls;  // one per plate
+  PlateContacts plateContacts;
+  ServoSettings servo;
 
   double timeStep() const { return dt_; }
   double criticalTimeStep() const { return criticalTimeStep_; }
