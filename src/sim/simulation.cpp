@@ -135,7 +135,7 @@ void Simulation::step() {
 
 void Simulation::checkTimeStep() {
   const std::vector<double> critical =
-      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
+      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_, plateContacts);
   criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
   if (safety_ * criticalTimeStep_ < dt_) {
     dt_ = safety_ * criticalTimeStep_;

@@ -33,7 +33,8 @@ void addStiffness(const PairList<State>& list, const Particles& p,
 
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const Contacts& contacts, const LinkLaw& linkLaw,
-                                      const ContactLaw& contactLaw) {
+                                      const ContactLaw& contactLaw,
+                                      const PlateContacts& plateContacts) {
   Stiffness k{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
   addStiffness(
       links, p, linkLaw.stiffness,
@@ -49,6 +50,14 @@ std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
         return distance <= touching ? 1.0 : 0.0;
       },
       k);
+  // a touching plate adds the normal stiffness of a contact with R_avg = R
+  for (std::size_t c = 0; c < plateContacts.size(); ++c) {
+    if (!(plateContacts.results.normalForce[c] > 0)) continue;
+    const Index i = plateContacts.a[c];
+    const PairConstants pc = pairConstants(contactLaw.stiffness, p.radius[i], p.radius[i]);
+    k.translation[i] += pc.kn;
+    k.rotation[i] += pc.ks * p.radius[i] * p.radius[i];
+  }
   std::vector<double> dt(p.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (k.translation[i] > 0) dt[i] = std::sqrt(p.mass[i] / k.translation[i]);

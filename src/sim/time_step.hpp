@@ -8,13 +8,15 @@
 #include "laws/link_law.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
+#include "model/plates.hpp"
 
 namespace demcrete {
 
 // dt_i for every sphere (no safety factor); a sphere with no interaction gets +infinity
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const Contacts& contacts, const LinkLaw& linkLaw,
-                                      const ContactLaw& contactLaw);
+                                      const ContactLaw& contactLaw,
+                                      const PlateContacts& plateContacts = {});
 
 struct DensityScaling {
   double maxFactor = 1, meanFactor = 1;
