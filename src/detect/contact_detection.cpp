@@ -24,7 +24,8 @@ bool ContactDetection::stale(const Particles& particles, const std::vector<Plate
   return 2.0 * (std::sqrt(moved2) + plateMoved) > skin_;
 }
 
-void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts) {
+void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts,
+                               const std::vector<Plate>& plates, PlateContacts& plateContacts) {
   const std::vector<IndexPair> near = pairsWithin(particles.position, particles.radius, 1.0, skin_);
   Contacts next;
   std::size_t l = 0, c = 0;  // cursors in the sorted link and old contact lists
@@ -42,16 +43,11 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   next.results.resize(next.size());
   next.incidence = buildIncidence(particles.size(), next.a, next.b);
   contacts = std::move(next);
+  rebuildPlateContacts(particles, plates, skin_, plateContacts);
   positionAtBuild_ = particles.position;
   platePositionAtBuild_.clear();
-  ++rebuilds_;
-}
-
-void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts,
-                               const std::vector<Plate>& plates, PlateContacts& plateContacts) {
-  rebuild(particles, links, contacts);
-  rebuildPlateContacts(particles, plates, skin_, plateContacts);
   for (const Plate& p : plates) platePositionAtBuild_.push_back(p.position);
+  ++rebuilds_;
 }
 
 std::size_t compactBrokenLinks(Links& links, const Particles& particles) {

@@ -21,8 +21,8 @@ class ContactDetection {
   double skin() const { return skin_; }
   // stale once the largest sphere displacement plus the largest plate displacement since
   // the last build exceeds half the skin (then no gap can have closed unseen)
-  bool stale(const Particles& particles, const std::vector<Plate>& plates = {}) const;
-  void rebuild(const Particles& particles, const Links& links, Contacts& contacts);
+  bool stale(const Particles& particles, const std::vector<Plate>& plates) const;
+  // the sphere-sphere candidates and the sphere-plate candidates (plates may be empty)
   void rebuild(const Particles& particles, const Links& links, Contacts& contacts,
                const std::vector<Plate>& plates, PlateContacts& plateContacts);
   std::size_t rebuilds() const { return rebuilds_; }

@@ -48,7 +48,6 @@ struct LinkLaw {
             intactState(fn.force, k.distance, c, s.normal), false};
   }
 
- public:
   // a broken link is a contact at rest at min(R_a + R_b, D_ref) [choice]: after compaction
   // (D_ref < D_eq) or when created with an overlap, R_a + R_b would make the force jump
   // from the rupture's zero to Kn times the overlap in one step
