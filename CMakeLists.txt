@@ -45,6 +45,14 @@ add_library(demcrete_lib
   src/setup/sample_measures.cpp
   src/setup/units.cpp
   src/sim/pair_driver.cpp
+  src/setup/protocol_config.cpp
+  src/setup/run_config.cpp
+  src/protocol/interior_strain.cpp
+  src/protocol/macro_state.cpp
+  src/protocol/protocols.cpp
+  src/protocol/runner.cpp
+  src/protocol/analysis.cpp
+  src/protocol/run_outputs.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
@@ -52,7 +60,8 @@ if(DEMCRETE_OPENMP)
   target_link_libraries(demcrete_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp)
+add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
+  app/run_command.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demcrete PRIVATE demcrete_lib CLI11::CLI11)

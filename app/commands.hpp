@@ -11,6 +11,9 @@ int runLaw(const std::string& config, const std::string& out);
 int runPack(const std::string& config, const std::string& out, const std::string& exportText,
             const std::string& importText);
 
+// out "" for out/run; threads 0 for OpenMP's default
+int runRun(const std::string& config, const std::string& out, int threads);
+
 struct BenchOptions {
   std::int64_t steps = 1000;
   int threads = 0;                 // 0: OpenMP's default

@@ -30,6 +30,16 @@ int main(int argc, char** argv) {
   pack->add_option("--export-text", packExport, "also write the spheres as 'x y z r' lines");
   pack->add_option("--import", packImport, "read the spheres from 'x y z r' text (or YADE's)");
 
+  std::string runConfig, runOut;
+  int runThreads = 0;
+  CLI::App* run = app.add_subcommand(
+      "run", "run a lab test (uniaxial, hydrostatic, triaxial); write its curve and summary");
+  run->add_option("config", runConfig,
+                  "run config (TOML: [sample] or [pack], [material], [protocol], [simulation])")
+      ->required();
+  run->add_option("--out", runOut, "output folder (default out/run)");
+  run->add_option("--threads", runThreads, "OpenMP threads");
+
   demcrete::BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand(
       "bench", "time full steps on the paper's 10,000-sphere sample; print JSON");
@@ -50,6 +60,7 @@ int main(int argc, char** argv) {
   try {
     if (law->parsed()) return demcrete::runLaw(lawConfig, lawOut);
     if (pack->parsed()) return demcrete::runPack(packConfig, packOut, packExport, packImport);
+    if (run->parsed()) return demcrete::runRun(runConfig, runOut, runThreads);
     if (benchCommand->parsed()) return demcrete::runBench(bench);
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());

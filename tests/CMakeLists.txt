@@ -28,7 +28,14 @@ demcrete_test(sample_tests unit
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
   unit/setup/config_test.cpp
+  unit/setup/run_config_test.cpp
+  unit/protocol/interior_strain_test.cpp
 )
+
+# the lab tests run thousands of steps: too slow under ASan, so optimized builds only
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp)
+endif()
 
 add_test(NAME cli.law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/law_cli.sh
          $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
@@ -39,3 +46,6 @@ set_tests_properties(cli.pack PROPERTIES LABELS regression)
 add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/bench_cli.sh
          $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.bench PROPERTIES LABELS regression)
+add_test(NAME cli.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_cli.sh
+         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.run PROPERTIES LABELS regression)

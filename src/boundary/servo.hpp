@@ -46,7 +46,11 @@ inline void updateServo(std::vector<Plate>& plates, const std::vector<PlateContr
       case PlateControl::Mode::stress: {
         const double forceError =
             (controls[n].target - plateStress(plates, int(n))) * plateArea(plates, int(n));
-        inward = plate.stiffness > 0 ? s.gain * forceError / (plate.stiffness * dt) : s.maxSpeed;
+        // touching nothing, it moves at full speed the way the error asks (or rests)
+        if (plate.stiffness > 0)
+          inward = s.gain * forceError / (plate.stiffness * dt);
+        else
+          inward = forceError > 0 ? s.maxSpeed : (forceError < 0 ? -s.maxSpeed : 0.0);
         inward = std::clamp(inward, -s.maxSpeed, s.maxSpeed);
         break;
       }

@@ -10,6 +10,7 @@ void rebuildPlateContacts(const Particles& particles, const std::vector<Plate>& 
   std::size_t c = 0;  // cursor in the old list, sorted like the new one
   for (Index i = 0; i < particles.size(); ++i)
     for (Index k = 0; k < plates.size(); ++k) {
+      if (!plates[k].active) continue;
       if (distanceToPlate(particles.position[i], plates[k]) - particles.radius[i] > skin) continue;
       while (c < contacts.size() && IndexPair{contacts.a[c], contacts.b[c]} < IndexPair{i, k}) ++c;
       const bool known = c < contacts.size() && contacts.a[c] == i && contacts.b[c] == k;

@@ -19,6 +19,7 @@ struct Particles {
   std::vector<double> inertia;             // 2/5 m R^2 [kg m^2]
   std::vector<double> densityScale;        // factor on the true mass and inertia (1: none)
   std::vector<std::uint32_t> sampleIndex;  // the sphere's index in the sample it came from
+  std::vector<std::int8_t> heldBy;         // the plate a sphere is glued to (moves with it), or -1
 
   std::size_t size() const { return radius.size(); }
 };

@@ -126,6 +126,23 @@ std::string TableReader::choice(std::string_view key, std::string fallback,
   throw ConfigError(fmt::format("{} = {}: allowed: one of {}", name(key), describe(*node), list));
 }
 
+bool TableReader::flag(std::string_view key, bool fallback) {
+  read_.emplace(key);
+  const toml::node* node = table_.get(key);
+  if (!node) return fallback;
+  if (const auto* b = node->as_boolean()) return b->get();
+  throw ConfigError(fmt::format("{} = {}: allowed: true or false", name(key), describe(*node)));
+}
+
+std::string TableReader::text(std::string_view key, std::string fallback) {
+  read_.emplace(key);
+  const toml::node* node = table_.get(key);
+  if (!node) return fallback;
+  if (const auto* s = node->as_string(); s && !s->get().empty()) return s->get();
+  throw ConfigError(
+      fmt::format("{} = {}: allowed: a non-empty string", name(key), describe(*node)));
+}
+
 Vec3 TableReader::vector(std::string_view key, Dimension d, Vec3 fallback) {
   read_.emplace(key);
   const toml::node* node = table_.get(key);

@@ -44,6 +44,8 @@ class TableReader {
   std::int64_t requiredPositiveInteger(std::string_view key);
   std::string choice(std::string_view key, std::string fallback,
                      const std::vector<std::string>& options);
+  bool flag(std::string_view key, bool fallback);
+  std::string text(std::string_view key, std::string fallback);
   Vec3 vector(std::string_view key, Dimension d, Vec3 fallback);
   bool has(std::string_view key) const;
   const toml::table* subtable(std::string_view key);

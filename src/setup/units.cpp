@@ -40,6 +40,11 @@ constexpr std::array units{
     Unit{"ms", Dimension::time, 1e-3},
     Unit{"us", Dimension::time, 1e-6},
     Unit{"1/s", Dimension::rate, 1.0},
+    Unit{"Pa/s", Dimension::stressRate, 1.0},
+    Unit{"MPa/s", Dimension::stressRate, 1e6},
+    Unit{"GPa/s", Dimension::stressRate, 1e9},
+    Unit{"m/s", Dimension::speed, 1.0},
+    Unit{"mm/s", Dimension::speed, 1e-3},
     Unit{"N", Dimension::force, 1.0},
     Unit{"kN", Dimension::force, 1e3},
 };
@@ -63,6 +68,8 @@ std::string_view baseUnit(Dimension d) {
     case Dimension::time: return "s";
     case Dimension::rate: return "1/s";
     case Dimension::force: return "N";
+    case Dimension::stressRate: return "Pa/s";
+    case Dimension::speed: return "m/s";
   }
   return "?";
 }

@@ -9,7 +9,19 @@
 namespace demcrete {
 
 // angle: material angles, read in degrees; rotation: relative rotations, read in radians
-enum class Dimension { none, stress, length, angle, rotation, density, time, rate, force };
+enum class Dimension {
+  none,
+  stress,
+  length,
+  angle,
+  rotation,
+  density,
+  time,
+  rate,
+  force,
+  stressRate,
+  speed
+};
 
 // the unit a bare number is read in, and the units a string may carry, for messages
 std::string_view baseUnit(Dimension d);

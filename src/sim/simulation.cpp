@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "boundary/held_layer.hpp"
 #include "detect/incidence.hpp"
 #include "laws/material_laws.hpp"
 #include "setup/link_detection.hpp"
@@ -29,6 +30,7 @@ Particles particlesOf(const Sample& sample, const std::vector<Index>& order, dou
   p.force.assign(n, {});
   p.torque.assign(n, {});
   p.densityScale.assign(n, 1.0);
+  p.heldBy.assign(n, -1);
   for (double r : sample.radius) {
     const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
     p.mass.push_back(m);
@@ -122,12 +124,13 @@ void Simulation::step() {
   evaluatePairs(contacts, contactLaw_, particles, dt_);
   evaluatePlateContacts(plateContacts, plates, contactLaw_, particles, dt_);
   gatherForces(particles, links, contacts, plateContacts);
+  if (anyHeld_) addHeldLayerForces(plates, particles);
 
   // boundaries: the servo sets each plate's velocity from its measured stress
   updateServo(plates, plateControls, servo, dt_);
 
   // motion: spheres, then plates along their normals
-  integrate(particles, damping_, dt_);
+  integrate(particles, plates, damping_, dt_);
   for (Plate& plate : plates) plate.position += dt_ * plate.velocity;
   time_ += dt_;
   ++steps_;
@@ -146,6 +149,7 @@ void Simulation::checkTimeStep() {
 void Simulation::addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
                               int loadingAxis) {
   plates.clear();
+  loadingAxis_ = loadingAxis;
   for (int n = 0; n < 6; ++n) {
     Plate p;
     p.axis = plateAxis(n);
@@ -157,6 +161,12 @@ void Simulation::addBoxPlates(const Box& box, double lateralFriction, double pla
   }
   plateControls.assign(6, PlateControl{});
   detection_.rebuild(particles, links, contacts, plates, plateContacts);
+}
+
+std::size_t Simulation::holdEndLayer(int plate, double thickness) {
+  const std::size_t held = holdLayer(particles, plates, plate, thickness);
+  anyHeld_ = anyHeld_ || held > 0;
+  return held;
 }
 
 std::size_t Simulation::brokenLinks() const {

@@ -42,6 +42,10 @@ class Simulation {
   void addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
                     int loadingAxis = 1);
 
+  // glue to plate `plate` the spheres within `thickness` of it (they move with it); returns
+  // how many
+  std::size_t holdEndLayer(int plate, double thickness);
+
   Particles particles;
   Links links;
   Contacts contacts;
@@ -50,6 +54,7 @@ class Simulation {
   PlateContacts plateContacts;
   ServoSettings servo;
 
+  int loadingAxis() const { return loadingAxis_; }  // of the last addBoxPlates
   double timeStep() const { return dt_; }
   double criticalTimeStep() const { return criticalTimeStep_; }
   double time() const { return time_; }
@@ -78,6 +83,8 @@ class Simulation {
   ContactDetection detection_;
   void checkTimeStep();
 
+  bool anyHeld_ = false;
+  int loadingAxis_ = 1;
   double damping_;
   double safety_;
   std::int64_t timeStepCheckInterval_;

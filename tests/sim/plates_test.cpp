@@ -83,5 +83,36 @@ TEST(Plates, StressServoReachesAndHoldsItsTarget) {
   EXPECT_GT(plateStress(sim.plates, 1), 1.05 * target);  // the moving plate compresses
 }
 
+// glued layers, by hand: two linked spheres, each glued to its platen; pulling the top
+// platen stretches the link, and both platens read its tension
+TEST(Plates, GluedLayersFollowTheirPlatenAndReadTheLink) {
+  Sample s;
+  const double r = 1e-3, d = 2.1e-3;
+  s.position = {{0, 0, 0}, {0, d, 0}};
+  s.radius = {r, r};
+  Material m = elasticMaterial();
+  SimulationSettings set = inOrder();
+  set.timeStep = 1e-8;
+  Simulation sim(s, m, set);
+  ASSERT_EQ(sim.links.size(), 1u);
+  const double gap = 1e-9;
+  sim.addBoxPlates({{-2 * r, -r - gap, -2 * r}, {2 * r, d + r + gap, 2 * r}}, 0.0, 0.0);
+  EXPECT_EQ(sim.holdEndLayer(2, 0.5 * r), 1u);  // y-: sphere 0
+  EXPECT_EQ(sim.holdEndLayer(3, 0.5 * r), 1u);  // y+: sphere 1
+  const double v = 0.01;                        // m/s, outward
+  sim.plateControls[3] = {PlateControl::Mode::velocity, -v};
+  const int n = 200;
+  for (int i = 0; i < n; ++i) sim.step();
+  EXPECT_NEAR(sim.particles.position[1].y, d + n * 1e-8 * v, 1e-15);
+  EXPECT_EQ(sim.particles.position[0].y, 0.0);
+  EXPECT_EQ(sim.particles.spin[1], Vec3{});
+  // the forces of the last step saw the positions before its move
+  const double kn = m.alpha * m.young * r;
+  const double tension = kn * (n - 1) * 1e-8 * v;
+  EXPECT_NEAR(sim.plates[3].normalForce, -tension, 1e-9 * tension);
+  EXPECT_NEAR(sim.plates[2].normalForce, -tension, 1e-9 * tension);
+  EXPECT_NEAR(sim.plates[3].position, d + r + gap + n * 1e-8 * v, 1e-15);
+}
+
 }  // namespace
 }  // namespace demcrete::test

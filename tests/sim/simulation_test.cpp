@@ -125,7 +125,7 @@ TEST(TimeLoop, CundallDampingByHand) {
   p.inertia = {0.5};
   p.densityScale = {1.0};
   const double d = 0.3, dt = 0.01;
-  integrate(p, d, dt);
+  integrate(p, {}, d, dt);
   EXPECT_DOUBLE_EQ(p.velocity[0].x, 1.0 + dt / 2.0 * (2.0 - d * 2.0));   // along v: reduced
   EXPECT_DOUBLE_EQ(p.velocity[0].y, 1.0 + dt / 2.0 * (-3.0 - d * 3.0));  // against v: raised
   EXPECT_DOUBLE_EQ(p.velocity[0].z, -2.0);                               // no force

@@ -1,0 +1,116 @@
+#include "protocol/macro_state.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "boundary/servo.hpp"
+#include "protocol/interior_strain.hpp"
+
+namespace demcrete {
+
+namespace {
+
+double plateLength(const std::vector<Plate>& plates, int axis) {
+  return plates[2 * axis + 1].position - plates[2 * axis].position;
+}
+
+template <class Results>
+void addForces(const Results& r, double& sum, std::size_t& count) {
+  for (const Vec3& f : r.forceOnB) {
+    const double n = norm(f);
+    if (n > 0) {
+      sum += n;
+      ++count;
+    }
+  }
+}
+
+}  // namespace
+
+MacroReference referenceOf(const Simulation& sim, double margin) {
+  MacroReference ref;
+  const auto& plates = sim.plates;
+  if (plates.size() != 6) throw std::runtime_error("a lab test needs the six plates");
+  const int loading = sim.loadingAxis();
+  ref.axes = {loading, loading == 0 ? 1 : 0, loading == 2 ? 1 : 2};
+  for (int d = 0; d < 3; ++d) {
+    const int axis = ref.axes[d];
+    ref.length0[d] = plateLength(plates, axis);
+    ref.fromPlates[d] = plates[2 * axis].active && plates[2 * axis + 1].active;
+  }
+  ref.position0 = sim.particles.position;
+  for (Index i = 0; i < sim.particles.size(); ++i) {
+    bool far = true;
+    for (const Plate& plate : plates)
+      far = far && distanceToPlate(sim.particles.position[i], plate) > margin;
+    if (far && sim.particles.heldBy[i] < 0) ref.interior.push_back(i);
+  }
+  return ref;
+}
+
+PlateReading readPlates(const Simulation& sim, const MacroReference& ref) {
+  PlateReading r;
+  for (int d = 0; d < 3; ++d) {
+    const int axis = ref.axes[d];
+    r.strain[d] = (ref.length0[d] - plateLength(sim.plates, axis)) / ref.length0[d];
+    r.stress[d] = 0.5 * (plateStress(sim.plates, 2 * axis) + plateStress(sim.plates, 2 * axis + 1));
+  }
+  r.p = (r.stress[0] + r.stress[1] + r.stress[2]) / 3.0;
+  r.q = r.stress[0] - 0.5 * (r.stress[1] + r.stress[2]);
+  return r;
+}
+
+double unbalancedForceRatio(const Simulation& sim) {
+  const Particles& p = sim.particles;
+  double sphereSum = 0;
+  std::size_t spheres = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.heldBy[i] >= 0) continue;
+    sphereSum += norm(p.force[i]);
+    ++spheres;
+  }
+  double pairSum = 0;
+  std::size_t pairs = 0;
+  addForces(sim.links.results, pairSum, pairs);
+  addForces(sim.contacts.results, pairSum, pairs);
+  addForces(sim.plateContacts.results, pairSum, pairs);
+  if (pairs == 0 || spheres == 0) return 0;
+  return (sphereSum / double(spheres)) / (pairSum / double(pairs));
+}
+
+MacroState measure(const Simulation& sim, const MacroReference& ref) {
+  MacroState m;
+  m.step = sim.steps();
+  m.time = sim.time();
+  const PlateReading plates = readPlates(sim, ref);
+  m.stress = plates.stress;
+  m.p = plates.p;
+  m.q = plates.q;
+
+  if (ref.interior.size() >= 4) {
+    const Mat3 e = compressiveStrain(
+        displacementGradient(ref.position0, sim.particles.position, ref.interior));
+    for (int d = 0; d < 3; ++d) m.interiorStrain[d] = e[ref.axes[d]][ref.axes[d]];
+  }
+  m.evInterior = m.interiorStrain[0] + m.interiorStrain[1] + m.interiorStrain[2];
+
+  double volumeRatio = 1;
+  for (int d = 0; d < 3; ++d) {
+    m.strain[d] = ref.fromPlates[d] || d == 0 ? plates.strain[d] : m.interiorStrain[d];
+    volumeRatio *= 1.0 - m.strain[d];
+  }
+  m.ev = 1.0 - volumeRatio;
+  m.evSum = m.strain[0] + m.strain[1] + m.strain[2];
+
+  for (InteractionState s : sim.links.results.state) ++m.counts[std::size_t(s)];
+  for (InteractionState s : sim.contacts.results.state) ++m.counts[std::size_t(s)];
+  m.broken = sim.brokenLinks();
+  m.unbalanced = unbalancedForceRatio(sim);
+  for (std::size_t n = 0; n < 6 && n < sim.plates.size(); ++n) {
+    m.platePosition[n] = sim.plates[n].position;
+    m.plateForce[n] = sim.plates[n].normalForce;
+  }
+  return m;
+}
+
+}  // namespace demcrete

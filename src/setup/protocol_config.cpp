@@ -1,0 +1,105 @@
+#include "setup/protocol_config.hpp"
+
+#include <fmt/format.h>
+
+#include "setup/config_reader.hpp"
+
+namespace demcrete {
+
+namespace {
+
+const std::vector<std::string> protocolTypes = {"uniaxial-compression", "uniaxial-tension",
+                                                "hydrostatic", "triaxial"};
+
+bool uniaxial(const ProtocolConfig& c) { return c.type.rfind("uniaxial", 0) == 0; }
+
+}  // namespace
+
+ProtocolConfig readProtocolTable(const toml::table* table) {
+  if (!table)
+    throw ConfigError(
+        "protocol is missing; allowed: a [protocol] table with type = one of "
+        "\"uniaxial-compression\", \"uniaxial-tension\", \"hydrostatic\", \"triaxial\"");
+  TableReader r(*table, "protocol");
+  ProtocolConfig c;
+  if (!r.has("type"))
+    throw ConfigError(
+        "protocol.type is missing; allowed: one of \"uniaxial-compression\", "
+        "\"uniaxial-tension\", \"hydrostatic\", \"triaxial\"");
+  c.type = r.choice("type", "", protocolTypes);
+
+  c.stress_tolerance =
+      r.quantity("stress_tolerance", Dimension::none, c.stress_tolerance, halfOpen(1e-6, 0.5));
+  c.unbalanced_max = r.quantity("unbalanced_max", Dimension::none, c.unbalanced_max, nonNegative());
+  c.rate_factor_min = r.quantity("rate_factor_min", Dimension::none, c.rate_factor_min,
+                                 halfOpen(1e-6, 1.0 + 1e-12));
+  c.rate_factor_max = r.quantity("rate_factor_max", Dimension::none, c.rate_factor_max, atLeast(1));
+  c.max_steps = r.positiveInteger("max_steps", c.max_steps);
+
+  if (c.type != "hydrostatic") {
+    c.strain_rate = r.quantity("strain_rate", Dimension::rate, c.strain_rate, positive());
+    c.modulus_strain =
+        r.quantity("modulus_strain", Dimension::none, c.modulus_strain, halfOpen(1e-6, 0.1));
+  }
+  if (uniaxial(c)) {
+    c.peak_fraction = r.quantity("peak_fraction", Dimension::none, c.peak_fraction, halfOpen(0, 1));
+    c.axial_strain_limit = r.quantity("axial_strain_limit", Dimension::none,
+                                      c.type == "uniaxial-tension" ? 0.002 : 0.01, positive());
+  }
+  if (c.type == "uniaxial-tension")
+    c.held_layer = r.quantity("held_layer", Dimension::length, c.held_layer, nonNegative());
+  if (c.type == "hydrostatic") {
+    c.p_max = r.quantity("p_max", Dimension::stress, c.p_max, positive());
+    c.pressure_rate =
+        r.quantity("pressure_rate", Dimension::stressRate, c.pressure_rate, positive());
+    c.unload = r.flag("unload", c.unload);
+  }
+  if (c.type == "triaxial") {
+    c.confinement = r.requiredQuantity("confinement", Dimension::stress, nonNegative());
+    c.pressure_rate =
+        r.quantity("pressure_rate", Dimension::stressRate, c.pressure_rate, positive());
+    c.loading = r.choice("loading", c.loading, {"strain", "stress"});
+    if (c.loading == "stress")
+      c.axial_stress_rate =
+          r.quantity("axial_stress_rate", Dimension::stressRate, c.axial_stress_rate, positive());
+    c.axial_strain_limit = r.quantity("axial_strain_limit", Dimension::none, 0.02, positive());
+    c.peak_fraction = r.quantity("peak_fraction", Dimension::none, 0.0, halfOpen(0, 1));
+    c.unload = r.flag("unload", c.unload);
+  }
+  if (c.rate_factor_min > c.rate_factor_max)
+    throw ConfigError(fmt::format("protocol.rate_factor_min = {}: allowed: <= rate_factor_max ({})",
+                                  c.rate_factor_min, c.rate_factor_max));
+  r.finish();
+  return c;
+}
+
+toml::table protocolTable(const ProtocolConfig& c) {
+  toml::table t{{"type", c.type},
+                {"stress_tolerance", c.stress_tolerance},
+                {"unbalanced_max", c.unbalanced_max},
+                {"rate_factor_min", c.rate_factor_min},
+                {"rate_factor_max", c.rate_factor_max},
+                {"max_steps", c.max_steps}};
+  if (c.type != "hydrostatic") {
+    t.insert("strain_rate", c.strain_rate);
+    t.insert("modulus_strain", c.modulus_strain);
+  }
+  if (uniaxial(c) || c.type == "triaxial") {
+    t.insert("peak_fraction", c.peak_fraction);
+    t.insert("axial_strain_limit", c.axial_strain_limit);
+  }
+  if (c.type == "uniaxial-tension") t.insert("held_layer", c.held_layer);
+  if (c.type == "hydrostatic") t.insert("p_max", c.p_max);
+  if (c.type == "hydrostatic" || c.type == "triaxial") {
+    t.insert("pressure_rate", c.pressure_rate);
+    t.insert("unload", c.unload);
+  }
+  if (c.type == "triaxial") {
+    t.insert("confinement", c.confinement);
+    t.insert("loading", c.loading);
+    if (c.loading == "stress") t.insert("axial_stress_rate", c.axial_stress_rate);
+  }
+  return t;
+}
+
+}  // namespace demcrete

@@ -1,0 +1,45 @@
+#pragma once
+// The [protocol] table of `demcrete run` (SPEC section 7): the lab test and its settings.
+// Keys by test (each with its default):
+//   all:        type, strain_rate ("1 1/s"), modulus_strain (0.001), stress_tolerance
+//               (0.01), unbalanced_max (0: no rate control), rate_factor_min (0.1),
+//               rate_factor_max (1), max_steps (5,000,000)
+//   uniaxial-compression, uniaxial-tension: peak_fraction (0.5), axial_strain_limit
+//               (0.01 / 0.002); tension: held_layer (0: one mean sphere diameter)
+//   hydrostatic: p_max ("650 MPa"), pressure_rate ("100 GPa/s"), unload (false)
+//   triaxial:   confinement, pressure_rate, loading ("strain" | "stress"),
+//               axial_stress_rate ("100 GPa/s", with loading = "stress"),
+//               axial_strain_limit (0.02), peak_fraction (0: off), unload (false)
+// Unknown keys, keys of another test and bad values are ConfigErrors.
+#include <cstdint>
+#include <string>
+
+#include <toml++/toml.h>
+
+namespace demcrete {
+
+struct ProtocolConfig {
+  std::string type;              // uniaxial-compression | uniaxial-tension | hydrostatic | triaxial
+  double strain_rate = 1.0;      // axial, compression positive magnitude [1/s]
+  double modulus_strain = 1e-3;  // E and nu from the slope up to this axial strain [-]
+  double stress_tolerance = 0.01;
+  double unbalanced_max = 0;  // > 0: adapt the loading rates to keep the ratio under it
+  double rate_factor_min = 0.1, rate_factor_max = 1.0;
+  std::int64_t max_steps = 5'000'000;
+  double peak_fraction = 0.5;
+  double axial_strain_limit = 0.01;
+  double held_layer = 0;  // [m]; 0: one mean sphere diameter
+  double p_max = 650e6;
+  double pressure_rate = 100e9;  // [Pa/s]
+  bool unload = false;
+  double confinement = 0;
+  std::string loading = "strain";
+  double axial_stress_rate = 100e9;  // [Pa/s]
+};
+
+ProtocolConfig readProtocolTable(const toml::table* table);
+
+// the table as resolved (only the keys its type uses), for config.resolved.toml
+toml::table protocolTable(const ProtocolConfig& c);
+
+}  // namespace demcrete

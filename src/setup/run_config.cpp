@@ -1,0 +1,77 @@
+#include "setup/run_config.hpp"
+
+#include <fmt/format.h>
+
+#include "setup/config_reader.hpp"
+#include "setup/material_config.hpp"
+
+namespace demcrete {
+
+RunConfig readRunConfig(const std::filesystem::path& file) {
+  const toml::table root = parseConfigFile(file.string());
+  TableReader top(root, "");
+  RunConfig c;
+
+  const toml::table* sample = top.subtable("sample");
+  const toml::table* pack = top.subtable("pack");
+  if (sample && pack)
+    throw ConfigError(
+        "pack: given beside [sample]; allowed: either [sample] file = \"...\" or [pack] settings");
+  if (!sample && !pack)
+    throw ConfigError(
+        "sample is missing; allowed: a [sample] table with file = \"path\", or a [pack] table");
+  if (sample) {
+    TableReader r(*sample, "sample");
+    if (!r.has("file"))
+      throw ConfigError("sample.file is missing; allowed: the path of a demcrete sample file");
+    c.sampleFile = r.text("file", "");
+    if (c.sampleFile.is_relative()) c.sampleFile = file.parent_path() / c.sampleFile;
+    c.meanLinks = r.quantity("mean_links", Dimension::none, c.meanLinks, positive());
+    r.finish();
+  } else {
+    c.pack = readPackTable(pack);
+    c.meanLinks = c.pack->mean_links;
+  }
+
+  const toml::table* material = top.subtable("material");
+  c.material = readMaterial(material);
+  c.interactionRangeGiven = material && material->contains("interaction_range");
+  c.protocol = readProtocolTable(top.subtable("protocol"));
+
+  if (const toml::table* sim = top.subtable("simulation")) {
+    TableReader r(*sim, "simulation");
+    c.simulation.timeStepSafety =
+        r.quantity("time_step_safety", Dimension::none, c.simulation.timeStepSafety,
+                   halfOpen(1e-3, 1.0 + 1e-12));
+    c.simulation.densityScaling = r.flag("density_scaling", c.simulation.densityScaling);
+    c.recordInterval = r.positiveInteger("record_interval", c.recordInterval);
+    c.servo.gain =
+        r.quantity("servo_gain", Dimension::none, c.servo.gain, halfOpen(1e-6, 1.0 + 1e-12));
+    c.servo.maxSpeed =
+        r.quantity("servo_max_speed", Dimension::speed, c.servo.maxSpeed, positive());
+    c.interiorMargin =
+        r.quantity("interior_margin", Dimension::none, c.interiorMargin, nonNegative());
+    r.finish();
+  }
+  top.finish();
+  return c;
+}
+
+toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile) {
+  toml::table material = materialTable(c.material);
+  material.insert_or_assign("interaction_range", gamma);
+  toml::table root{
+      {"sample", toml::table{{"file", sampleFile}, {"mean_links", c.meanLinks}}},
+      {"material", material},
+      {"protocol", protocolTable(c.protocol)},
+      {"simulation", toml::table{{"time_step_safety", c.simulation.timeStepSafety},
+                                 {"density_scaling", c.simulation.densityScaling},
+                                 {"record_interval", c.recordInterval},
+                                 {"servo_gain", c.servo.gain},
+                                 {"servo_max_speed", c.servo.maxSpeed},
+                                 {"interior_margin", c.interiorMargin}}},
+  };
+  return root;
+}
+
+}  // namespace demcrete

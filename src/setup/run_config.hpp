@@ -1,0 +1,56 @@
+#pragma once
+// The config of `demcrete run` (one TOML file):
+//   [sample]     file = "path" (a demcrete sample file, relative to the config's folder),
+//                mean_links = 12 (gamma is solved for it unless [material] gives
+//                interaction_range)
+//   or [pack]    the settings of `demcrete pack`: the sample is generated (bitwise the same
+//                for the same settings) and saved beside the results as sample.sample
+//   [material]   SPEC section 10 keys (setup/material_config.hpp)
+//   [protocol]   the lab test (setup/protocol_config.hpp)
+//   [simulation] time_step_safety (0.8: lab tests give the same curves as with 0.5 in
+//                40 % fewer steps, docs/PROTOCOLS.md), density_scaling (false), record_interval
+//                (100 steps), servo_gain (0.2), servo_max_speed ("1 m/s"), interior_margin (3, in
+//                R_max: the interior strain's spheres lie farther from every plate)
+// Unknown tables and keys are ConfigErrors naming the key, the value and what is allowed.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "boundary/servo.hpp"
+#include "model/material.hpp"
+#include "setup/pack_config.hpp"
+#include "setup/protocol_config.hpp"
+#include "sim/simulation.hpp"
+
+namespace demcrete {
+
+// the simulation settings of a lab test unless [simulation] says otherwise
+inline SimulationSettings labTestSimulation() {
+  SimulationSettings s;
+  s.timeStepSafety = 0.8;
+  return s;
+}
+
+struct RunConfig {
+  std::filesystem::path sampleFile;  // empty with [pack]
+  std::optional<PackConfig> pack;
+  double meanLinks = defaultMeanLinks;
+  bool interactionRangeGiven = false;
+  Material material;
+  ProtocolConfig protocol;
+  SimulationSettings simulation = labTestSimulation();
+  ServoSettings servo;
+  std::int64_t recordInterval = 100;
+  double interiorMargin = 3;  // in R_max
+};
+
+RunConfig readRunConfig(const std::filesystem::path& file);
+
+// the config with every default filled in; `gamma` is the interaction range used and
+// `sampleFile` where the sample is (read, or saved)
+toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile);
+
+}  // namespace demcrete

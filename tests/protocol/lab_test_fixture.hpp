@@ -1,0 +1,67 @@
+#pragma once
+// A small packed sample (800 spheres, 25 x 50 x 25 mm) and a runner of the lab tests on
+// it, for the protocol checks.
+#include <algorithm>
+
+#include "protocol/analysis.hpp"
+#include "protocol/runner.hpp"
+#include "setup/link_detection.hpp"
+#include "setup/packing.hpp"
+#include "sim/state_hash.hpp"
+
+namespace demcrete::test {
+
+inline const Sample& smallPack() {
+  static const Sample sample = [] {
+    PackSettings s;
+    s.box = {0.025, 0.05, 0.025};
+    s.n_particles = 800;
+    s.compacity = 0.58;
+    s.seed = 3;
+    return generatePacking(s);
+  }();
+  return sample;
+}
+
+// no strength, no compaction: the links stay linear elastic
+inline Material elasticOnly(Material m = {}) {
+  m.tensile_strength = 1e15;
+  m.cohesion = 1e15;
+  m.eps_max = 0.5;
+  m.rolling_plasticity = 1e6;
+  return m;
+}
+
+struct LabRun {
+  RunLog log;
+  TestResults results;
+  std::uint64_t hash = 0;
+  std::size_t initialLinks = 0;
+};
+
+inline LabRun runLab(const ProtocolConfig& config, Material m, std::int64_t recordInterval = 50) {
+  const Sample& sample = smallPack();
+  m.interaction_range = interactionRangeFor(sample, 12);
+  Simulation sim(sample, m, SimulationSettings{});
+  sim.addBoxPlates(sample.box, 0.0, m.platen_friction, 1);
+  const Protocol protocol = buildProtocol(config);
+  RunSettings settings;
+  settings.recordInterval = recordInterval;
+  const double rMax = *std::max_element(sample.radius.begin(), sample.radius.end());
+  settings.interiorMargin = 2 * rMax;
+  settings.heldLayer = 2 * rMax;
+  LabRun run;
+  run.log = runProtocol(sim, protocol, settings);
+  run.results = analyse(protocol, run.log);
+  run.initialLinks = sim.initialLinks();
+  run.hash = stateHash(sim.particles);
+  return run;
+}
+
+inline ProtocolConfig protocolOf(const std::string& type) {
+  ProtocolConfig c;
+  c.type = type;
+  return c;
+}
+
+}  // namespace demcrete::test

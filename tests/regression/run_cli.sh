@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# `demcrete run` end to end on a 300-sphere sample: a tension test writes curve.csv,
+# summary.json, config.resolved.toml and sample.sample; the resolved config runs again
+# to the same bits; bad configs exit 2 with a one-line error and leave results intact.
+set -u
+bin=$1
+root=$2
+source "$(dirname "$0")/common.sh"
+
+cat > "$work/tension.toml" <<'TOML'
+[pack]
+n_particles = 300
+box = ["20 mm", "40 mm", "20 mm"]
+compacity = 0.55
+seed = 2
+[protocol]
+type = "uniaxial-tension"
+strain_rate = "2 1/s"
+[simulation]
+record_interval = 20
+TOML
+"$bin" run "$work/tension.toml" --out "$work/a" --threads 1 > "$work/stdout.json" 2> "$work/log" ||
+  fail "the tension run failed: $(tail -3 "$work/log")"
+for f in curve.csv summary.json config.resolved.toml sample.sample; do
+  [ -s "$work/a/$f" ] || fail "no $f"
+done
+header=$(head -1 "$work/a/curve.csv")
+for col in step time eps1 eps2 eps3 ev s1 s2 s3 p q n_tension n_softening n_compression_linear \
+  n_compression_hardening n_contact n_broken unbalanced; do
+  echo ",$header," | grep -q ",$col," || fail "curve.csv has no column $col"
+done
+for key in protocol n_particles n_links dt steps wall_s threads sigma_t eps1_at_peak young \
+  poisson stages; do
+  grep -q "\"$key\":" "$work/a/summary.json" || fail "summary has no $key"
+done
+grep -q '"protocol": "uniaxial-tension"' "$work/a/summary.json" || fail "summary: protocol"
+grep -q '"stopped_by": "past the peak"' "$work/a/summary.json" || fail "tension did not peak"
+grep -q 'stage 1/1 tension' "$work/log" || fail "no progress lines"
+[ "$(wc -l < "$work/a/curve.csv")" -gt 10 ] || fail "curve.csv too short"
+
+# the resolved config reads back (sample file, gamma, every default) and gives the same bits
+"$bin" run "$work/a/config.resolved.toml" --out "$work/b" --threads 1 > /dev/null 2>&1 ||
+  fail "the resolved config did not run"
+cmp -s "$work/a/curve.csv" "$work/b/curve.csv" || fail "resolved config: another curve"
+hash() { grep '"state_hash"' "$1"; }
+[ "$(hash "$work/a/summary.json")" = "$(hash "$work/b/summary.json")" ] || fail "state hash"
+
+# bad input: one line naming key and value, exit 2, the earlier results untouched
+sed 's/^type = .*/type = "biaxial"/' "$work/tension.toml" > "$work/bad.toml"
+expect_refused "$work/a/curve.csv" 'protocol.type = "biaxial"' 'uniaxial-compression' -- \
+  "$bin" run "$work/bad.toml" --out "$work/a"
+printf '[sample]\nfile = "missing.sample"\n[protocol]\ntype = "hydrostatic"\n' > "$work/nosample.toml"
+expect_refused "$work/a/summary.json" 'missing.sample' -- "$bin" run "$work/nosample.toml" --out "$work/a"
+sed 's/^strain_rate = .*/strain_rate = "2 MPa"/' "$work/tension.toml" > "$work/badunit.toml"
+expect_refused "$work/a/summary.json" 'protocol.strain_rate = "2 MPa"' '1/s' -- \
+  "$bin" run "$work/badunit.toml" --out "$work/a"
+echo "run: ok"

@@ -1,0 +1,84 @@
+// The run config: a good config resolves with units and defaults; bad ones end with a
+// one-line ConfigError naming the key, the value and what is allowed.
+#include <gtest/gtest.h>
+
+#include "config_errors.hpp"
+#include "protocol/protocol.hpp"
+#include "setup/run_config.hpp"
+
+namespace demcrete {
+namespace {
+
+using test::errorOf;
+using test::writeConfig;
+
+const std::string sample = "[sample]\nfile = \"s.sample\"\n";
+
+void expectError(const std::string& text, const std::vector<std::string>& parts) {
+  test::expectMessage(errorOf([&] { readRunConfig(writeConfig(text)); }), text, parts);
+}
+
+TEST(RunConfig, ReadsATriaxialWithUnits) {
+  const std::string file = writeConfig(
+      sample +
+      "[material]\nyoung = \"30 GPa\"\n[protocol]\ntype = \"triaxial\"\nconfinement = \"50 "
+      "MPa\"\npressure_rate = \"20 GPa/s\"\nstrain_rate = \"0.5 1/s\"\nunload = true\n"
+      "[simulation]\nrecord_interval = 20\nservo_max_speed = \"200 mm/s\"\n");
+  const RunConfig c = readRunConfig(file);
+  EXPECT_EQ(c.sampleFile, std::filesystem::path(file).parent_path() / "s.sample");
+  EXPECT_DOUBLE_EQ(c.material.young, 30e9);
+  EXPECT_FALSE(c.interactionRangeGiven);
+  EXPECT_EQ(c.protocol.type, "triaxial");
+  EXPECT_DOUBLE_EQ(c.protocol.confinement, 50e6);
+  EXPECT_DOUBLE_EQ(c.protocol.pressure_rate, 20e9);
+  EXPECT_DOUBLE_EQ(c.protocol.strain_rate, 0.5);
+  EXPECT_DOUBLE_EQ(c.protocol.axial_strain_limit, 0.02);
+  EXPECT_EQ(c.recordInterval, 20);
+  EXPECT_DOUBLE_EQ(c.servo.maxSpeed, 0.2);
+  // its stages: hydrostatic, deviatoric, axial unloading, confinement unloading
+  const Protocol p = buildProtocol(c.protocol);
+  ASSERT_EQ(p.stages.size(), 4u);
+  EXPECT_EQ(p.stages[0].name, "hydrostatic");
+  EXPECT_EQ(p.stages[1].axial.drive, AxisGoal::Drive::strainRate);
+  EXPECT_EQ(p.stages[1].lateral.drive, AxisGoal::Drive::stress);
+  EXPECT_DOUBLE_EQ(p.stages[1].lateral.stress, 50e6);
+  EXPECT_DOUBLE_EQ(p.stages[2].axial.stress, 50e6);
+  EXPECT_DOUBLE_EQ(p.stages[3].lateral.stress, 0.0);
+}
+
+TEST(RunConfig, UniaxialTestsRemoveTheLateralPlates) {
+  const RunConfig c =
+      readRunConfig(writeConfig(sample + "[protocol]\ntype = \"uniaxial-tension\"\n"));
+  const Protocol p = buildProtocol(c.protocol);
+  ASSERT_EQ(p.stages.size(), 1u);
+  EXPECT_TRUE(p.glueEnds);
+  EXPECT_EQ(p.stages[0].lateral.drive, AxisGoal::Drive::removed);
+  EXPECT_LT(p.stages[0].axial.strainRate, 0.0);  // pulled
+  EXPECT_DOUBLE_EQ(p.stages[0].stop.axialStrain, 0.002);
+}
+
+TEST(RunConfig, BadInput) {
+  expectError(sample, {"protocol is missing", "triaxial"});
+  expectError(sample + "[protocol]\n", {"protocol.type is missing", "hydrostatic"});
+  expectError(sample + "[protocol]\ntype = \"biaxial\"\n",
+              {"protocol.type = \"biaxial\"", "uniaxial-compression"});
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\nconfinement = 1e6\n",
+              {"protocol.confinement = 1000000", "unknown key", "p_max"});
+  expectError(sample + "[protocol]\ntype = \"triaxial\"\n",
+              {"protocol.confinement is missing", "Pa"});
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\np_max = \"650 mm\"\n",
+              {"protocol.p_max = \"650 mm\"", "MPa"});
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\nunload = \"yes\"\n",
+              {"protocol.unload = \"yes\"", "true or false"});
+  expectError(sample + "[protocol]\ntype = \"uniaxial-compression\"\npeak_fraction = 1.5\n",
+              {"protocol.peak_fraction = 1.5", "[0, 1)"});
+  expectError("[protocol]\ntype = \"hydrostatic\"\n", {"sample is missing", "[pack]"});
+  expectError(sample + "[pack]\n[protocol]\ntype = \"hydrostatic\"\n", {"pack", "either"});
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\n[simulation]\nrecord_interval = 0\n",
+              {"simulation.record_interval = 0", "integer > 0"});
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\n[simulaton]\n",
+              {"simulaton", "unknown key", "simulation"});
+}
+
+}  // namespace
+}  // namespace demcrete
