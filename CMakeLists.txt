@@ -53,6 +53,8 @@ add_library(demcrete_lib
   src/protocol/runner.cpp
   src/protocol/analysis.cpp
   src/protocol/run_outputs.cpp
+  src/protocol/snapshots.cpp
+  src/record/vtk_polydata.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -103,6 +104,24 @@ int runRun(const std::string& config, const std::string& out, int threads) {
   settings.heldLayer = c.protocol.held_layer > 0 ? c.protocol.held_layer : 2 * meanRadius(sample);
   const double dt0 = sim.timeStep();
 
+  // snapshots go straight to DIR as the test runs (each file atomically)
+  SliceSettings slice;
+  slice.axis = c.sliceAxis;
+  if (slice.axis >= 0) {
+    const double lo =
+        slice.axis == 0 ? sample.box.lo.x : (slice.axis == 1 ? sample.box.lo.y : sample.box.lo.z);
+    const double hi =
+        slice.axis == 0 ? sample.box.hi.x : (slice.axis == 1 ? sample.box.hi.y : sample.box.hi.z);
+    slice.position = c.slicePosition.value_or(0.5 * (lo + hi));
+    slice.thickness = c.sliceThickness.value_or(2 * rMax);
+  }
+  std::optional<Snapshots> snapshots;
+  if (c.snapshots) {
+    snapshots.emplace(dir, slice);
+    settings.snapshots = &*snapshots;
+    settings.snapshotInterval = c.snapshotInterval;
+  }
+
   ProgressPrinter printer;
   const RunLog log = runProtocol(sim, protocol, settings, std::ref(printer));
   const TestResults results = analyse(protocol, log);
@@ -123,9 +142,11 @@ int runRun(const std::string& config, const std::string& out, int threads) {
   summary["wall_s"] = wall;
   summary["threads"] = omp_get_max_threads();
   summary["broken_links"] = sim.brokenLinks();
+  summary["snapshots"] = snapshots ? snapshots->taken() : 0;
   summary["state_hash"] = fmt::format("{:016x}", stateHash(sim.particles));
 
-  // everything is in memory: write it now, each file atomically
+  // everything is in memory: every file goes to a temporary first, and the set is renamed
+  // only once all are written (the sample file is the same bits for the same config)
   std::filesystem::create_directories(dir);
   std::string sampleFile = c.sampleFile.string();
   if (c.pack) {
@@ -135,11 +156,16 @@ int runRun(const std::string& config, const std::string& out, int threads) {
   std::ostringstream resolved;
   resolved << "# demcrete run: the config as resolved (every default filled in)\n"
            << resolvedRunTable(c, material.interaction_range,
-                               std::filesystem::absolute(sampleFile).string())
+                               std::filesystem::absolute(sampleFile).string(), slice.position,
+                               slice.thickness)
            << "\n";
-  writeFileAtomically(dir / "config.resolved.toml", resolved.str());
-  writeFileAtomically(dir / "curve.csv", curveCsv(protocol, log));
-  writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
+  AtomicFile resolvedFile(dir / "config.resolved.toml"), curveFile(dir / "curve.csv"),
+      summaryFile(dir / "summary.json");
+  resolvedFile.stream() << resolved.str();
+  curveFile.stream() << curveCsv(protocol, log);
+  summaryFile.stream() << summary.dump(2) << "\n";
+  for (AtomicFile* f : {&curveFile, &summaryFile, &resolvedFile}) f->close();
+  for (AtomicFile* f : {&curveFile, &summaryFile, &resolvedFile}) f->commit();
   fmt::print("{}\n", summary.dump(2));
   return 0;
 }

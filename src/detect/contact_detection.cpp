@@ -50,7 +50,8 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   ++rebuilds_;
 }
 
-std::size_t compactBrokenLinks(Links& links, const Particles& particles) {
+std::size_t compactBrokenLinks(Links& links, const Particles& particles,
+                               std::vector<std::uint32_t>* removedPerSphere) {
   std::size_t kept = 0;
   const std::size_t n = links.size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -58,7 +59,13 @@ std::size_t compactBrokenLinks(Links& links, const Particles& particles) {
     const double touching = particles.radius[a] + particles.radius[b];
     const bool apart =
         squaredNorm(particles.position[b] - particles.position[a]) > touching * touching;
-    if (links.state[k].broken && apart) continue;  // nothing left to carry
+    if (links.state[k].broken && apart) {  // nothing left to carry
+      if (removedPerSphere) {
+        ++(*removedPerSphere)[a];
+        ++(*removedPerSphere)[b];
+      }
+      continue;
+    }
     links.a[kept] = links.a[k];
     links.b[kept] = links.b[k];
     links.state[kept] = links.state[k];

@@ -5,6 +5,7 @@
 // gap unseen); history is carried across rebuilds by a merge on (a, b). Pairs still in the
 // link list (intact, or broken and still touching) are not candidates: their link carries
 // their contact.
+#include <cstdint>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -38,6 +39,8 @@ class ContactDetection {
 // the order of the others; returns how many it removed. A broken link whose spheres still
 // touch stays: it is their contact (at its own rest distance), so the pair never enters
 // the contact list twice or with a jump of force.
-std::size_t compactBrokenLinks(Links& links, const Particles& particles);
+// `removedPerSphere`, when given, counts each removed link at both its spheres
+std::size_t compactBrokenLinks(Links& links, const Particles& particles,
+                               std::vector<std::uint32_t>* removedPerSphere = nullptr);
 
 }  // namespace demcrete

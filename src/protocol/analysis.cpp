@@ -69,6 +69,7 @@ void fitPeak(const RunLog& log, const StageLog& stage, double sense, TestResults
   for (std::size_t k = stage.firstRow; k < stage.firstRow + stage.rows; ++k)
     if (!best || sense * log.rows[k].q > sense * best->q) best = &log.rows[k];
   if (!best) return;
+  r.peak_found = best != &log.rows[stage.firstRow + stage.rows - 1];
   r.peak_s1 = best->stress[0];
   r.peak_q = best->q;
   r.eps1_at_peak = best->strain[0];
@@ -95,6 +96,7 @@ TestResults analyse(const Protocol& protocol, const RunLog& log) {
       const MacroState* most = nullptr;
       for (std::size_t k = stage->firstRow; k < stage->firstRow + stage->rows; ++k)
         if (!most || log.rows[k].ev > most->ev) most = &log.rows[k];
+      r.transition_found = most != &log.rows[stage->firstRow + stage->rows - 1];
       r.transition_p = most->p;
       r.transition_q = most->q;
       r.transition_eps1 = most->strain[0];

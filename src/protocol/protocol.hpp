@@ -28,7 +28,8 @@ struct AxisGoal {
 struct StopTest {
   bool stressReached = false;  // every stress goal reached its final target (within tolerance)
   double axialStrain = std::numeric_limits<double>::infinity();  // |eps1 increment| in stage
-  double peakFraction = 0;  // past the peak of the axial load, once under this fraction of it
+  double peakFraction = 0;   // past the peak of the axial load, once under this fraction of it
+  double peakMinStrain = 0;  // the peak counts from this axial strain increment on [-]
 };
 
 struct Stage {

@@ -7,6 +7,8 @@ namespace demcrete {
 
 namespace {
 
+constexpr double peakMinStrainFraction = 0.2;
+
 AxisGoal removed() { return {AxisGoal::Drive::removed}; }
 
 AxisGoal strainRate(double rate) {
@@ -30,9 +32,10 @@ StopTest whenStressReached() {
   return s;
 }
 
-StopTest pastPeakOrStrain(double peakFraction, double strainLimit) {
+StopTest pastPeakOrStrain(double peakFraction, double strainLimit, double peakMinStrain) {
   StopTest s;
   s.peakFraction = peakFraction;
+  s.peakMinStrain = peakMinStrain;
   s.axialStrain = strainLimit;
   return s;
 }
@@ -42,7 +45,9 @@ StopTest pastPeakOrStrain(double peakFraction, double strainLimit) {
 Protocol buildProtocol(const ProtocolConfig& c) {
   Protocol p;
   p.config = c;
-  const StopTest loadingStop = pastPeakOrStrain(c.peak_fraction, c.axial_strain_limit);
+  // a peak within the first fifth of the modulus window is the start-up transient
+  const StopTest loadingStop = pastPeakOrStrain(c.peak_fraction, c.axial_strain_limit,
+                                                peakMinStrainFraction * c.modulus_strain);
   if (c.type == "uniaxial-compression") {
     p.stages.push_back({"compression", strainRate(c.strain_rate), removed(), loadingStop});
   } else if (c.type == "uniaxial-tension") {

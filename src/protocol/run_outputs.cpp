@@ -16,7 +16,8 @@ std::string columnName(InteractionState s) {
   return n;
 }
 
-void put(nlohmann::ordered_json& j, const char* key, const std::optional<double>& v) {
+template <class T>
+void put(nlohmann::ordered_json& j, const char* key, const std::optional<T>& v) {
   if (v) j[key] = *v;
 }
 
@@ -63,12 +64,14 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
   put(j, "peak_s1", r.peak_s1);
   put(j, "peak_q", r.peak_q);
   put(j, "eps1_at_peak", r.eps1_at_peak);
+  put(j, "peak_found", r.peak_found);
   put(j, "confinement", r.confinement);
   put(j, "p_reached", r.p_reached);
   put(j, "ev_at_p_reached", r.ev_at_p_reached);
   put(j, "transition_p", r.transition_p);
   put(j, "transition_q", r.transition_q);
   put(j, "transition_eps1", r.transition_eps1);
+  put(j, "transition_found", r.transition_found);
 
   double sum = 0, most = 0;
   for (const MacroState& m : log.rows) {
@@ -76,7 +79,7 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
     most = std::max(most, m.unbalanced);
   }
   j["unbalanced_mean"] = log.rows.empty() ? 0.0 : sum / double(log.rows.size());
-  j["unbalanced_max"] = most;
+  j["unbalanced_highest"] = most;
   j["rate_factor_lowest"] = log.rateFactorLowest;
   j["held_spheres"] = log.heldSpheres;
   j["interior_spheres"] = log.reference.interior.size();

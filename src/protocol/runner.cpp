@@ -81,6 +81,7 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
       log.heldSpheres += sim.holdEndLayer(n, settings.heldLayer);
   log.reference = referenceOf(sim, settings.interiorMargin);
   const MacroReference& ref = log.reference;
+  if (settings.snapshots) settings.snapshots->take(sim, ref);
 
   double factor = 1;
   std::int64_t totalSteps = 0;
@@ -101,7 +102,7 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
     const double sense =
         stage.axial.drive == AxisGoal::Drive::strainRate && stage.axial.strainRate < 0 ? -1.0 : 1.0;
     double peak = 0;
-    record(s);
+    if (log.rows.empty() || log.rows.back().step != sim.steps()) record(s);
     if (progress) progress({s, protocol.stages.size(), &stage.name, &log.rows.back(), false});
 
     while (true) {
@@ -116,10 +117,13 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
       ++totalSteps;
 
       const PlateReading now = readPlates(sim, ref);
-      const double load = sense * now.q;
-      peak = std::max(peak, load);
-      std::string stop;
       const StopTest& t = stage.stop;
+      // the load from the stage's start; its peak counts once the stage has strained
+      // past the start-up transient
+      const double strained = std::abs(now.strain[0] - start.strain[0]);
+      const double load = sense * (now.q - start.q);
+      if (strained >= t.peakMinStrain) peak = std::max(peak, load);
+      std::string stop;
       if (t.stressReached) {
         bool reached = true;
         if (stage.axial.drive == AxisGoal::Drive::stress)
@@ -129,7 +133,7 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
             reached = reached && lateralRamp.reached(now.stress[d], c.stress_tolerance);
         if (reached) stop = "stress reached";
       }
-      if (std::abs(now.strain[0] - start.strain[0]) >= t.axialStrain) stop = "axial strain limit";
+      if (strained >= t.axialStrain) stop = "axial strain limit";
       if (t.peakFraction > 0 && peak > 0 && load < t.peakFraction * peak) stop = "past the peak";
       if (stop.empty() && totalSteps >= c.max_steps) {
         stop = "max_steps";
@@ -152,6 +156,9 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
                                                  now.strain[0] - start.strain[0])
                                  : 1.0});
       }
+      if (settings.snapshots && (!stop.empty() || (settings.snapshotInterval > 0 &&
+                                                   sim.steps() % settings.snapshotInterval == 0)))
+        settings.snapshots->take(sim, ref);
       if (!stop.empty()) {
         stageLog.stoppedBy = stop;
         break;

@@ -11,6 +11,7 @@
 
 #include "protocol/macro_state.hpp"
 #include "protocol/protocol.hpp"
+#include "protocol/snapshots.hpp"
 #include "sim/simulation.hpp"
 
 namespace demcrete {
@@ -19,6 +20,8 @@ struct RunSettings {
   std::int64_t recordInterval = 100;  // steps between recorded rows
   double interiorMargin = 0;          // [m]: the interior strain's spheres lie farther in
   double heldLayer = 0;               // [m]: glued end layers (with protocol.glueEnds)
+  Snapshots* snapshots = nullptr;     // when given: at the start, at each stage's end and
+  std::int64_t snapshotInterval = 0;  // every this many steps (0: no others)
 };
 
 struct Progress {

@@ -15,7 +15,8 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ofstream& stream() { return out_; }
-  void commit();  // flush, check, rename; throws std::runtime_error on failure
+  void close();   // flush and check the temporary file; throws std::runtime_error on failure
+  void commit();  // close, then rename over the target
 
  private:
   std::filesystem::path target_, temporary_;

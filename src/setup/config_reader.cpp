@@ -107,6 +107,16 @@ std::int64_t TableReader::positiveInteger(std::string_view key, std::int64_t fal
   return i->get();
 }
 
+std::int64_t TableReader::nonNegativeInteger(std::string_view key, std::int64_t fallback) {
+  read_.emplace(key);
+  const toml::node* node = table_.get(key);
+  if (!node) return fallback;
+  const auto* i = node->as_integer();
+  if (!i || i->get() < 0)
+    throw ConfigError(fmt::format("{} = {}: allowed: an integer >= 0", name(key), describe(*node)));
+  return i->get();
+}
+
 std::int64_t TableReader::requiredPositiveInteger(std::string_view key) {
   if (!has(key))
     throw ConfigError(fmt::format("{} is missing; allowed: an integer > 0", name(key)));

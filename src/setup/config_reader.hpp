@@ -42,6 +42,7 @@ class TableReader {
   double requiredQuantity(std::string_view key, Dimension d, const Allowed& allowed);
   std::int64_t positiveInteger(std::string_view key, std::int64_t fallback);
   std::int64_t requiredPositiveInteger(std::string_view key);
+  std::int64_t nonNegativeInteger(std::string_view key, std::int64_t fallback);
   std::string choice(std::string_view key, std::string fallback,
                      const std::vector<std::string>& options);
   bool flag(std::string_view key, bool fallback);

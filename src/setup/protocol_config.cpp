@@ -11,6 +11,9 @@ namespace {
 const std::vector<std::string> protocolTypes = {"uniaxial-compression", "uniaxial-tension",
                                                 "hydrostatic", "triaxial"};
 
+// tension peaks early: sigma_t changes by 0.3 % from 0.5 to 0.25 1/s (docs/PROTOCOLS.md)
+constexpr double tensionStrainRate = 0.25;
+
 bool uniaxial(const ProtocolConfig& c) { return c.type.rfind("uniaxial", 0) == 0; }
 
 }  // namespace
@@ -37,7 +40,8 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
   c.max_steps = r.positiveInteger("max_steps", c.max_steps);
 
   if (c.type != "hydrostatic") {
-    c.strain_rate = r.quantity("strain_rate", Dimension::rate, c.strain_rate, positive());
+    const double rate = c.type == "uniaxial-tension" ? tensionStrainRate : c.strain_rate;
+    c.strain_rate = r.quantity("strain_rate", Dimension::rate, rate, positive());
     c.modulus_strain =
         r.quantity("modulus_strain", Dimension::none, c.modulus_strain, halfOpen(1e-6, 0.1));
   }

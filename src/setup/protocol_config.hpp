@@ -1,7 +1,8 @@
 #pragma once
 // The [protocol] table of `demcrete run` (SPEC section 7): the lab test and its settings.
 // Keys by test (each with its default):
-//   all:        type, strain_rate ("1 1/s"), modulus_strain (0.001), stress_tolerance
+//   all:        type, strain_rate ("1 1/s"; tension "0.25 1/s"), modulus_strain (0.001),
+//   stress_tolerance
 //               (0.01), unbalanced_max (0: no rate control), rate_factor_min (0.1),
 //               rate_factor_max (1), max_steps (5,000,000)
 //   uniaxial-compression, uniaxial-tension: peak_fraction (0.5), axial_strain_limit

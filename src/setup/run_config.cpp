@@ -53,11 +53,24 @@ RunConfig readRunConfig(const std::filesystem::path& file) {
         r.quantity("interior_margin", Dimension::none, c.interiorMargin, nonNegative());
     r.finish();
   }
+  if (const toml::table* out = top.subtable("output")) {
+    TableReader r(*out, "output");
+    c.snapshots = r.flag("snapshots", c.snapshots);
+    c.snapshotInterval = r.nonNegativeInteger("snapshot_interval", c.snapshotInterval);
+    const std::string axis = r.choice("slice_axis", "none", {"none", "x", "y", "z"});
+    c.sliceAxis = axis == "none" ? -1 : axis[0] - 'x';
+    if (r.has("slice_position"))
+      c.slicePosition = r.quantity("slice_position", Dimension::length, 0, anyFinite());
+    if (r.has("slice_thickness"))
+      c.sliceThickness = r.quantity("slice_thickness", Dimension::length, 0, positive());
+    r.finish();
+  }
   top.finish();
   return c;
 }
 
-toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile) {
+toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile,
+                             double slicePosition, double sliceThickness) {
   toml::table material = materialTable(c.material);
   material.insert_or_assign("interaction_range", gamma);
   toml::table root{
@@ -71,6 +84,15 @@ toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string
                                  {"servo_max_speed", c.servo.maxSpeed},
                                  {"interior_margin", c.interiorMargin}}},
   };
+  toml::table output{{"snapshots", c.snapshots},
+                     {"snapshot_interval", c.snapshotInterval},
+                     {"slice_axis", c.sliceAxis < 0 ? std::string("none")
+                                                    : std::string(1, char('x' + c.sliceAxis))}};
+  if (c.sliceAxis >= 0) {
+    output.insert("slice_position", slicePosition);
+    output.insert("slice_thickness", sliceThickness);
+  }
+  root.insert("output", output);
   return root;
 }
 

@@ -11,6 +11,9 @@
 //                40 % fewer steps, docs/PROTOCOLS.md), density_scaling (false), record_interval
 //                (100 steps), servo_gain (0.2), servo_max_speed ("1 m/s"), interior_margin (3, in
 //                R_max: the interior strain's spheres lie farther from every plate)
+//   [output]     snapshots (true: ParaView files at the start and at each stage's end),
+//                snapshot_interval (0 steps: no others), slice_axis ("none" | "x" | "y" |
+//                "z"), slice_position (the box's centre), slice_thickness (2 R_max)
 // Unknown tables and keys are ConfigErrors naming the key, the value and what is allowed.
 #include <cstdint>
 #include <filesystem>
@@ -45,12 +48,17 @@ struct RunConfig {
   ServoSettings servo;
   std::int64_t recordInterval = 100;
   double interiorMargin = 3;  // in R_max
+  bool snapshots = true;
+  std::int64_t snapshotInterval = 0;
+  int sliceAxis = -1;                                   // -1: none
+  std::optional<double> slicePosition, sliceThickness;  // [m]; absent: from the sample
 };
 
 RunConfig readRunConfig(const std::filesystem::path& file);
 
-// the config with every default filled in; `gamma` is the interaction range used and
-// `sampleFile` where the sample is (read, or saved)
-toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile);
+// the config with every default filled in; `gamma` is the interaction range used,
+// `sampleFile` where the sample is (read, or saved), and the slice as used
+toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile,
+                             double slicePosition, double sliceThickness);
 
 }  // namespace demcrete

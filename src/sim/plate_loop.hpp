@@ -32,6 +32,13 @@ inline void evaluatePlateContacts(PlateContacts& list, std::vector<Plate>& plate
   InteractionResults& out = list.results;
   for (std::size_t k = 0; k < list.size(); ++k) {
     Plate& plate = plates[list.b[k]];
+    if (!plate.active) {  // removed since the last rebuild: it pushes on nothing
+      out.forceOnB[k] = out.torqueOnA[k] = out.torqueOnB[k] = {};
+      out.normalForce[k] = 0;
+      out.state[k] = InteractionState::none;
+      list.state[k] = {};
+      continue;
+    }
     ContactLaw law = sphereLaw;
     law.tanPhi = plate.friction;
     law.rollingPlasticity = 0;

@@ -85,6 +85,7 @@ Simulation::Simulation(const StoredSample& stored, const Material& material,
       timeStepCheckInterval_(
           settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
   initialLinks_ = links.size();
+  removedPerSphere_.assign(particles.size(), 0);
   detection_.rebuild(particles, links, contacts, plates, plateContacts);
   std::vector<double> critical =
       criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
@@ -115,7 +116,7 @@ void Simulation::step() {
 
   // refresh the contact candidates once spheres or plates moved more than half the skin
   if (detection_.stale(particles, plates)) {
-    removedLinks_ += compactBrokenLinks(links, particles);
+    removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_);
     detection_.rebuild(particles, links, contacts, plates, plateContacts);
   }
 
@@ -167,6 +168,17 @@ std::size_t Simulation::holdEndLayer(int plate, double thickness) {
   const std::size_t held = holdLayer(particles, plates, plate, thickness);
   anyHeld_ = anyHeld_ || held > 0;
   return held;
+}
+
+std::vector<std::uint32_t> Simulation::brokenLinksPerSphere() const {
+  std::vector<std::uint32_t> count = removedPerSphere_;
+  count.resize(particles.size(), 0);
+  for (std::size_t k = 0; k < links.size(); ++k)
+    if (links.state[k].broken) {
+      ++count[links.a[k]];
+      ++count[links.b[k]];
+    }
+  return count;
 }
 
 std::size_t Simulation::brokenLinks() const {

@@ -67,6 +67,8 @@ class Simulation {
   // links broken so far: flagged in the list plus those compacted away
   std::size_t brokenLinks() const;
   std::size_t initialLinks() const { return initialLinks_; }
+  // per sphere (storage order), its links broken so far
+  std::vector<std::uint32_t> brokenLinksPerSphere() const;
 
  private:
   // the sample in storage order; order[k] = sample index of sphere k
@@ -92,6 +94,7 @@ class Simulation {
   double dt_ = 0, criticalTimeStep_ = 0, time_ = 0;
   std::int64_t steps_ = 0;
   std::size_t removedLinks_ = 0, initialLinks_ = 0;
+  std::vector<std::uint32_t> removedPerSphere_;  // links compacted away, per sphere
   DensityScaling scaling_;
 };
 

@@ -135,6 +135,7 @@ TEST(LabTests, TriaxialHoldsTheConfinementAndEvMatchesTheBox) {
   c.confinement = 20e6;
   c.strain_rate = 1.0;
   c.axial_strain_limit = 3e-3;
+  c.peak_fraction = 0.9;  // must not fire on the start-up transient of the stage
   const LabRun run = runLab(c, Material{});
   ASSERT_EQ(run.log.stages.size(), 2u);
   const StageLog& dev = run.log.stages[1];

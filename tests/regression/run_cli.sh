@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `demcrete run` end to end on a 300-sphere sample: a tension test writes curve.csv,
-# summary.json, config.resolved.toml and sample.sample; the resolved config runs again
+# summary.json, config.resolved.toml, sample.sample and ParaView snapshots that load (a
+# slice too); the resolved config runs again
 # to the same bits; bad configs exit 2 with a one-line error and leave results intact.
 set -u
 bin=$1
@@ -37,6 +38,24 @@ grep -q '"protocol": "uniaxial-tension"' "$work/a/summary.json" || fail "summary
 grep -q '"stopped_by": "past the peak"' "$work/a/summary.json" || fail "tension did not peak"
 grep -q 'stage 1/1 tension' "$work/log" || fail "no progress lines"
 [ "$(wc -l < "$work/a/curve.csv")" -gt 10 ] || fail "curve.csv too short"
+[ -z "$(tail -n +2 "$work/a/curve.csv" | cut -d, -f1 | uniq -d)" ] || fail "a step twice in curve.csv"
+
+# ParaView snapshots: at the start and the stage's end, whole and in a slice; read with
+# ParaView's Python where it is installed, and always with a strict XML parse
+check_vtk() {
+  if /usr/bin/python3 -c 'import paraview.simple' 2> /dev/null; then
+    /usr/bin/python3 "$root/tests/regression/vtk_check.py" "$@" > "$work/vtk.log" 2>&1 ||
+      fail "ParaView: $(tail -2 "$work/vtk.log")"
+  fi
+  DEMCRETE_VTK_READER=xml /usr/bin/python3 "$root/tests/regression/vtk_check.py" "$@" \
+    > "$work/vtk.log" 2>&1 || fail "VTK files: $(cat "$work/vtk.log")"
+}
+grep -q '"snapshots": 2,' "$work/a/summary.json" || fail "not 2 snapshots"
+check_vtk "$work/a"
+printf '[output]\nslice_axis = "z"\nslice_position = "10 mm"\nslice_thickness = "5 mm"\n' |
+  cat "$work/tension.toml" - > "$work/slice.toml"
+"$bin" run "$work/slice.toml" --out "$work/s" --threads 1 > /dev/null 2>&1 || fail "sliced run"
+check_vtk "$work/s" z 0.01 0.005
 
 # the resolved config reads back (sample file, gamma, every default) and gives the same bits
 "$bin" run "$work/a/config.resolved.toml" --out "$work/b" --threads 1 > /dev/null 2>&1 ||

@@ -1,0 +1,95 @@
+#include "protocol/snapshots.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "record/vtk_polydata.hpp"
+
+namespace demcrete {
+
+namespace {
+
+double coordinate(const Vec3& v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+
+// the interactions of one list whose two spheres are both shown, as lines
+template <class List>
+void addLines(const List& list, bool isLink, const std::vector<std::int64_t>& shown,
+              const Particles& p, std::vector<std::int64_t>& from, std::vector<std::int64_t>& to,
+              std::vector<double>& fn, std::vector<double>& fs, std::vector<std::int32_t>& state,
+              std::vector<std::int32_t>& link) {
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const InteractionState s = list.results.state[k];
+    if (!isLink && s == InteractionState::none) continue;  // a contact candidate apart
+    const std::int64_t a = shown[list.a[k]], b = shown[list.b[k]];
+    if (a < 0 || b < 0) continue;
+    const Vec3 d = p.position[list.b[k]] - p.position[list.a[k]];
+    const Vec3 n = (1.0 / norm(d)) * d;
+    const Vec3& f = list.results.forceOnB[k];
+    from.push_back(a);
+    to.push_back(b);
+    fn.push_back(list.results.normalForce[k]);
+    fs.push_back(norm(f - dot(f, n) * n));
+    state.push_back(std::int32_t(s));
+    link.push_back(isLink ? 1 : 0);
+  }
+}
+
+}  // namespace
+
+Snapshots::Snapshots(std::filesystem::path dir, SliceSettings slice)
+    : dir_(std::move(dir)), slice_(slice) {}
+
+void Snapshots::take(const Simulation& sim, const MacroReference& ref) {
+  const Particles& p = sim.particles;
+  const std::vector<std::uint32_t> broken = sim.brokenLinksPerSphere();
+  // the spheres shown, and their index in the files
+  std::vector<std::int64_t> shown(p.size(), -1);
+  std::vector<Vec3> points, displacement, velocity;
+  std::vector<double> radius;
+  std::vector<std::int32_t> brokenLinks, sampleIndex;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (slice_.axis >= 0 &&
+        std::abs(coordinate(p.position[i], slice_.axis) - slice_.position) > 0.5 * slice_.thickness)
+      continue;
+    shown[i] = std::int64_t(points.size());
+    points.push_back(p.position[i]);
+    radius.push_back(p.radius[i]);
+    displacement.push_back(p.position[i] - ref.position0[i]);
+    velocity.push_back(p.velocity[i]);
+    brokenLinks.push_back(std::int32_t(broken[i]));
+    sampleIndex.push_back(std::int32_t(p.sampleIndex[i]));
+  }
+  VtkPolyData spheres(points);
+  spheres.verticesForAllPoints();
+  spheres.pointArray("radius", radius);
+  spheres.pointArray("displacement", displacement);
+  spheres.pointArray("velocity", velocity);
+  spheres.pointArray("broken_links", brokenLinks);
+  spheres.pointArray("sample_index", sampleIndex);
+
+  std::vector<std::int64_t> from, to;
+  std::vector<double> fn, fs;
+  std::vector<std::int32_t> state, link;
+  addLines(sim.links, true, shown, p, from, to, fn, fs, state, link);
+  addLines(sim.contacts, false, shown, p, from, to, fn, fs, state, link);
+  VtkPolyData interactions(points);
+  interactions.lines(from, to);
+  interactions.cellArray("normal_force", fn);
+  interactions.cellArray("shear_force", fs);
+  interactions.cellArray("state", state);
+  interactions.cellArray("link", link);
+
+  std::filesystem::create_directories(dir_ / "snapshots");
+  const std::string step = fmt::format("{:09d}", sim.steps());
+  const std::string sphereFile = "snapshots/spheres_" + step + ".vtp";
+  const std::string interactionFile = "snapshots/interactions_" + step + ".vtp";
+  spheres.write(dir_ / sphereFile);
+  interactions.write(dir_ / interactionFile);
+  spheres_.emplace_back(sim.time(), sphereFile);
+  interactions_.emplace_back(sim.time(), interactionFile);
+  writePvd(dir_ / "spheres.pvd", spheres_);
+  writePvd(dir_ / "interactions.pvd", interactions_);
+}
+
+}  // namespace demcrete

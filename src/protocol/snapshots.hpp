@@ -1,0 +1,43 @@
+#pragma once
+// Snapshots for ParaView (SPEC section 9): at chosen steps, the spheres (radius,
+// displacement since the start, velocity, broken links, sample index) and the
+// interactions as lines between sphere centres (normal force, shear force, state, link or
+// contact), optionally only in a thin slice; each series with a .pvd collection.
+//   DIR/snapshots/spheres_<step>.vtp, DIR/snapshots/interactions_<step>.vtp,
+//   DIR/spheres.pvd, DIR/interactions.pvd
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "protocol/macro_state.hpp"
+#include "sim/simulation.hpp"
+
+namespace demcrete {
+
+struct SliceSettings {
+  int axis = -1;         // 0, 1, 2 for x, y, z; -1: the whole sample
+  double position = 0;   // the slice's centre along the axis [m]
+  double thickness = 0;  // [m]: spheres whose centre is within thickness / 2 of it
+};
+
+// the state code of the `state` cell array: the index in allInteractionStates
+// (0 tension, 1 softening, 2 compression-linear, 3 compression-hardening, 4 contact,
+// 5 broken, 6 none); every link is drawn (in the snapshot before the first step its state
+// is none: not yet evaluated), contacts only while they touch
+class Snapshots {
+ public:
+  Snapshots(std::filesystem::path dir, SliceSettings slice);
+
+  // writes both files of this step and rewrites both collections
+  void take(const Simulation& sim, const MacroReference& ref);
+  std::size_t taken() const { return spheres_.size(); }
+
+ private:
+  std::filesystem::path dir_;
+  SliceSettings slice_;
+  std::vector<std::pair<double, std::string>> spheres_, interactions_;
+};
+
+}  // namespace demcrete
