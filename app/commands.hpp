@@ -11,8 +11,11 @@ int runLaw(const std::string& config, const std::string& out);
 int runPack(const std::string& config, const std::string& out, const std::string& exportText,
             const std::string& importText);
 
-// out "" for out/run; threads 0 for OpenMP's default
-int runRun(const std::string& config, const std::string& out, int threads);
+// out "" for out/run; threads 0 for OpenMP's default; plot: make the plots at the end
+int runRun(const std::string& config, const std::string& out, int threads, bool plot);
+
+// the plots of a run folder (DIR/plots/), by scripts/plot_run.py
+int plotRun(const std::string& dir);
 
 struct BenchOptions {
   std::int64_t steps = 1000;

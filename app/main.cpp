@@ -39,6 +39,12 @@ int main(int argc, char** argv) {
       ->required();
   run->add_option("--out", runOut, "output folder (default out/run)");
   run->add_option("--threads", runThreads, "OpenMP threads");
+  bool noPlot = false;
+  run->add_flag("--no-plot", noPlot, "do not make the plots (DIR/plots/) at the end");
+
+  std::string plotDir;
+  CLI::App* plot = app.add_subcommand("plot", "plot a run folder into DIR/plots/ (PNG and SVG)");
+  plot->add_option("dir", plotDir, "a folder written by demcrete run")->required();
 
   demcrete::BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand(
@@ -60,7 +66,8 @@ int main(int argc, char** argv) {
   try {
     if (law->parsed()) return demcrete::runLaw(lawConfig, lawOut);
     if (pack->parsed()) return demcrete::runPack(packConfig, packOut, packExport, packImport);
-    if (run->parsed()) return demcrete::runRun(runConfig, runOut, runThreads);
+    if (run->parsed()) return demcrete::runRun(runConfig, runOut, runThreads, !noPlot);
+    if (plot->parsed()) return demcrete::plotRun(plotDir);
     if (benchCommand->parsed()) return demcrete::runBench(bench);
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());

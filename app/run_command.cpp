@@ -79,7 +79,7 @@ double meanRadius(const Sample& s) {
 
 }  // namespace
 
-int runRun(const std::string& config, const std::string& out, int threads) {
+int runRun(const std::string& config, const std::string& out, int threads, bool plot) {
   if (threads < 0)
     throw ConfigError(fmt::format("run --threads = {}: allowed: an integer > 0", threads));
   if (threads > 0) omp_set_num_threads(threads);
@@ -167,6 +167,12 @@ int runRun(const std::string& config, const std::string& out, int threads) {
   for (AtomicFile* f : {&curveFile, &summaryFile, &resolvedFile}) f->close();
   for (AtomicFile* f : {&curveFile, &summaryFile, &resolvedFile}) f->commit();
   fmt::print("{}\n", summary.dump(2));
+  // the results stand without their plots: a plotting failure is a warning
+  if (plot) try {
+      plotRun(dir.string());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "demcrete: warning: %s\n", e.what());
+    }
   return 0;
 }
 

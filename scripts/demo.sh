@@ -20,12 +20,13 @@ mkdir -p out/pack
 build/release/demcrete pack examples/pack/small.toml --out out/pack/small.sample > out/pack/small.json
 /usr/bin/python3 scripts/plot_sample.py out/pack/small.json out/pack/small.png > /dev/null
 build/release/demcrete bench --sample out/pack/small.sample --steps 500 > out/pack/small_bench.json
-# a lab test on the 2,000-sphere sample: uniaxial compression past its peak (about 30 s)
+# a lab test on the 2,000-sphere sample: uniaxial compression past its peak (about 30 s),
+# with its plots and ParaView snapshots
 build/release/demcrete run examples/quick/uniaxial_compression.toml \
   --out out/quick/uniaxial_compression > /dev/null
-/usr/bin/python3 scripts/plot_curve.py out/quick/uniaxial_compression/curve.csv > /dev/null
 echo "demo: results in $(pwd)/out/"
 echo "  law/fig5_link.csv .png, law/shear_link.csv .png   two-sphere law (paper fig. 5)"
 echo "  pack/small.sample .json .png                       2,000-sphere sample and its report"
 echo "  pack/small_bench.json                              500 steps of the time loop on it"
-echo "  quick/uniaxial_compression/curve.csv .png, summary.json   a uniaxial compression test"
+echo "  quick/uniaxial_compression/   a uniaxial compression test: curve.csv, summary.json,"
+echo "      plots/*.png .svg, spheres.pvd and interactions.pvd (open them in ParaView)"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `demcrete run` end to end on a 300-sphere sample: a tension test writes curve.csv,
-# summary.json, config.resolved.toml, sample.sample and ParaView snapshots that load (a
-# slice too); the resolved config runs again
+# summary.json, config.resolved.toml, sample.sample, its plots and ParaView snapshots
+# that load (a slice too); the resolved config runs again
 # to the same bits; bad configs exit 2 with a one-line error and leave results intact.
 set -u
 bin=$1
@@ -38,6 +38,11 @@ grep -q '"protocol": "uniaxial-tension"' "$work/a/summary.json" || fail "summary
 grep -q '"stopped_by": "past the peak"' "$work/a/summary.json" || fail "tension did not peak"
 grep -q 'stage 1/1 tension' "$work/log" || fail "no progress lines"
 [ "$(wc -l < "$work/a/curve.csv")" -gt 10 ] || fail "curve.csv too short"
+for plot in stress_strain q_eps1 p_ev ev_eps1 states unbalanced; do
+  for ext in png svg; do [ -s "$work/a/plots/$plot.$ext" ] || fail "no plots/$plot.$ext"; done
+done
+"$bin" plot "$work/nowhere" 2> "$work/stderr" && fail "plot of a folder without a run"
+grep -q 'no curve.csv' "$work/stderr" || fail "plot error: $(cat "$work/stderr")"
 [ -z "$(tail -n +2 "$work/a/curve.csv" | cut -d, -f1 | uniq -d)" ] || fail "a step twice in curve.csv"
 
 # ParaView snapshots: at the start and the stage's end, whole and in a slice; read with
@@ -54,11 +59,13 @@ grep -q '"snapshots": 2,' "$work/a/summary.json" || fail "not 2 snapshots"
 check_vtk "$work/a"
 printf '[output]\nslice_axis = "z"\nslice_position = "10 mm"\nslice_thickness = "5 mm"\n' |
   cat "$work/tension.toml" - > "$work/slice.toml"
-"$bin" run "$work/slice.toml" --out "$work/s" --threads 1 > /dev/null 2>&1 || fail "sliced run"
+"$bin" run "$work/slice.toml" --out "$work/s" --threads 1 --no-plot > /dev/null 2>&1 ||
+  fail "sliced run"
+[ ! -e "$work/s/plots" ] || fail "--no-plot made plots"
 check_vtk "$work/s" z 0.01 0.005
 
 # the resolved config reads back (sample file, gamma, every default) and gives the same bits
-"$bin" run "$work/a/config.resolved.toml" --out "$work/b" --threads 1 > /dev/null 2>&1 ||
+"$bin" run "$work/a/config.resolved.toml" --out "$work/b" --threads 1 --no-plot > /dev/null 2>&1 ||
   fail "the resolved config did not run"
 cmp -s "$work/a/curve.csv" "$work/b/curve.csv" || fail "resolved config: another curve"
 hash() { grep '"state_hash"' "$1"; }

@@ -1,0 +1,122 @@
+#!/usr/bin/python3
+"""Plot a `demcrete run` folder (its curve.csv and summary.json) into DIR/plots/, each as
+PNG and SVG: stress_strain (s1 versus eps1 and the lateral strains, paper figs. 12, 14),
+q_eps1, p_ev (fig. 13), ev_eps1, states (interaction-state counts and broken links versus
+eps1, figs. 20-21), unbalanced (the unbalanced-force ratio), and overview.png with the
+first four. Plate-based strains solid, interior strains dashed; compression positive.
+Usage: /usr/bin/python3 scripts/plot_run.py DIR"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STATES = ["tension", "softening", "compression_linear", "compression_hardening", "contact",
+          "broken"]
+
+
+def load(folder):
+    with open(os.path.join(folder, "curve.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"{folder}/curve.csv: no rows")
+    columns = {k: [float(r[k]) for r in rows] for k in rows[0] if k != "stage"}
+    columns["stage"] = [r["stage"] for r in rows]
+    summary_file = os.path.join(folder, "summary.json")
+    summary = json.load(open(summary_file)) if os.path.exists(summary_file) else {}
+    return columns, summary
+
+
+def pct(c, k):
+    return [100 * v for v in c[k]]
+
+
+def mpa(c, k):
+    return [v / 1e6 for v in c[k]]
+
+
+def stress_strain(ax, c, s):
+    ax.plot(pct(c, "eps1"), mpa(c, "s1"), "tab:blue", label="eps1 (platens)")
+    ax.plot(pct(c, "eps2"), mpa(c, "s1"), "tab:orange", label="eps2")
+    ax.plot(pct(c, "eps3"), mpa(c, "s1"), "tab:green", label="eps3")
+    ax.plot(pct(c, "eps1_in"), mpa(c, "s1"), "tab:blue", ls="--", label="eps1 (interior)")
+    ax.plot(pct(c, "eps2_in"), mpa(c, "s1"), "tab:orange", ls="--", label="eps2 (interior)")
+    ax.set(xlabel="strain [%] (compression > 0)", ylabel="axial stress s1 [MPa]",
+           title="s1 versus axial and lateral strains")
+    ax.axvline(0, color="gray", lw=0.5)
+    ax.legend(fontsize=7)
+
+
+def q_eps1(ax, c, s):
+    ax.plot(pct(c, "eps1"), mpa(c, "q"), label="platens")
+    ax.plot(pct(c, "eps1_in"), mpa(c, "q"), ls="--", label="interior")
+    if "transition_q" in s:
+        ax.plot([100 * s["transition_eps1"]], [s["transition_q"] / 1e6], "kv",
+                label="contraction-dilatancy transition")
+    ax.set(xlabel="eps1 [%]", ylabel="q = s1 - (s2 + s3)/2 [MPa]", title="deviator")
+    ax.legend(fontsize=7)
+
+
+def p_ev(ax, c, s):
+    ax.plot(pct(c, "ev"), mpa(c, "p"), label="plates (1 - V/V0)")
+    ax.plot(pct(c, "ev_in"), mpa(c, "p"), ls="--", label="interior")
+    ax.set(xlabel="ev [%] (contraction > 0)", ylabel="p [MPa]", title="mean stress")
+    ax.legend(fontsize=7)
+
+
+def ev_eps1(ax, c, s):
+    ax.plot(pct(c, "eps1"), pct(c, "ev"), label="plates")
+    ax.plot(pct(c, "eps1"), pct(c, "ev_in"), ls="--", label="interior")
+    ax.set(xlabel="eps1 [%]", ylabel="ev [%] (contraction > 0)", title="volumetric strain")
+    ax.legend(fontsize=7)
+
+
+def states(ax, c, s):
+    for state in STATES:
+        ax.plot(pct(c, "eps1"), c["n_" + state], label=state.replace("_", "-"))
+    ax.set(xlabel="eps1 [%]", ylabel="interactions", yscale="symlog",
+           title="interaction states (SPEC 4.5)")
+    ax.legend(fontsize=7)
+
+
+def unbalanced(ax, c, s):
+    ax.plot(c["step"], c["unbalanced"], label="unbalanced-force ratio")
+    ax.set(xlabel="step", ylabel="mean sphere force / mean interaction force [-]",
+           yscale="log", title="quasi-static quality")
+
+
+PLOTS = [("stress_strain", stress_strain), ("q_eps1", q_eps1), ("p_ev", p_ev),
+         ("ev_eps1", ev_eps1), ("states", states), ("unbalanced", unbalanced)]
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    folder = sys.argv[1]
+    c, s = load(folder)
+    out = os.path.join(folder, "plots")
+    os.makedirs(out, exist_ok=True)
+    title = f"{s.get('protocol', '?')}, {s.get('n_particles', '?')} spheres"
+    for name, draw in PLOTS:
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        draw(ax, c, s)
+        fig.suptitle(title, fontsize=9)
+        fig.tight_layout()
+        for ext in ("png", "svg"):
+            fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
+        plt.close(fig)
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8))
+    for ax, (_, draw) in zip(axes.flat, [PLOTS[0], PLOTS[2], PLOTS[3], PLOTS[4]]):
+        draw(ax, c, s)
+    fig.suptitle(f"{folder}: {title}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "overview.png"), dpi=110)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
