@@ -63,7 +63,8 @@ if(DEMCRETE_OPENMP)
 endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
-  app/run_command.cpp app/plot_command.cpp)
+  app/run_command.cpp app/python_scripts.cpp
+  app/campaign_command.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}"
                                    DEMCRETE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")

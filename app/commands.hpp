@@ -17,6 +17,11 @@ int runRun(const std::string& config, const std::string& out, int threads, bool 
 // the plots of a run folder (DIR/plots/), by scripts/plot_run.py
 int plotRun(const std::string& dir);
 
+// out "" for out/campaign; jobs 0 for one per core
+int runCampaign(const std::string& file, const std::string& out, int jobs);
+// DIR/report.html of a campaign folder, by scripts/report.py
+void makeReport(const std::string& dir);
+
 struct BenchOptions {
   std::int64_t steps = 1000;
   int threads = 0;                 // 0: OpenMP's default

@@ -46,6 +46,15 @@ int main(int argc, char** argv) {
   CLI::App* plot = app.add_subcommand("plot", "plot a run folder into DIR/plots/ (PNG and SVG)");
   plot->add_option("dir", plotDir, "a folder written by demcrete run")->required();
 
+  std::string campaignFile, campaignOut;
+  int campaignJobs = 0;
+  CLI::App* campaign = app.add_subcommand(
+      "campaign", "run a list of lab tests from one sample in parallel; write report.html");
+  campaign->add_option("config", campaignFile, "campaign (TOML: the tables of run, [[test]]s)")
+      ->required();
+  campaign->add_option("--out", campaignOut, "output folder (default out/campaign)");
+  campaign->add_option("--jobs", campaignJobs, "tests at a time (default: one per core)");
+
   demcrete::BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand(
       "bench", "time full steps on the paper's 10,000-sphere sample; print JSON");
@@ -68,6 +77,7 @@ int main(int argc, char** argv) {
     if (pack->parsed()) return demcrete::runPack(packConfig, packOut, packExport, packImport);
     if (run->parsed()) return demcrete::runRun(runConfig, runOut, runThreads, !noPlot);
     if (plot->parsed()) return demcrete::plotRun(plotDir);
+    if (campaign->parsed()) return demcrete::runCampaign(campaignFile, campaignOut, campaignJobs);
     if (benchCommand->parsed()) return demcrete::runBench(bench);
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());

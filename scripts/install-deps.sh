@@ -7,6 +7,7 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev
   python3-numpy python3-matplotlib
+  chromium          # the campaign report test loads report.html headless
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -49,3 +49,6 @@ set_tests_properties(cli.bench PROPERTIES LABELS regression)
 add_test(NAME cli.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_cli.sh
          $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.run PROPERTIES LABELS regression)
+add_test(NAME cli.campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/campaign_cli.sh
+         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.campaign PROPERTIES LABELS regression)

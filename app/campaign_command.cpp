@@ -1,0 +1,217 @@
+// demcrete campaign CAMPAIGN.toml [--out DIR] [--jobs N]: a list of lab tests from one
+// sample, run as independent `demcrete run` processes (up to N at a time, the cores by
+// default), then DIR/report.html (scripts/report.py). The campaign file holds the shared
+// [sample] or [pack], [material], [simulation] and [output] tables of `run`, and one
+// [[test]] per test: name, an optional reference curve (CSV, ../shared/reference format,
+// relative to the campaign file) and its [test.protocol] table.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "record/atomic_file.hpp"
+#include "setup/config_reader.hpp"
+#include "setup/pack_config.hpp"
+#include "setup/packing.hpp"
+#include "setup/run_config.hpp"
+#include "setup/sample_file.hpp"
+
+extern char** environ;
+
+namespace demcrete {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CampaignTest {
+  std::string name;
+  fs::path reference;  // empty: none
+  fs::path folder;
+  int status = -1;  // exit status of its run
+  double wall = 0;  // [s]
+};
+
+bool validName(const std::string& n) {
+  return !n.empty() && std::all_of(n.begin(), n.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> copy = args;
+  std::vector<char*> argv;
+  for (std::string& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error(fmt::format("campaign: cannot start {}", args[0]));
+  return pid;
+}
+
+}  // namespace
+
+int runCampaign(const std::string& file, const std::string& out, int jobs) {
+  using Clock = std::chrono::steady_clock;
+  if (jobs < 0)
+    throw ConfigError(fmt::format("campaign --jobs = {}: allowed: an integer > 0", jobs));
+  const fs::path campaignFile = file, dir = out.empty() ? fs::path("out/campaign") : fs::path(out);
+  const toml::table root = parseConfigFile(file);
+  TableReader top(root, "");
+  const toml::table* sampleTable = top.subtable("sample");
+  const toml::table* pack = top.subtable("pack");
+  const toml::table* material = top.subtable("material");
+  const toml::table* simulation = top.subtable("simulation");
+  const toml::table* output = top.subtable("output");
+  const toml::array* tests = top.array("test");
+  top.finish();
+  if (!tests || tests->empty())
+    throw ConfigError(
+        "test is missing; allowed: one or more [[test]] tables, each with name and "
+        "[test.protocol]");
+
+  // every test's config first, each checked as `run` will read it: nothing runs if one is bad
+  std::vector<CampaignTest> list;
+  std::vector<toml::table> configs;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < tests->size(); ++i) {
+    const toml::table* t = tests->get(i)->as_table();
+    if (!t) throw ConfigError(fmt::format("test[{}]: allowed: a table", i));
+    TableReader r(*t, fmt::format("test[{}]", i));
+    CampaignTest test;
+    test.name = r.text("name", "");
+    if (!r.has("name") || !validName(test.name) || names.contains(test.name))
+      throw ConfigError(
+          fmt::format("test[{}].name = \"{}\": allowed: a unique name of letters, digits, _ and -",
+                      i, test.name));
+    names.insert(test.name);
+    if (r.has("reference")) {
+      test.reference = campaignFile.parent_path() / r.text("reference", "");
+      if (!fs::exists(test.reference))
+        throw ConfigError(
+            fmt::format("test[{}].reference = \"{}\": no such file", i, test.reference.string()));
+      test.reference = fs::absolute(test.reference);
+    }
+    const toml::table* protocol = r.subtable("protocol");
+    if (!protocol)
+      throw ConfigError(
+          fmt::format("test[{}].protocol is missing; allowed: a [test.protocol] "
+                      "table as the [protocol] of demcrete run",
+                      i));
+    r.finish();
+    test.folder = dir / test.name;
+    toml::table config;
+    config.insert("material", material ? *material : toml::table{});
+    config.insert("protocol", *protocol);
+    if (simulation) config.insert("simulation", *simulation);
+    if (output) config.insert("output", *output);
+    configs.push_back(config);
+    list.push_back(test);
+  }
+
+  // the sample, once: generated and saved, or the file given
+  toml::table sampleEntry;
+  if (pack) {
+    const PackConfig c = readPackTable(pack);
+    fs::create_directories(dir);
+    writeSample(dir / "sample.sample", generatePacking(c.settings));
+    sampleEntry = toml::table{{"file", fs::absolute(dir / "sample.sample").string()},
+                              {"mean_links", c.mean_links}};
+  } else if (sampleTable) {
+    sampleEntry = *sampleTable;
+    if (const auto* f = sampleTable->get("file"); f && f->is_string()) {
+      fs::path path = f->as_string()->get();
+      if (path.is_relative()) path = campaignFile.parent_path() / path;
+      sampleEntry.insert_or_assign("file", fs::absolute(path).string());
+    }
+  } else {
+    throw ConfigError("sample is missing; allowed: a [sample] table with file, or a [pack] table");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    configs[i].insert("sample", sampleEntry);
+    std::ostringstream text;
+    text << "# written by demcrete campaign " << file << "\n" << configs[i] << "\n";
+    writeFileAtomically(list[i].folder / "config.toml", text.str());
+    try {
+      readRunConfig(list[i].folder / "config.toml");
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("test[{}] \"{}\": {}", i, list[i].name, e.what()));
+    }
+  }
+
+  // the runs: independent processes, a thread each unless there are fewer tests than cores
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int parallel = std::min<int>(jobs > 0 ? jobs : cores, int(list.size()));
+  const int threads = std::max(1, cores / parallel);
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::size_t next = 0;
+  while (next < list.size() || !running.empty()) {
+    while (next < list.size() && int(running.size()) < parallel) {
+      const CampaignTest& t = list[next];
+      const pid_t pid = spawn({self, "run", (t.folder / "config.toml").string(), "--out",
+                               t.folder.string(), "--threads", std::to_string(threads)},
+                              t.folder / "run.json", t.folder / "run.log");
+      std::fprintf(stderr, "campaign: %s started (%d threads)\n", t.name.c_str(), threads);
+      running[pid] = {next++, Clock::now()};
+    }
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, 0);
+    if (done < 0) throw std::runtime_error("campaign: lost a run");
+    const auto it = running.find(done);
+    if (it == running.end()) continue;
+    CampaignTest& t = list[it->second.first];
+    t.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    t.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
+    std::fprintf(stderr, "campaign: %s %s in %.1f s\n", t.name.c_str(),
+                 t.status == 0 ? "done" : "FAILED (see its run.log)", t.wall);
+    running.erase(it);
+  }
+
+  // what the report reads
+  nlohmann::ordered_json j;
+  j["campaign"] = fs::absolute(campaignFile).string();
+  j["sample"] = sampleEntry["file"].value_or(std::string());
+  j["jobs"] = parallel;
+  j["threads_per_run"] = threads;
+  nlohmann::ordered_json entries = nlohmann::ordered_json::array();
+  int failed = 0;
+  for (const CampaignTest& t : list) {
+    entries.push_back({{"name", t.name},
+                       {"folder", t.name},
+                       {"reference", t.reference.string()},
+                       {"status", t.status},
+                       {"wall_s", t.wall}});
+    failed += t.status != 0;
+  }
+  j["tests"] = entries;
+  writeFileAtomically(dir / "campaign.json", j.dump(2) + "\n");
+  makeReport(dir.string());
+  fmt::print("{}\n", (fs::absolute(dir) / "report.html").string());
+  if (failed) {
+    std::fprintf(stderr, "demcrete: error: %d of %zu tests failed; the report lists them\n", failed,
+                 list.size());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace demcrete

@@ -1,0 +1,57 @@
+// The Python scripts behind `demcrete plot` and the campaign report (scripts/plot_run.py,
+// scripts/report.py), run with Debian's /usr/bin/python3 and matplotlib.
+// DEMCRETE_PYTHON and DEMCRETE_SCRIPTS override the interpreter and the scripts folder.
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+
+extern char** environ;
+
+namespace demcrete {
+
+namespace {
+
+std::string fromEnvironment(const char* name, const std::string& fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : fallback;
+}
+
+// runs SCRIPT ARG with the interpreter; its output goes to ours
+void runScript(const std::string& name, const std::string& arg) {
+  const std::string python = fromEnvironment("DEMCRETE_PYTHON", "/usr/bin/python3");
+  const std::string script = fromEnvironment("DEMCRETE_SCRIPTS", DEMCRETE_SCRIPT_DIR) + "/" + name;
+  std::vector<std::string> args = {python, script, arg};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error(fmt::format("cannot start {}", python));
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(
+        fmt::format("{} {} {} failed (is python3-matplotlib installed?)", python, script, arg));
+}
+
+}  // namespace
+
+int plotRun(const std::string& dir) {
+  if (!std::filesystem::exists(std::filesystem::path(dir) / "curve.csv"))
+    throw std::runtime_error(
+        fmt::format("plot {}: no curve.csv there; allowed: a folder written by demcrete run", dir));
+  runScript("plot_run.py", dir);
+  return 0;
+}
+
+void makeReport(const std::string& dir) { runScript("report.py", dir); }
+
+}  // namespace demcrete

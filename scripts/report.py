@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+"""Write DIR/report.html for a `demcrete campaign` folder: the parameter table, each
+test's results and plots, the limit-state points of the triaxial tests in the (p, q)
+plane, and, where a test names a reference curve (CSV, ../shared/reference/README.md
+format), the experimental curve beside the simulated one. Self-contained: every image is
+embedded. A script in the page records how many images loaded (body data-images-ok).
+Usage: /usr/bin/python3 scripts/report.py DIR"""
+import base64
+import csv
+import html
+import io
+import json
+import os
+import subprocess
+import sys
+import tomllib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TEST_PLOTS = ["stress_strain", "q_eps1", "p_ev", "states"]
+RESULTS = [("young", "E [GPa]", 1e-9), ("poisson", "nu [-]", 1), ("sigma_c", "sigma_c [MPa]", 1e-6),
+           ("sigma_t", "sigma_t [MPa]", 1e-6), ("confinement", "p_c [MPa]", 1e-6),
+           ("peak_q", "peak q [MPa]", 1e-6), ("eps1_at_peak", "eps1 at peak [%]", 100),
+           ("transition_p", "transition p [MPa]", 1e-6), ("transition_q", "transition q [MPa]", 1e-6),
+           ("p_reached", "p reached [MPa]", 1e-6), ("ev_at_p_reached", "ev there [%]", 100),
+           ("steps", "steps", 1), ("wall_s", "wall [s]", 1)]
+
+
+def embed(path):
+    with open(path, "rb") as f:
+        return "data:image/png;base64," + base64.b64encode(f.read()).decode()
+
+
+def figure_uri(fig):
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100)
+    plt.close(fig)
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].lstrip().startswith("#")]
+    header, data = rows[0], rows[1:]
+    return {k: [float(r[i]) for r in data] for i, k in enumerate(header) if k != "stage"}
+
+
+def reference_figure(name, folder, reference):
+    sim, ref = read_csv(os.path.join(folder, "curve.csv")), read_csv(reference)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    if {"ev", "p"} <= set(ref):
+        ax.plot([100 * v for v in sim["ev"]], [v / 1e6 for v in sim["p"]], label="simulated")
+        ax.plot([100 * v for v in ref["ev"]], [v / 1e6 for v in ref["p"]], "k:", label="reference")
+        ax.set(xlabel="ev [%]", ylabel="p [MPa]")
+    elif {"eps1", "s1"} <= set(ref):
+        ax.plot([100 * v for v in sim["eps1"]], [v / 1e6 for v in sim["s1"]], label="simulated eps1")
+        ax.plot([100 * v for v in sim["eps2"]], [v / 1e6 for v in sim["s1"]], label="simulated eps2")
+        ax.plot([100 * v for v in ref["eps1"]], [v / 1e6 for v in ref["s1"]], "k:",
+                label="reference eps1")
+        if "eps2" in ref:
+            ax.plot([100 * v for v in ref["eps2"]], [v / 1e6 for v in ref["s1"]], "k-.",
+                    label="reference eps2")
+        ax.set(xlabel="strain [%]", ylabel="s1 [MPa]")
+    else:
+        raise SystemExit(f"{reference}: columns {sorted(ref)}; allowed: ev,p or eps1,eps2,s1,...")
+    ax.set_title(f"{name}: simulated and reference")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return figure_uri(fig)
+
+
+def limit_state_figure(tests):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    shown = False
+    for t in tests:
+        s = t.get("summary", {})
+        if "transition_p" not in s:
+            continue
+        found = s.get("transition_found", True)
+        ax.plot([s["transition_p"] / 1e6], [s["transition_q"] / 1e6], "o",
+                mfc="C0" if found else "none", mec="C0")
+        ax.annotate(t["name"], (s["transition_p"] / 1e6, s["transition_q"] / 1e6), fontsize=7)
+        shown = True
+    if not shown:
+        plt.close(fig)
+        return None
+    ax.set(xlabel="p [MPa]", ylabel="q [MPa]",
+           title="contraction-dilatancy transition (open: not reached yet)")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    fig.tight_layout()
+    return figure_uri(fig)
+
+
+def cell(v, scale):
+    if isinstance(v, bool) or v is None:
+        return html.escape(str(v)) if v is not None else ""
+    if isinstance(v, (int, float)):
+        x = v * scale
+        return f"{x:.4g}" if isinstance(v, float) else str(int(x))
+    return html.escape(str(v))
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    root = sys.argv[1]
+    campaign = json.load(open(os.path.join(root, "campaign.json")))
+    tests = campaign["tests"]
+    material = {}
+    for t in tests:
+        folder = os.path.join(root, t["folder"])
+        if os.path.exists(os.path.join(folder, "summary.json")):
+            t["summary"] = json.load(open(os.path.join(folder, "summary.json")))
+            if not os.path.exists(os.path.join(folder, "plots", "overview.png")):
+                subprocess.run([sys.executable, os.path.join(HERE, "plot_run.py"), folder],
+                               check=True, stdout=subprocess.DEVNULL)
+            if not material:
+                with open(os.path.join(folder, "config.resolved.toml"), "rb") as f:
+                    resolved = tomllib.load(f)
+                material = resolved["material"]
+    out = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>demcrete campaign</title>",
+           "<style>body{font-family:sans-serif;margin:2em;max-width:1300px}"
+           "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;"
+           "padding:2px 8px;text-align:right}th{background:#eee}img{width:420px;margin:4px}"
+           ".failed{color:#b00}</style></head><body>",
+           "<h1>demcrete campaign</h1>",
+           f"<p>{html.escape(campaign['campaign'])}; sample {html.escape(campaign['sample'])}; "
+           f"{campaign['jobs']} runs at a time, {campaign['threads_per_run']} thread(s) each.</p>",
+           "<h2>Local parameters</h2><table><tr><th>key</th><th>value</th></tr>"]
+    for k, v in material.items():
+        out.append(f"<tr><td>{html.escape(k)}</td><td>{html.escape(str(v))}</td></tr>")
+    out.append("</table><h2>Results</h2><table><tr><th>test</th><th>protocol</th><th>status</th>")
+    out += [f"<th>{html.escape(label)}</th>" for _, label, _ in RESULTS]
+    out.append("</tr>")
+    for t in tests:
+        s = t.get("summary", {})
+        status = "ok" if t["status"] == 0 else f"<span class='failed'>failed ({t['status']})</span>"
+        out.append(f"<tr><td>{html.escape(t['name'])}</td><td>{html.escape(s.get('protocol', ''))}"
+                   f"</td><td>{status}</td>")
+        out += [f"<td>{cell(s.get(key), scale)}</td>" for key, _, scale in RESULTS]
+        out.append("</tr>")
+    out.append("</table>")
+    limit = limit_state_figure(tests)
+    if limit:
+        out.append(f"<h2>Limit states</h2><img alt='limit states' src='{limit}'>")
+    for t in tests:
+        out.append(f"<h2>{html.escape(t['name'])}</h2>")
+        if "summary" not in t:
+            out.append(f"<p class='failed'>No results: see {html.escape(t['folder'])}/run.log.</p>")
+            continue
+        folder = os.path.join(root, t["folder"])
+        for plot in TEST_PLOTS:
+            out.append(f"<img alt='{plot}' src='{embed(os.path.join(folder, 'plots', plot + '.png'))}'>")
+        if t.get("reference"):
+            uri = reference_figure(t["name"], folder, t["reference"])
+            out.append(f"<img alt='reference' src='{uri}'>")
+    out.append("<script>window.addEventListener('load',function(){var i=document.images,n=0;"
+               "for(var k=0;k<i.length;k++)if(i[k].complete&&i[k].naturalWidth>0)n++;"
+               "document.body.setAttribute('data-images-ok',n+'/'+i.length);});</script>")
+    out.append("</body></html>")
+    target = os.path.join(root, "report.html")
+    with open(target + ".tmp", "w") as f:
+        f.write("\n".join(out))
+    os.replace(target + ".tmp", target)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# `demcrete campaign` end to end on a 300-sphere sample: three tests (one with a
+# reference curve) run from one saved sample as parallel processes; report.html holds
+# every test's plots, the limit states and the reference beside the simulation, and every
+# image loads in headless Chromium (and decodes without it); bad campaigns are refused
+# before anything runs.
+set -u
+bin=$1
+root=$2
+source "$(dirname "$0")/common.sh"
+
+cat > "$work/c.toml" <<'TOML'
+[pack]
+n_particles = 300
+box = ["20 mm", "40 mm", "20 mm"]
+compacity = 0.55
+seed = 2
+[simulation]
+record_interval = 20
+[output]
+snapshots = false
+[[test]]
+name = "tension"
+[test.protocol]
+type = "uniaxial-tension"
+strain_rate = "2 1/s"
+[[test]]
+name = "hydrostatic"
+reference = "hydro_ref.csv"
+[test.protocol]
+type = "hydrostatic"
+p_max = "50 MPa"
+pressure_rate = "200 GPa/s"
+[[test]]
+name = "triaxial_10"
+[test.protocol]
+type = "triaxial"
+confinement = "10 MPa"
+axial_strain_limit = 0.003
+TOML
+printf '# hydrostatic: p versus ev\nev,p\n0.000,0\n0.004,20e6\n0.008,50e6\n' > "$work/hydro_ref.csv"
+"$bin" campaign "$work/c.toml" --out "$work/out" > "$work/stdout" 2> "$work/log" ||
+  fail "campaign failed: $(tail -5 "$work/log")"
+grep -q 'report.html' "$work/stdout" || fail "no report path printed"
+for t in tension hydrostatic triaxial_10; do
+  [ -s "$work/out/$t/summary.json" ] || fail "$t: no summary"
+  grep -q "$work/out/sample.sample" "$work/out/$t/config.resolved.toml" ||
+    fail "$t did not run on the campaign's sample"
+  [ -s "$work/out/$t/plots/stress_strain.png" ] || fail "$t: no plots"
+done
+[ "$(grep -c 'started' "$work/log")" -eq 3 ] || fail "not 3 runs started"
+report="$work/out/report.html"
+for text in "Local parameters" "Limit states" "interaction_range" "tension" "triaxial_10"; do
+  grep -q "$text" "$report" || fail "report lacks '$text'"
+done
+grep -q "alt='reference'" "$report" || fail "report lacks the reference plot"
+images=$(/usr/bin/python3 "$root/tests/regression/report_check.py" "$report") ||
+  fail "report images: $images"
+[ "$images" -eq 14 ] || fail "report has $images images, 14 expected (limit states, 3 x 4, reference)"
+if command -v chromium > /dev/null; then
+  loaded=$(timeout 120 chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=5000 \
+    --dump-dom "file://$report" 2> /dev/null | grep -o 'data-images-ok="[^"]*"')
+  [ "$loaded" = "data-images-ok=\"$images/$images\"" ] || fail "Chromium loaded $loaded of $images"
+fi
+
+# refused before anything runs: a bad protocol key names the test
+sed 's/^confinement = .*/confinement = "10 mm"/' "$work/c.toml" > "$work/bad.toml"
+"$bin" campaign "$work/bad.toml" --out "$work/bad" 2> "$work/stderr" && fail "bad campaign ran"
+grep -q 'test\[2\] "triaxial_10": protocol.confinement = "10 mm"' "$work/stderr" ||
+  fail "error: $(cat "$work/stderr")"
+[ ! -e "$work/bad/tension/summary.json" ] || fail "a test ran before the check"
+echo "campaign: ok"
