@@ -23,11 +23,13 @@
 
 #include "app/commands.hpp"
 #include "record/atomic_file.hpp"
+#include "record/sample_report.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/pack_config.hpp"
 #include "setup/packing.hpp"
 #include "setup/run_config.hpp"
 #include "setup/sample_file.hpp"
+#include "setup/sample_measures.hpp"
 
 extern char** environ;
 
@@ -129,10 +131,14 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
 
   // the sample, once: generated and saved, or the file given
   toml::table sampleEntry;
+  Sample sample;
+  double meanLinks = defaultMeanLinks;
   if (pack) {
     const PackConfig c = readPackTable(pack);
     fs::create_directories(dir);
-    writeSample(dir / "sample.sample", generatePacking(c.settings));
+    sample = generatePacking(c.settings);
+    writeSample(dir / "sample.sample", sample);
+    meanLinks = c.mean_links;
     sampleEntry = toml::table{{"file", fs::absolute(dir / "sample.sample").string()},
                               {"mean_links", c.mean_links}};
   } else if (sampleTable) {
@@ -141,10 +147,14 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
       fs::path path = f->as_string()->get();
       if (path.is_relative()) path = campaignFile.parent_path() / path;
       sampleEntry.insert_or_assign("file", fs::absolute(path).string());
+      sample = readSample(path);
     }
+    meanLinks = sampleEntry["mean_links"].value_or(defaultMeanLinks);
   } else {
     throw ConfigError("sample is missing; allowed: a [sample] table with file, or a [pack] table");
   }
+  // the sample's report for the campaign's report (radii, link orientations: figs. 9-10)
+  writeFileAtomically(dir / "sample.json", toJson(measureSample(sample, meanLinks)).dump(2) + "\n");
   for (std::size_t i = 0; i < list.size(); ++i) {
     configs[i].insert("sample", sampleEntry);
     std::ostringstream text;

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Write DIR/report.html for a `demcrete campaign` folder: the parameter table, each
-test's results and plots, the limit-state points of the triaxial tests in the (p, q)
+test's results and plots, the sample's radius and link-orientation histograms, the
+limit-state points of the triaxial tests in the (p, q)
 plane, and, where a test names a reference curve (CSV, ../shared/reference/README.md
 format), the experimental curve beside the simulated one. Self-contained: every image is
 embedded. A script in the page records how many images loaded (body data-images-ok).
@@ -145,6 +146,16 @@ def main():
         out += [f"<td>{cell(s.get(key), scale)}</td>" for key, _, scale in RESULTS]
         out.append("</tr>")
     out.append("</table>")
+    sample_json = os.path.join(root, "sample.json")
+    if os.path.exists(sample_json):
+        sample = json.load(open(sample_json))
+        subprocess.run([sys.executable, os.path.join(HERE, "plot_sample.py"), sample_json,
+                        os.path.join(root, "sample.png")], check=True, stdout=subprocess.DEVNULL)
+        out.append(f"<h2>Sample</h2><p>{sample['n_particles']} spheres, compacity "
+                   f"{sample['compacity']:.4f}, gamma {sample['interaction_range']:.4f} for "
+                   f"{sample['mean_links']:.2f} links per sphere, isotropy "
+                   f"{sample['isotropy']:.4f} (0: isotropic).</p>")
+        out.append(f"<img alt='sample' src='{embed(os.path.join(root, 'sample.png'))}'>")
     limit = limit_state_figure(tests)
     if limit:
         out.append(f"<h2>Limit states</h2><img alt='limit states' src='{limit}'>")

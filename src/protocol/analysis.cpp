@@ -99,6 +99,7 @@ TestResults analyse(const Protocol& protocol, const RunLog& log) {
       r.transition_found = most != &log.rows[stage->firstRow + stage->rows - 1];
       r.transition_p = most->p;
       r.transition_q = most->q;
+      r.transition_ev = most->ev;
       r.transition_eps1 = most->strain[0];
     }
   }

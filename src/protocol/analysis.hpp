@@ -19,7 +19,7 @@ struct TestResults {
   std::optional<double> confinement;
   std::optional<double> p_reached, ev_at_p_reached;  // hydrostatic [Pa], [-]
   // contraction-dilatancy transition: the largest ev of the deviatoric stage
-  std::optional<double> transition_p, transition_q, transition_eps1;
+  std::optional<double> transition_p, transition_q, transition_ev, transition_eps1;
   std::optional<bool> transition_found;  // false: ev still rose at the stage's end
   std::string modulusBasis;              // what the fitted E and nu used
 };

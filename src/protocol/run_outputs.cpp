@@ -70,6 +70,7 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
   put(j, "ev_at_p_reached", r.ev_at_p_reached);
   put(j, "transition_p", r.transition_p);
   put(j, "transition_q", r.transition_q);
+  put(j, "transition_ev", r.transition_ev);
   put(j, "transition_eps1", r.transition_eps1);
   put(j, "transition_found", r.transition_found);
 

@@ -50,13 +50,13 @@ for t in tension hydrostatic triaxial_10; do
 done
 [ "$(grep -c 'started' "$work/log")" -eq 3 ] || fail "not 3 runs started"
 report="$work/out/report.html"
-for text in "Local parameters" "Limit states" "interaction_range" "tension" "triaxial_10"; do
+for text in "Local parameters" "Limit states" "Sample" "isotropy" "interaction_range" "tension" "triaxial_10"; do
   grep -q "$text" "$report" || fail "report lacks '$text'"
 done
 grep -q "alt='reference'" "$report" || fail "report lacks the reference plot"
 images=$(/usr/bin/python3 "$root/tests/regression/report_check.py" "$report") ||
   fail "report images: $images"
-[ "$images" -eq 14 ] || fail "report has $images images, 14 expected (limit states, 3 x 4, reference)"
+[ "$images" -eq 15 ] || fail "report has $images images, 15 expected (sample, limit states, 3 x 4, reference)"
 if command -v chromium > /dev/null; then
   loaded=$(timeout 120 chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=5000 \
     --dump-dom "file://$report" 2> /dev/null | grep -o 'data-images-ok="[^"]*"')
