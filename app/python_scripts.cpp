@@ -4,6 +4,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -25,7 +26,7 @@ std::string fromEnvironment(const char* name, const std::string& fallback) {
   return value && *value ? value : fallback;
 }
 
-// runs SCRIPT ARG with the interpreter; its output goes to ours
+// runs SCRIPT ARG with the interpreter
 void runScript(const std::string& name, const std::string& arg) {
   const std::string python = fromEnvironment("DEMCRETE_PYTHON", "/usr/bin/python3");
   const std::string script = fromEnvironment("DEMCRETE_SCRIPTS", DEMCRETE_SCRIPT_DIR) + "/" + name;
@@ -33,9 +34,15 @@ void runScript(const std::string& name, const std::string& arg) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // what the script prints is a message, not a result: it goes to stderr, after ours
+  std::fflush(stdout);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, 2, 1);
   pid_t pid = 0;
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error(fmt::format("cannot start {}", python));
+  const int rc = posix_spawn(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}", python));
   int status = 0;
   if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error(

@@ -30,6 +30,8 @@ for col in step time eps1 eps2 eps3 ev s1 s2 s3 p q n_tension n_softening n_comp
   n_compression_hardening n_contact n_broken unbalanced; do
   echo ",$header," | grep -q ",$col," || fail "curve.csv has no column $col"
 done
+/usr/bin/python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$work/stdout.json" ||
+  fail "stdout is not the summary JSON alone: $(head -c 200 "$work/stdout.json")"
 for key in protocol n_particles n_links dt steps wall_s threads sigma_t eps1_at_peak young \
   poisson stages; do
   grep -q "\"$key\":" "$work/a/summary.json" || fail "summary has no $key"
