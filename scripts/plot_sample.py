@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Plot a sample report of `demcrete pack` (its JSON on stdout): the radius histogram and
-the link orientation histogram (the paper's figs. 9 and 10).
+the link orientation histogram (the paper's figs. 9 and 10), as PNG and SVG.
 Usage: /usr/bin/python3 scripts/plot_sample.py REPORT.json [OUT.png]"""
 import json
 import sys
@@ -39,6 +39,7 @@ def main():
     )
     fig.tight_layout()
     fig.savefig(target, dpi=110)
+    fig.savefig(target.rsplit(".", 1)[0] + ".svg")  # and a vector copy beside it
     print(target)
 
 
