@@ -51,10 +51,12 @@ double lateralStress(const PlateReading& r) { return 0.5 * (r.stress[1] + r.stre
 double stageFraction(const Stage& stage, const Ramp& axial, const Ramp& lateral,
                      double strainIncrement) {
   double f = 0;
-  for (const auto& [goal, ramp] : {std::pair{&stage.axial, &axial}, {&stage.lateral, &lateral}})
-    if (goal->drive == AxisGoal::Drive::stress && ramp->amplitude > 0 &&
-        goal->stress < std::numeric_limits<double>::max())
-      f = std::max(f, 1.0 - std::abs(ramp->final - ramp->target) / ramp->amplitude);
+  // a ramp measures progress only where reaching it ends the stage (not a held confinement)
+  if (stage.stop.stressReached)
+    for (const auto& [goal, ramp] : {std::pair{&stage.axial, &axial}, {&stage.lateral, &lateral}})
+      if (goal->drive == AxisGoal::Drive::stress && ramp->amplitude > 0 &&
+          goal->stress < std::numeric_limits<double>::max())
+        f = std::max(f, 1.0 - std::abs(ramp->final - ramp->target) / ramp->amplitude);
   if (std::isfinite(stage.stop.axialStrain))
     f = std::max(f, std::abs(strainIncrement) / stage.stop.axialStrain);
   return std::clamp(f, 0.0, 1.0);
