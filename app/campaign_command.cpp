@@ -5,15 +5,19 @@
 // [[test]] per test: name, an optional reference curve (CSV, ../shared/reference format,
 // relative to the campaign file) and its [test.protocol] table.
 #include <fcntl.h>
+#include <sched.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -51,6 +55,36 @@ bool validName(const std::string& n) {
   return !n.empty() && std::all_of(n.begin(), n.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
   });
+}
+
+// a reference curve's header: ev,p (hydrostatic) or eps1,...,s1 (triaxial), as
+// ../shared/reference/README.md says
+void checkReference(const fs::path& file, std::size_t i) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line) && (line.empty() || line[0] == '#')) {
+  }
+  std::set<std::string> columns;
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) {
+    c.erase(0, c.find_first_not_of(" \t\r"));
+    c.erase(c.find_last_not_of(" \t\r") + 1);
+    columns.insert(c);
+  }
+  const bool hydrostatic = columns.contains("ev") && columns.contains("p");
+  const bool triaxial = columns.contains("eps1") && columns.contains("s1");
+  if (!hydrostatic && !triaxial)
+    throw ConfigError(fmt::format(
+        "test[{}].reference = \"{}\": header \"{}\"; allowed: a CSV with the columns ev,p or "
+        "eps1,eps2,s1,confinement",
+        i, file.string(), line));
+}
+
+// the cores this process may run on (its affinity), at least 1
+int usableCores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return int(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
@@ -111,6 +145,7 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
         throw ConfigError(
             fmt::format("test[{}].reference = \"{}\": no such file", i, test.reference.string()));
       test.reference = fs::absolute(test.reference);
+      checkReference(test.reference, i);
     }
     const toml::table* protocol = r.subtable("protocol");
     if (!protocol)
@@ -129,32 +164,28 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
     list.push_back(test);
   }
 
-  // the sample, once: generated and saved, or the file given
+  // where the sample will be: generated and saved, or the file given
   toml::table sampleEntry;
-  Sample sample;
-  double meanLinks = defaultMeanLinks;
+  std::optional<PackConfig> packConfig;
+  fs::path sampleFile;
   if (pack) {
-    const PackConfig c = readPackTable(pack);
-    fs::create_directories(dir);
-    sample = generatePacking(c.settings);
-    writeSample(dir / "sample.sample", sample);
-    meanLinks = c.mean_links;
-    sampleEntry = toml::table{{"file", fs::absolute(dir / "sample.sample").string()},
-                              {"mean_links", c.mean_links}};
+    packConfig = readPackTable(pack);
+    sampleFile = fs::absolute(dir / "sample.sample");
+    sampleEntry =
+        toml::table{{"file", sampleFile.string()}, {"mean_links", packConfig->mean_links}};
   } else if (sampleTable) {
     sampleEntry = *sampleTable;
-    if (const auto* f = sampleTable->get("file"); f && f->is_string()) {
-      fs::path path = f->as_string()->get();
-      if (path.is_relative()) path = campaignFile.parent_path() / path;
-      sampleEntry.insert_or_assign("file", fs::absolute(path).string());
-      sample = readSample(path);
-    }
-    meanLinks = sampleEntry["mean_links"].value_or(defaultMeanLinks);
+    const auto* f = sampleTable->get("file");
+    if (!f || !f->is_string())
+      throw ConfigError("sample.file is missing; allowed: the path of a demcrete sample file");
+    sampleFile = f->as_string()->get();
+    if (sampleFile.is_relative()) sampleFile = campaignFile.parent_path() / sampleFile;
+    sampleFile = fs::absolute(sampleFile);
+    sampleEntry.insert_or_assign("file", sampleFile.string());
   } else {
     throw ConfigError("sample is missing; allowed: a [sample] table with file, or a [pack] table");
   }
-  // the sample's report for the campaign's report (radii, link orientations: figs. 9-10)
-  writeFileAtomically(dir / "sample.json", toJson(measureSample(sample, meanLinks)).dump(2) + "\n");
+  // every test's config, checked as `run` will read it, before anything is made or run
   for (std::size_t i = 0; i < list.size(); ++i) {
     configs[i].insert("sample", sampleEntry);
     std::ostringstream text;
@@ -166,9 +197,14 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
       throw ConfigError(fmt::format("test[{}] \"{}\": {}", i, list[i].name, e.what()));
     }
   }
+  // the sample, once, and its report for the campaign's report (figs. 9-10)
+  const Sample sample = packConfig ? generatePacking(packConfig->settings) : readSample(sampleFile);
+  if (packConfig) writeSample(sampleFile, sample);
+  const double meanLinks = sampleEntry["mean_links"].value_or(defaultMeanLinks);
+  writeFileAtomically(dir / "sample.json", toJson(measureSample(sample, meanLinks)).dump(2) + "\n");
 
   // the runs: independent processes, a thread each unless there are fewer tests than cores
-  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = usableCores();
   const int parallel = std::min<int>(jobs > 0 ? jobs : cores, int(list.size()));
   const int threads = std::max(1, cores / parallel);
   const std::string self = fs::read_symlink("/proc/self/exe").string();
@@ -176,20 +212,30 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
   std::size_t next = 0;
   while (next < list.size() || !running.empty()) {
     while (next < list.size() && int(running.size()) < parallel) {
-      const CampaignTest& t = list[next];
-      const pid_t pid = spawn({self, "run", (t.folder / "config.toml").string(), "--out",
-                               t.folder.string(), "--threads", std::to_string(threads)},
-                              t.folder / "run.json", t.folder / "run.log");
-      std::fprintf(stderr, "campaign: %s started (%d threads)\n", t.name.c_str(), threads);
-      running[pid] = {next++, Clock::now()};
+      CampaignTest& t = list[next];
+      try {
+        const pid_t pid = spawn({self, "run", (t.folder / "config.toml").string(), "--out",
+                                 t.folder.string(), "--threads", std::to_string(threads)},
+                                t.folder / "run.json", t.folder / "run.log");
+        std::fprintf(stderr, "campaign: %s started (%d threads)\n", t.name.c_str(), threads);
+        running[pid] = {next, Clock::now()};
+      } catch (const std::exception& e) {  // this test fails; the others go on
+        std::fprintf(stderr, "campaign: %s not started: %s\n", t.name.c_str(), e.what());
+        t.status = 127;
+      }
+      ++next;
     }
+    if (running.empty()) continue;
     int status = 0;
     const pid_t done = waitpid(-1, &status, 0);
-    if (done < 0) throw std::runtime_error("campaign: lost a run");
+    if (done < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("campaign: lost its runs");
+    }
     const auto it = running.find(done);
     if (it == running.end()) continue;
     CampaignTest& t = list[it->second.first];
-    t.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    t.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     t.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
     std::fprintf(stderr, "campaign: %s %s in %.1f s\n", t.name.c_str(),
                  t.status == 0 ? "done" : "FAILED (see its run.log)", t.wall);

@@ -2,8 +2,8 @@
 """Plot a `demcrete run` folder (its curve.csv and summary.json) into DIR/plots/, each as
 PNG and SVG: stress_strain (s1 versus eps1 and the lateral strains, paper figs. 12, 14),
 q_eps1, p_ev (fig. 13), ev_eps1, states (interaction-state counts and broken links versus
-eps1, figs. 20-21), unbalanced (the unbalanced-force ratio), and overview.png with the
-first four. Plate-based strains solid, interior strains dashed; compression positive.
+eps1, figs. 20-21), unbalanced (the unbalanced-force ratio), and overview.png with
+stress_strain, p_ev, ev_eps1 and states. Plate-based strains solid, interior strains dashed; compression positive.
 Usage: /usr/bin/python3 scripts/plot_run.py DIR"""
 import csv
 import json

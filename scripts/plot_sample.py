@@ -3,6 +3,7 @@
 the link orientation histogram (the paper's figs. 9 and 10), as PNG and SVG.
 Usage: /usr/bin/python3 scripts/plot_sample.py REPORT.json [OUT.png]"""
 import json
+import os
 import sys
 
 import matplotlib
@@ -39,7 +40,7 @@ def main():
     )
     fig.tight_layout()
     fig.savefig(target, dpi=110)
-    fig.savefig(target.rsplit(".", 1)[0] + ".svg")  # and a vector copy beside it
+    fig.savefig(os.path.splitext(target)[0] + ".svg")  # and a vector copy beside it
     print(target)
 
 

@@ -46,7 +46,7 @@ def figure_uri(fig):
 def read_csv(path):
     with open(path, newline="") as f:
         rows = [r for r in csv.reader(f) if r and not r[0].lstrip().startswith("#")]
-    header, data = rows[0], rows[1:]
+    header, data = [h.strip() for h in rows[0]], rows[1:]
     return {k: [float(r[i]) for r in data] for i, k in enumerate(header) if k != "stage"}
 
 
@@ -115,9 +115,11 @@ def main():
     material = {}
     for t in tests:
         folder = os.path.join(root, t["folder"])
-        if os.path.exists(os.path.join(folder, "summary.json")):
+        # a failed test shows no results: its folder may hold an earlier run's
+        if t["status"] == 0 and os.path.exists(os.path.join(folder, "summary.json")):
             t["summary"] = json.load(open(os.path.join(folder, "summary.json")))
-            if not os.path.exists(os.path.join(folder, "plots", "overview.png")):
+            plots = [os.path.join(folder, "plots", p + ".png") for p in TEST_PLOTS]
+            if not all(os.path.exists(p) for p in plots):
                 subprocess.run([sys.executable, os.path.join(HERE, "plot_run.py"), folder],
                                check=True, stdout=subprocess.DEVNULL)
             if not material:

@@ -69,4 +69,9 @@ sed 's/^confinement = .*/confinement = "10 mm"/' "$work/c.toml" > "$work/bad.tom
 grep -q 'test\[2\] "triaxial_10": protocol.confinement = "10 mm"' "$work/stderr" ||
   fail "error: $(cat "$work/stderr")"
 [ ! -e "$work/bad/tension/summary.json" ] || fail "a test ran before the check"
+[ ! -e "$work/bad/sample.sample" ] || fail "the sample was made before the check"
+printf 'strain,stress\n0,0\n' > "$work/hydro_ref.csv"
+"$bin" campaign "$work/c.toml" --out "$work/bad2" 2> "$work/stderr" && fail "bad reference ran"
+grep -q 'test\[1\].reference = .*hydro_ref.csv": header "strain,stress"; allowed: .*ev,p' \
+  "$work/stderr" || fail "reference error: $(cat "$work/stderr")"
 echo "campaign: ok"
