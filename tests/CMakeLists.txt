@@ -37,18 +37,12 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp)
 endif()
 
-add_test(NAME cli.law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/law_cli.sh
-         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.law PROPERTIES LABELS regression)
-add_test(NAME cli.pack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/pack_cli.sh
-         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.pack PROPERTIES LABELS regression)
-add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/bench_cli.sh
-         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.bench PROPERTIES LABELS regression)
-add_test(NAME cli.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_cli.sh
-         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.run PROPERTIES LABELS regression)
-add_test(NAME cli.campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/campaign_cli.sh
-         $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.campaign PROPERTIES LABELS regression)
+# the command-line scripts: each gets the binary and the source folder
+function(demcrete_cli_test name)
+  add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/${name}_cli.sh
+           $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS regression)
+endfunction()
+foreach(name law pack bench run campaign)
+  demcrete_cli_test(${name})
+endforeach()

@@ -9,12 +9,7 @@ bin=$1
 root=$2
 source "$(dirname "$0")/common.sh"
 
-cat > "$work/c.toml" <<'TOML'
-[pack]
-n_particles = 300
-box = ["20 mm", "40 mm", "20 mm"]
-compacity = 0.55
-seed = 2
+{ tiny_pack; cat <<'TOML'; } > "$work/c.toml"
 [simulation]
 record_interval = 20
 [output]

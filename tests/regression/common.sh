@@ -19,3 +19,8 @@ expect_refused() {
   cmp -s "$kept" "$work/kept.copy" || fail "failed run changed the earlier output"
   ! ls "$work" | grep -q '\.tmp' || fail "temporary file left behind"
 }
+
+# tiny_pack: the [pack] table of a 300-sphere sample that packs in a fraction of a second
+tiny_pack() {
+  printf '[pack]\nn_particles = 300\nbox = ["20 mm", "40 mm", "20 mm"]\ncompacity = 0.55\nseed = 2\n'
+}
