@@ -163,6 +163,27 @@ TEST(LabTests, TriaxialHoldsTheConfinementAndEvMatchesTheBox) {
   EXPECT_GT(run.results.peak_q.value(), 10e6);
 }
 
+TEST(LabTests, TriaxialStressLoadingFollowsItsRate) {
+  ProtocolConfig c = protocolOf("triaxial");
+  c.confinement = 10e6;
+  c.loading = "stress";
+  c.axial_stress_rate = 20e9;  // Pa/s
+  c.axial_strain_limit = 5e-4;
+  const LabRun run = runLab(c, elasticOnly());
+  const StageLog& dev = run.log.stages.at(1);
+  EXPECT_EQ(dev.stoppedBy, "axial strain limit");
+  const MacroState& first = run.log.rows[dev.firstRow];
+  double worst = 0;
+  for (std::size_t k = dev.firstRow + dev.rows / 4; k < dev.firstRow + dev.rows; ++k) {
+    const MacroState& m = run.log.rows[k];
+    const double expected = c.axial_stress_rate * (m.time - first.time);
+    worst = std::max(worst, std::abs(m.q - first.q - expected) / expected);
+  }
+  std::printf("stress loading: q - q0 off the ramp by at most %.2e of it over %lld steps\n", worst,
+              static_cast<long long>(dev.steps));
+  EXPECT_LT(worst, 0.02);
+}
+
 TEST(LabTests, UniaxialTensionBreaksLinksPastAPeak) {
   ProtocolConfig c = protocolOf("uniaxial-tension");
   c.strain_rate = 1.0;
