@@ -36,6 +36,11 @@ TEST(LabTests, ElasticModuliConvergeAsTheStrainRateHalves) {
   EXPECT_NEAR(*fast.results.young / *slow.results.young, 1.0, 0.02);
   EXPECT_NEAR(*fast.results.poisson / *slow.results.poisson, 1.0, 0.02);
   EXPECT_EQ(slow.log.stages.at(0).stoppedBy, "axial strain limit");
+  // the lateral plates are removed: they carry nothing from the first step on
+  for (const MacroState& m : slow.log.rows) {
+    ASSERT_EQ(m.stress[1], 0.0) << "step " << m.step;
+    ASSERT_EQ(m.stress[2], 0.0) << "step " << m.step;
+  }
 }
 
 TEST(LabTests, ElasticModuliMoveWithAlphaAndBeta) {
