@@ -111,6 +111,26 @@ TEST(LabTests, HydrostaticIsLinearWithoutCompaction) {
   EXPECT_EQ(run.log.rows.back().counts[std::size_t(InteractionState::compressionHardening)], 0u);
 }
 
+TEST(LabTests, TriaxialUnloadingReturnsToTheConfinementThenToZero) {
+  ProtocolConfig c = protocolOf("triaxial");
+  c.confinement = 10e6;
+  c.axial_strain_limit = 5e-4;
+  c.unload = true;
+  const LabRun run = runLab(c, elasticOnly());
+  ASSERT_EQ(run.log.stages.size(), 4u);
+  for (const StageLog& s : {run.log.stages[0], run.log.stages[2], run.log.stages[3]})
+    EXPECT_EQ(s.stoppedBy, "stress reached") << s.name;
+  const MacroState& axialDone =
+      run.log.rows[run.log.stages[2].firstRow + run.log.stages[2].rows - 1];
+  EXPECT_NEAR(axialDone.stress[0], c.confinement, 0.01 * c.confinement);
+  EXPECT_NEAR(axialDone.q, 0.0, 0.02 * c.confinement);
+  const MacroState& last = run.log.rows.back();
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(last.stress[d], 0.0, 0.01 * c.confinement) << d;
+  // elastic links: the strains return near zero
+  EXPECT_LT(std::abs(last.interiorStrain[0]),
+            0.1 * run.log.rows[run.log.stages[2].firstRow].interiorStrain[0]);
+}
+
 TEST(LabTests, HydrostaticSlopeDropsAtCompactionAndRisesAtHighPressure) {
   ProtocolConfig c = protocolOf("hydrostatic");
   c.p_max = 650e6;
