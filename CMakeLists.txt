@@ -14,6 +14,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# NLopt's C++ build (Debian libnlopt-cxx-dev ships its config as nlopt_cxx/NLoptConfig.cmake)
+find_package(NLopt REQUIRED CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 if(DEMCRETE_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
@@ -55,16 +57,22 @@ add_library(demcrete_lib
   src/protocol/run_outputs.cpp
   src/protocol/snapshots.cpp
   src/record/vtk_polydata.cpp
+  src/calibrate/parameters.cpp
+  src/calibrate/target_curves.cpp
+  src/calibrate/calibration_config.cpp
+  src/calibrate/calibration_stages.cpp
+  src/calibrate/optimiser.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
+                      NLopt::nlopt_cxx)
 if(DEMCRETE_OPENMP)
   target_link_libraries(demcrete_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
   app/run_command.cpp app/python_scripts.cpp
-  app/campaign_command.cpp)
+  app/campaign_command.cpp app/child_runs.cpp app/calibrate_command.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}"
                                    DEMCRETE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")

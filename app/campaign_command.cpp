@@ -3,39 +3,31 @@
 // default), then DIR/report.html (scripts/report.py). The campaign file holds the shared
 // [sample] or [pack], [material], [simulation] and [output] tables of `run`, and one
 // [[test]] per test: name, an optional reference curve (CSV, ../shared/reference format,
-// relative to the campaign file) and its [test.protocol] table.
-#include <fcntl.h>
-#include <sched.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// relative to the campaign file), an optional role ("calibration": a test the parameters
+// were fitted on, "prediction": one they were not; the report shows them apart) and its
+// [test.protocol] table. [material] file = "calibrated.toml" takes a calibration's result.
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/child_runs.hpp"
 #include "app/commands.hpp"
 #include "record/atomic_file.hpp"
 #include "record/sample_report.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/material_config.hpp"
 #include "setup/pack_config.hpp"
 #include "setup/packing.hpp"
 #include "setup/run_config.hpp"
 #include "setup/sample_file.hpp"
 #include "setup/sample_measures.hpp"
-
-extern char** environ;
 
 namespace demcrete {
 
@@ -47,8 +39,9 @@ struct CampaignTest {
   std::string name;
   fs::path reference;  // empty: none
   fs::path folder;
-  int status = -1;  // exit status of its run
-  double wall = 0;  // [s]
+  std::string role;  // "calibration", "prediction" or "" (the report groups by it)
+  int status = -1;   // exit status of its run
+  double wall = 0;   // [s]
 };
 
 bool validName(const std::string& n) {
@@ -80,33 +73,9 @@ void checkReference(const fs::path& file, std::size_t i) {
         i, file.string(), line));
 }
 
-// the cores this process may run on (its affinity), at least 1
-int usableCores() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return int(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> copy = args;
-  std::vector<char*> argv;
-  for (std::string& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(fmt::format("campaign: cannot start {}", args[0]));
-  return pid;
-}
-
 }  // namespace
 
 int runCampaign(const std::string& file, const std::string& out, int jobs) {
-  using Clock = std::chrono::steady_clock;
   if (jobs < 0)
     throw ConfigError(fmt::format("campaign --jobs = {}: allowed: an integer > 0", jobs));
   const fs::path campaignFile = file, dir = out.empty() ? fs::path("out/campaign") : fs::path(out);
@@ -114,7 +83,8 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
   TableReader top(root, "");
   const toml::table* sampleTable = top.subtable("sample");
   const toml::table* pack = top.subtable("pack");
-  const toml::table* material = top.subtable("material");
+  const toml::table material =
+      expandMaterialTable(top.subtable("material"), campaignFile.parent_path());
   const toml::table* simulation = top.subtable("simulation");
   const toml::table* output = top.subtable("output");
   const toml::array* tests = top.array("test");
@@ -147,6 +117,7 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
       test.reference = fs::absolute(test.reference);
       checkReference(test.reference, i);
     }
+    test.role = r.choice("role", "", {"", "calibration", "prediction"});
     const toml::table* protocol = r.subtable("protocol");
     if (!protocol)
       throw ConfigError(
@@ -156,7 +127,7 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
     r.finish();
     test.folder = dir / test.name;
     toml::table config;
-    config.insert("material", material ? *material : toml::table{});
+    config.insert("material", material);
     config.insert("protocol", *protocol);
     if (simulation) config.insert("simulation", *simulation);
     if (output) config.insert("output", *output);
@@ -207,45 +178,38 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
   const int cores = usableCores();
   const int parallel = std::min<int>(jobs > 0 ? jobs : cores, int(list.size()));
   const int threads = std::max(1, cores / parallel);
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
-  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
-  std::size_t next = 0;
-  while (next < list.size() || !running.empty()) {
-    while (next < list.size() && int(running.size()) < parallel) {
-      CampaignTest& t = list[next];
-      try {
-        const pid_t pid = spawn({self, "run", (t.folder / "config.toml").string(), "--out",
-                                 t.folder.string(), "--threads", std::to_string(threads)},
-                                t.folder / "run.json", t.folder / "run.log");
-        std::fprintf(stderr, "campaign: %s started (%d threads)\n", t.name.c_str(), threads);
-        running[pid] = {next, Clock::now()};
-      } catch (const std::exception& e) {  // this test fails; the others go on
-        std::fprintf(stderr, "campaign: %s not started: %s\n", t.name.c_str(), e.what());
-        t.status = 127;
-      }
-      ++next;
-    }
-    if (running.empty()) continue;
-    int status = 0;
-    const pid_t done = waitpid(-1, &status, 0);
-    if (done < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("campaign: lost its runs");
-    }
-    const auto it = running.find(done);
-    if (it == running.end()) continue;
-    CampaignTest& t = list[it->second.first];
-    t.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    t.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
-    std::fprintf(stderr, "campaign: %s %s in %.1f s\n", t.name.c_str(),
-                 t.status == 0 ? "done" : "FAILED (see its run.log)", t.wall);
-    running.erase(it);
-  }
+  const std::string self = selfExecutable();
+  std::vector<ChildRun> runs;
+  for (const CampaignTest& t : list)
+    runs.push_back({{self, "run", (t.folder / "config.toml").string(), "--out", t.folder.string(),
+                     "--threads", std::to_string(threads)},
+                    t.folder / "run.json",
+                    t.folder / "run.log"});
+  runChildren(
+      runs, parallel,
+      [&](std::size_t i) {
+        std::fprintf(stderr, "campaign: %s started (%d threads)\n", list[i].name.c_str(), threads);
+      },
+      [&](std::size_t i) {
+        CampaignTest& t = list[i];
+        t.status = runs[i].status;
+        t.wall = runs[i].wall;
+        if (t.status == 127 && t.wall == 0)
+          std::fprintf(stderr, "campaign: %s not started\n", t.name.c_str());
+        else
+          std::fprintf(stderr, "campaign: %s %s in %.1f s\n", t.name.c_str(),
+                       t.status == 0 ? "done" : "FAILED (see its run.log)", t.wall);
+      });
 
   // what the report reads
   nlohmann::ordered_json j;
   j["campaign"] = fs::absolute(campaignFile).string();
   j["sample"] = sampleEntry["file"].value_or(std::string());
+  if (const toml::table* m = root["material"].as_table(); m && m->contains("file"))
+    j["material_file"] =
+        fs::absolute(campaignFile.parent_path() / m->get("file")->value_or(std::string()))
+            .lexically_normal()
+            .string();
   j["jobs"] = parallel;
   j["threads_per_run"] = threads;
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
@@ -254,6 +218,7 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
     entries.push_back({{"name", t.name},
                        {"folder", t.name},
                        {"reference", t.reference.string()},
+                       {"role", t.role},
                        {"status", t.status},
                        {"wall_s", t.wall}});
     failed += t.status != 0;

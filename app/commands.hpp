@@ -22,6 +22,13 @@ int runCampaign(const std::string& file, const std::string& out, int jobs);
 // DIR/report.html of a campaign folder, by scripts/report.py
 void makeReport(const std::string& dir);
 
+// out "" for out/calibration; jobs 0 for one per core
+int runCalibrate(const std::string& file, const std::string& out, int jobs);
+// DIR/report.html of a calibration folder, by scripts/calibration_report.py
+void makeCalibrationReport(const std::string& dir);
+// target values and curves from the model itself (the calibration config's [material])
+int runTargets(const std::string& file, const std::string& out, int jobs);
+
 struct BenchOptions {
   std::int64_t steps = 1000;
   int threads = 0;                 // 0: OpenMP's default

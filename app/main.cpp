@@ -55,6 +55,27 @@ int main(int argc, char** argv) {
   campaign->add_option("--out", campaignOut, "output folder (default out/campaign)");
   campaign->add_option("--jobs", campaignJobs, "tests at a time (default: one per core)");
 
+  std::string calibrateFile, calibrateOut;
+  int calibrateJobs = 0;
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate",
+      "fit the local parameters to lab targets, stage by stage; write calibrated.toml");
+  calibrate
+      ->add_option("config", calibrateFile,
+                   "calibration (TOML: [pack] or [sample], [material], [targets], [stages.*])")
+      ->required();
+  calibrate->add_option("--out", calibrateOut, "output folder (default out/calibration)");
+  calibrate->add_option("--jobs", calibrateJobs, "simulations at a time (default: one per core)");
+
+  std::string targetsFile, targetsOut;
+  int targetsJobs = 0;
+  CLI::App* targets = app.add_subcommand(
+      "targets", "make calibration targets with the model from a calibration config's [material]");
+  targets->add_option("config", targetsFile, "calibration config (its [material] is the truth)")
+      ->required();
+  targets->add_option("--out", targetsOut, "output folder (default out/targets)");
+  targets->add_option("--jobs", targetsJobs, "simulations at a time (default: one per core)");
+
   demcrete::BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand(
       "bench", "time full steps on the paper's 10,000-sphere sample; print JSON");
@@ -78,6 +99,9 @@ int main(int argc, char** argv) {
     if (run->parsed()) return demcrete::runRun(runConfig, runOut, runThreads, !noPlot);
     if (plot->parsed()) return demcrete::plotRun(plotDir);
     if (campaign->parsed()) return demcrete::runCampaign(campaignFile, campaignOut, campaignJobs);
+    if (calibrate->parsed())
+      return demcrete::runCalibrate(calibrateFile, calibrateOut, calibrateJobs);
+    if (targets->parsed()) return demcrete::runTargets(targetsFile, targetsOut, targetsJobs);
     if (benchCommand->parsed()) return demcrete::runBench(bench);
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());

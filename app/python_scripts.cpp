@@ -61,4 +61,6 @@ int plotRun(const std::string& dir) {
 
 void makeReport(const std::string& dir) { runScript("report.py", dir); }
 
+void makeCalibrationReport(const std::string& dir) { runScript("calibration_report.py", dir); }
+
 }  // namespace demcrete

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config clang-format clang libomp-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libnlopt-cxx-dev
   python3-numpy python3-matplotlib
   chromium          # the campaign report test loads report.html headless
 )

@@ -31,6 +31,12 @@ RESULTS = [("young", "E [GPa]", 1e-9), ("poisson", "nu [-]", 1), ("sigma_c", "si
            ("steps", "steps", 1), ("wall_s", "wall [s]", 1)]
 
 
+# the campaign's [[test]] roles, in the order the report shows them
+ROLES = [("calibration", "calibration (the tests of the paper's calibration)"),
+         ("prediction", "prediction (the calibrated parameters unchanged)"),
+         ("", "tests")]
+
+
 def embed(path):
     with open(path, "rb") as f:
         return "data:image/png;base64," + base64.b64encode(f.read()).decode()
@@ -134,20 +140,29 @@ def main():
            "<h1>demcrete campaign</h1>",
            f"<p>{html.escape(campaign['campaign'])}; sample {html.escape(campaign['sample'])}; "
            f"{campaign['jobs']} runs at a time, {campaign['threads_per_run']} thread(s) each.</p>",
-           "<h2>Local parameters</h2><table><tr><th>key</th><th>value</th></tr>"]
+           "<h2>Local parameters</h2>"]
+    if campaign.get("material_file"):
+        out.append(f"<p>From {html.escape(campaign['material_file'])} (a demcrete calibrate "
+                   "result); the prediction tests were not part of its calibration.</p>")
+    out.append("<table><tr><th>key</th><th>value</th></tr>")
     for k, v in material.items():
         out.append(f"<tr><td>{html.escape(k)}</td><td>{html.escape(str(v))}</td></tr>")
-    out.append("</table><h2>Results</h2><table><tr><th>test</th><th>protocol</th><th>status</th>")
-    out += [f"<th>{html.escape(label)}</th>" for _, label, _ in RESULTS]
-    out.append("</tr>")
-    for t in tests:
-        s = t.get("summary", {})
-        status = "ok" if t["status"] == 0 else f"<span class='failed'>failed ({t['status']})</span>"
-        out.append(f"<tr><td>{html.escape(t['name'])}</td><td>{html.escape(s.get('protocol', ''))}"
-                   f"</td><td>{status}</td>")
-        out += [f"<td>{cell(s.get(key), scale)}</td>" for key, _, scale in RESULTS]
-        out.append("</tr>")
     out.append("</table>")
+    groups = [(title, [t for t in tests if t.get("role", "") == role]) for role, title in ROLES]
+    groups = [(title, members) for title, members in groups if members]
+    for title, members in groups:
+        out.append(f"<h2>Results: {html.escape(title)}</h2><table><tr><th>test</th>"
+                   "<th>protocol</th><th>status</th>")
+        out += [f"<th>{html.escape(label)}</th>" for _, label, _ in RESULTS]
+        out.append("</tr>")
+        for t in members:
+            s = t.get("summary", {})
+            status = "ok" if t["status"] == 0 else f"<span class='failed'>failed ({t['status']})</span>"
+            out.append(f"<tr><td>{html.escape(t['name'])}</td><td>{html.escape(s.get('protocol', ''))}"
+                       f"</td><td>{status}</td>")
+            out += [f"<td>{cell(s.get(key), scale)}</td>" for key, _, scale in RESULTS]
+            out.append("</tr>")
+        out.append("</table>")
     sample_json = os.path.join(root, "sample.json")
     if os.path.exists(sample_json):
         sample = json.load(open(sample_json))
@@ -161,8 +176,8 @@ def main():
     limit = limit_state_figure(tests)
     if limit:
         out.append(f"<h2>Limit states</h2><img alt='limit states' src='{limit}'>")
-    for t in tests:
-        out.append(f"<h2>{html.escape(t['name'])}</h2>")
+    for t in [t for _, members in groups for t in members]:
+        out.append(f"<h2>{html.escape(t['name'])} ({html.escape(t.get('role') or 'test')})</h2>")
         if "summary" not in t:
             out.append(f"<p class='failed'>No results: see {html.escape(t['folder'])}/run.log.</p>")
             continue

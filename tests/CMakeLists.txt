@@ -31,6 +31,12 @@ demcrete_test(unit_tests unit
   unit/setup/run_config_test.cpp
   unit/protocol/interior_strain_test.cpp
 )
+demcrete_test(calibrate_tests unit
+  unit/calibrate/target_curves_test.cpp
+  unit/calibrate/optimiser_test.cpp
+  unit/calibrate/calibration_config_test.cpp
+  unit/calibrate/calibration_stages_test.cpp
+)
 
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
@@ -46,3 +52,11 @@ endfunction()
 foreach(name law pack bench run campaign)
   demcrete_cli_test(${name})
 endforeach()
+
+# the identifiability calibration runs about a hundred lab tests (a few minutes): once, in
+# the optimized gcc build (the clang preset turns it off: the same code)
+option(DEMCRETE_SLOW_TESTS "Run the identifiability calibration test" ON)
+if(DEMCRETE_SLOW_TESTS AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  demcrete_cli_test(calibrate)
+  set_tests_properties(cli.calibrate PROPERTIES LABELS "regression;slow" TIMEOUT 1500)
+endif()

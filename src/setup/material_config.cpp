@@ -54,6 +54,34 @@ Material readMaterial(const toml::table* table) {
   return m;
 }
 
+toml::table expandMaterialTable(const toml::table* table, const std::filesystem::path& configDir) {
+  if (!table) return {};
+  const toml::node* file = table->get("file");
+  if (!file) return *table;
+  if (!file->is_string())
+    throw ConfigError(
+        fmt::format("material.file = {}: allowed: the path of a TOML file with a [material] table",
+                    describe(*file)));
+  std::filesystem::path path = file->as_string()->get();
+  if (path.is_relative()) path = configDir / path;
+  const toml::table root = parseConfigFile(path.string());
+  const toml::table* base = root["material"].as_table();
+  if (!base)
+    throw ConfigError(
+        fmt::format("material.file = \"{}\": no [material] table in it; allowed: "
+                    "a file with one (a calibrated.toml)",
+                    path.string()));
+  if (base->contains("file"))
+    throw ConfigError(
+        fmt::format("material.file = \"{}\": its [material] has a file key too; "
+                    "allowed: one level",
+                    path.string()));
+  toml::table merged = *base;
+  for (const auto& [key, value] : *table)
+    if (key.str() != "file") merged.insert_or_assign(key.str(), value);
+  return merged;
+}
+
 toml::table materialTable(const Material& m) {
   return toml::table{
       {"young", m.young},

@@ -33,9 +33,9 @@ RunConfig readRunConfig(const std::filesystem::path& file) {
     c.meanLinks = c.pack->mean_links;
   }
 
-  const toml::table* material = top.subtable("material");
-  c.material = readMaterial(material);
-  c.interactionRangeGiven = material && material->contains("interaction_range");
+  const toml::table material = expandMaterialTable(top.subtable("material"), file.parent_path());
+  c.material = readMaterial(&material);
+  c.interactionRangeGiven = material.contains("interaction_range");
   c.protocol = readProtocolTable(top.subtable("protocol"));
 
   if (const toml::table* sim = top.subtable("simulation")) {

@@ -5,7 +5,8 @@
 //                interaction_range)
 //   or [pack]    the settings of `demcrete pack`: the sample is generated (bitwise the same
 //                for the same settings) and saved beside the results as sample.sample
-//   [material]   SPEC section 10 keys (setup/material_config.hpp)
+//   [material]   SPEC section 10 keys (setup/material_config.hpp); file = "calibrated.toml"
+//                reads the [material] of that file first, the other keys overriding it
 //   [protocol]   the lab test (setup/protocol_config.hpp)
 //   [simulation] time_step_safety (0.8: lab tests give the same curves as with 0.5 in
 //                40 % fewer steps, docs/PROTOCOLS.md), density_scaling (false), record_interval

@@ -9,13 +9,17 @@ bin=$1
 root=$2
 source "$(dirname "$0")/common.sh"
 
+printf '# a calibrate result\n[material]\ntensile_strength = "5 MPa"\n' > "$work/calibrated.toml"
 { tiny_pack; cat <<'TOML'; } > "$work/c.toml"
+[material]
+file = "calibrated.toml"
 [simulation]
 record_interval = 20
 [output]
 snapshots = false
 [[test]]
 name = "tension"
+role = "calibration"
 [test.protocol]
 type = "uniaxial-tension"
 strain_rate = "2 1/s"
@@ -28,6 +32,7 @@ p_max = "50 MPa"
 pressure_rate = "200 GPa/s"
 [[test]]
 name = "triaxial_10"
+role = "prediction"
 [test.protocol]
 type = "triaxial"
 confinement = "10 MPa"
@@ -44,11 +49,16 @@ for t in tension hydrostatic triaxial_10; do
   [ -s "$work/out/$t/plots/stress_strain.png" ] || fail "$t: no plots"
 done
 [ "$(grep -c 'started' "$work/log")" -eq 3 ] || fail "not 3 runs started"
+grep -q '^tensile_strength = 5000000' "$work/out/tension/config.resolved.toml" ||
+  fail "the tests did not take the [material] of calibrated.toml"
 report="$work/out/report.html"
 for text in "Local parameters" "Limit states" "Sample" "isotropy" "interaction_range" "tension" "triaxial_10"; do
   grep -q "$text" "$report" || fail "report lacks '$text'"
 done
 grep -q "alt='reference'" "$report" || fail "report lacks the reference plot"
+for group in "Results: calibration" "Results: prediction" "Results: tests" "calibrated.toml"; do
+  grep -q "$group" "$report" || fail "report lacks '$group'"
+done
 images=$(/usr/bin/python3 "$root/tests/regression/report_check.py" "$report") ||
   fail "report images: $images"
 [ "$images" -eq 15 ] || fail "report has $images images, 15 expected (sample, limit states, 3 x 4, reference)"

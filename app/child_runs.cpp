@@ -1,0 +1,89 @@
+#include "app/child_runs.hpp"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+
+extern char** environ;
+
+namespace demcrete {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> copy = args;
+  std::vector<char*> argv;
+  for (std::string& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}", args[0]));
+  return pid;
+}
+
+}  // namespace
+
+int usableCores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::string selfExecutable() { return fs::read_symlink("/proc/self/exe").string(); }
+
+void runChildren(std::vector<ChildRun>& runs, int parallel,
+                 const std::function<void(std::size_t)>& started,
+                 const std::function<void(std::size_t)>& finished) {
+  parallel = std::max(1, parallel);
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::size_t next = 0;
+  while (next < runs.size() || !running.empty()) {
+    while (next < runs.size() && int(running.size()) < parallel) {
+      ChildRun& r = runs[next];
+      try {
+        running[spawn(r.args, r.stdoutFile, r.stderrFile)] = {next, Clock::now()};
+        started(next);
+      } catch (const std::exception&) {  // this one fails; the others go on
+        r.status = 127;
+        finished(next);
+      }
+      ++next;
+    }
+    if (running.empty()) continue;
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, 0);
+    if (done < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("lost track of its child runs");
+    }
+    const auto it = running.find(done);
+    if (it == running.end()) continue;
+    ChildRun& r = runs[it->second.first];
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
+    const std::size_t index = it->second.first;
+    running.erase(it);
+    finished(index);
+  }
+}
+
+}  // namespace demcrete

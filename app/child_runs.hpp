@@ -1,0 +1,29 @@
+#pragma once
+// Child processes of demcrete (`demcrete run ...`), run up to N at a time: what campaign and
+// calibrate use to run independent simulations in parallel.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace demcrete {
+
+struct ChildRun {
+  std::vector<std::string> args;  // args[0]: the program
+  std::filesystem::path stdoutFile, stderrFile;
+  int status = -1;  // its exit status (128 + signal; 127: not started)
+  double wall = 0;  // [s]
+};
+
+// the cores this process may run on (its affinity), at least 1
+int usableCores();
+
+// this program, for child runs of itself
+std::string selfExecutable();
+
+// runs every child, `parallel` at a time; `started(i)` and `finished(i)` are told of each
+void runChildren(std::vector<ChildRun>& runs, int parallel,
+                 const std::function<void(std::size_t)>& started,
+                 const std::function<void(std::size_t)>& finished);
+
+}  // namespace demcrete
