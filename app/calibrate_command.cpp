@@ -232,6 +232,7 @@ std::vector<std::string> verificationTests(const Targets& t) {
 struct Verification {
   Achieved achieved;
   Json folders = Json::object();
+  std::int64_t links = 0;  // the sample's links, as its runs counted them
 };
 
 Verification verify(Evaluator& evaluator, const CalibrationConfig& c, const Material& m) {
@@ -246,6 +247,8 @@ Verification verify(Evaluator& evaluator, const CalibrationConfig& c, const Mate
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     runs[jobs[i].test] = out[i];
     v.folders[jobs[i].test] = folders[i];
+    if (out[i].ok && out[i].summary.contains("n_links"))
+      v.links = out[i].summary["n_links"].get<std::int64_t>();
     if (!out[i].ok) std::fprintf(stderr, "calibrate: verification: %s\n", out[i].error.c_str());
   }
   v.achieved = achievedValues(c.targets, runs, c.checkTolerance, c.curveTolerance);
@@ -486,9 +489,6 @@ Json targetsJson(const Targets& t) {
     j["transition_eps1"] = t.transition->eps1;
     j["confinement"] = t.transition->confinement;
   }
-  Json source = Json::object();
-  for (const auto& [k, v] : t.source) source[k] = v;
-  j["source"] = source;
   return j;
 }
 
@@ -564,11 +564,15 @@ int runCalibrate(const std::string& file, const std::string& out, int jobs) {
 
   Json j;
   j["config"] = c.file.string();
-  j["sample"] = {{"file", sampleFile.string()}, {"n_particles", sample.radius.size()}};
+  j["sample"] = {
+      {"file", sampleFile.string()}, {"n_particles", sample.radius.size()}, {"n_links", v.links}};
   j["tolerance"] = c.tolerance;
   j["check_tolerance"] = c.checkTolerance;
   j["curve_tolerance"] = c.curveTolerance;
   j["targets"] = targetsJson(c.targets);
+  Json sources = Json::object();
+  for (const auto& [k, where] : c.targets.source) sources[k] = where;
+  j["target_sources"] = sources;
   const Json a = achievedJson(v.achieved);
   j["achieved"] = a["achieved"];
   j["errors"] = a["errors"];
@@ -593,6 +597,7 @@ int runCalibrate(const std::string& file, const std::string& out, int jobs) {
     printAchieved("check:", check.achieved);
     Json cj = achievedJson(check.achieved);
     cj["n_particles"] = n;
+    cj["n_links"] = check.links;
     cj["sample"] = checkSample.string();
     cj["folders"] = check.folders;
     j["check"] = cj;

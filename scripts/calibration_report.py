@@ -302,6 +302,10 @@ def build(root, cal):
            f"(hydrostatic RMS: within {num(cal.get('curve_tolerance'))}).</p>",
            "<h2>Targets and achieved</h2>"]
     out += targets_table(cal, cal.get("achieved", {}), cal.get("errors", {}), cal.get("met", {}))
+    sources = cal.get("target_sources", {})
+    if isinstance(sources, dict) and sources:
+        out.append("<p>Targets from: " + "; ".join(
+            f"{html.escape(str(k))}: {html.escape(str(v))}" for k, v in sorted(sources.items())) + ".</p>")
     free = {}
     for st in stages:
         for p in st.get("free", []):

@@ -22,7 +22,7 @@ build/release/demcrete pack examples/pack/small.toml --out out/pack/small.sample
 build/release/demcrete bench --sample out/pack/small.sample --steps 500 > out/pack/small_bench.json
 # the quick campaign on a 2,000-sphere sample (uniaxial compression, hydrostatic to
 # 650 MPa, triaxial at 50 and 200 MPa), two tests at a time, with its report, plots and
-# ParaView snapshots (a few minutes)
+# ParaView snapshots, with the calibrated parameters (examples/paper/calibrated.toml)
 build/release/demcrete campaign examples/quick/campaign.toml --out out/quick/campaign > /dev/null
 echo "demo: results in $(pwd)/out/"
 echo "  law/fig5_link.csv .png, law/shear_link.csv .png   two-sphere law (paper fig. 5)"
