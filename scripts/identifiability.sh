@@ -15,7 +15,8 @@ export OMP_WAIT_POLICY=passive
 import json, sys
 j = json.load(open(sys.argv[1]))
 for k, e in j["errors"].items():
-    print(f"identifiability: {k:16s} {100 * e:+7.2f} %  {'met' if j['met'][k] else 'MISSED'}")
+    status = {True: "met", False: "MISSED", None: "(read)"}[j["met"].get(k)]
+    print(f"identifiability: {k:16s} {100 * e:+7.2f} %  {status}")
 truth = {"alpha": 1, "beta": 0.25, "tensile_strength": 9e6, "cohesion": 4e6, "eps_max": 0.002,
          "zeta1": 0.2, "zeta2": 16, "zeta3": 0.275, "lambda": 5}
 for k, v in truth.items():
