@@ -184,7 +184,7 @@ class Evaluator {
 // the sample of a [pack] (generated, bitwise the same each time: the simulations' cache
 // holds the hash of its bytes) or the [sample] file
 fs::path prepareSample(const CalibrationConfig& c, const fs::path& dir) {
-  if (!c.pack) return fs::path(c.sampleTable.get("file")->as_string()->get());
+  if (!c.pack) return c.sampleFile;
   const fs::path file = dir / "sample.sample";
   writeSample(file, generatePacking(c.pack->settings));  // the same bits for the same [pack]
   return file;

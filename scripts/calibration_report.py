@@ -8,20 +8,18 @@ sample where there is one. A file the JSON names but that is missing gets a note
 Self-contained: every image is embedded. A script in the page records how many images
 loaded (body data-images-ok).
 Usage: /usr/bin/python3 scripts/calibration_report.py DIR"""
-import base64
-import csv
 import html
-import io
 import json
 import math
 import os
 import sys
 
 import matplotlib
-import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from report import IMAGES_SCRIPT, figure_uri, read_csv  # noqa: E402  (this folder)
 
 # the columns of a target curve
 COLUMNS = {"hydrostatic_curve": ("ev", "p"), "triaxial_curve": ("eps1", "eps2", "s1", "confinement")}
@@ -66,29 +64,6 @@ def legend(*axes):
     for ax in axes:
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
-
-
-def figure_uri(fig):
-    buf = io.BytesIO()
-    fig.tight_layout()
-    fig.savefig(buf, format="png", dpi=100)
-    plt.close(fig)
-    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()
-
-
-def read_csv(path):
-    """The numeric columns of a CSV with a header line; lines starting with # are skipped."""
-    with open(path, newline="") as f:
-        rows = [r for r in csv.reader(f) if r and not r[0].lstrip().startswith("#")]
-    if len(rows) < 2:
-        raise ValueError(f"{path}: no data")
-    table = {}
-    for i, name in enumerate(h.strip() for h in rows[0]):
-        try:
-            table[name] = np.array([float(r[i]) for r in rows[1:]])
-        except (ValueError, IndexError):
-            pass  # a text column, such as stage
-    return table
 
 
 def guarded(notes, what, fn, *args):
@@ -331,9 +306,7 @@ def build(root, cal):
         out.append(f"<h2>Check on {num(check.get('n_particles'))} spheres</h2>")
         out += targets_table(cal, check.get("achieved", {}), check.get("errors", {}),
                              check.get("met", {}), beside=cal.get("achieved", {}))
-    out.append("<script>window.addEventListener('load',function(){var i=document.images,n=0;"
-               "for(var k=0;k<i.length;k++)if(i[k].complete&&i[k].naturalWidth>0)n++;"
-               "document.body.setAttribute('data-images-ok',n+'/'+i.length);});</script>")
+    out.append(IMAGES_SCRIPT)
     out.append("</body></html>")
     return out
 

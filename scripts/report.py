@@ -17,6 +17,7 @@ import sys
 import tomllib
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -44,16 +45,32 @@ def embed(path):
 
 def figure_uri(fig):
     buf = io.BytesIO()
+    fig.tight_layout()
     fig.savefig(buf, format="png", dpi=100)
     plt.close(fig)
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()
 
 
 def read_csv(path):
+    """The numeric columns of a CSV with a header line; lines starting with # are skipped,
+    and so are text columns (a run's stage)."""
     with open(path, newline="") as f:
         rows = [r for r in csv.reader(f) if r and not r[0].lstrip().startswith("#")]
-    header, data = [h.strip() for h in rows[0]], rows[1:]
-    return {k: [float(r[i]) for r in data] for i, k in enumerate(header) if k != "stage"}
+    if len(rows) < 2:
+        raise ValueError(f"{path}: no data")
+    table = {}
+    for i, name in enumerate(h.strip() for h in rows[0]):
+        try:
+            table[name] = np.array([float(r[i]) for r in rows[1:]])
+        except (ValueError, IndexError):
+            pass
+    return table
+
+
+# counts the images that loaded into body data-images-ok (the tests read it headless)
+IMAGES_SCRIPT = ("<script>window.addEventListener('load',function(){var i=document.images,n=0;"
+                 "for(var k=0;k<i.length;k++)if(i[k].complete&&i[k].naturalWidth>0)n++;"
+                 "document.body.setAttribute('data-images-ok',n+'/'+i.length);});</script>")
 
 
 def reference_figure(name, folder, reference):
@@ -187,9 +204,7 @@ def main():
         if t.get("reference"):
             uri = reference_figure(t["name"], folder, t["reference"])
             out.append(f"<img alt='reference' src='{uri}'>")
-    out.append("<script>window.addEventListener('load',function(){var i=document.images,n=0;"
-               "for(var k=0;k<i.length;k++)if(i[k].complete&&i[k].naturalWidth>0)n++;"
-               "document.body.setAttribute('data-images-ok',n+'/'+i.length);});</script>")
+    out.append(IMAGES_SCRIPT)
     out.append("</body></html>")
     target = os.path.join(root, "report.html")
     with open(target + ".tmp", "w") as f:

@@ -9,6 +9,7 @@
 #include "calibrate/parameters.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/material_config.hpp"
+#include "setup/run_config.hpp"
 
 namespace demcrete {
 
@@ -236,27 +237,10 @@ CalibrationConfig readCalibrationConfig(const fs::path& file) {
   c.file = fs::absolute(file);
   const fs::path dir = c.file.parent_path();
 
-  const toml::table* sample = top.subtable("sample");
-  const toml::table* pack = top.subtable("pack");
-  if (sample && pack)
-    throw ConfigError(
-        "pack: given beside [sample]; allowed: either [sample] file = \"...\" or [pack] settings");
-  if (!sample && !pack)
-    throw ConfigError(
-        "sample is missing; allowed: a [sample] table with file = \"path\", or a [pack] table "
-        "(about 2,000 spheres is the calibration's usual size)");
-  if (sample) {
-    c.sampleTable = *sample;
-    TableReader r(*sample, "sample");
-    if (!r.has("file"))
-      throw ConfigError("sample.file is missing; allowed: the path of a demcrete sample file");
-    c.sampleTable.insert_or_assign("file", relativeTo(dir, r.text("file", "")).string());
-    c.meanLinks = r.quantity("mean_links", Dimension::none, c.meanLinks, positive());
-    r.finish();
-  } else {
-    c.pack = readPackTable(pack);
-    c.meanLinks = c.pack->mean_links;
-  }
+  const SampleSource source = readSampleSource(top.subtable("sample"), top.subtable("pack"), dir);
+  if (!source.file.empty()) c.sampleFile = fs::absolute(source.file).lexically_normal();
+  c.pack = source.pack;
+  c.meanLinks = source.meanLinks;
   c.materialTable = expandMaterialTable(top.subtable("material"), dir);
   c.start = readMaterial(&c.materialTable);
   if (const toml::table* sim = top.subtable("simulation")) c.simulationTable = *sim;

@@ -70,7 +70,7 @@ inline constexpr std::array<const char*, 5> calibrationTestNames{
 struct CalibrationConfig {
   std::filesystem::path file;
   std::optional<PackConfig> pack;
-  toml::table sampleTable;  // [sample] as given (file made absolute); empty with [pack]
+  std::filesystem::path sampleFile;  // [sample] file, absolute; empty with [pack]
   double meanLinks = defaultMeanLinks;
   toml::table materialTable;  // the starting [material], as given (after file = ...)
   Material start;

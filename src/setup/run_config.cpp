@@ -7,31 +7,40 @@
 
 namespace demcrete {
 
-RunConfig readRunConfig(const std::filesystem::path& file) {
-  const toml::table root = parseConfigFile(file.string());
-  TableReader top(root, "");
-  RunConfig c;
-
-  const toml::table* sample = top.subtable("sample");
-  const toml::table* pack = top.subtable("pack");
+SampleSource readSampleSource(const toml::table* sample, const toml::table* pack,
+                              const std::filesystem::path& configDir) {
   if (sample && pack)
     throw ConfigError(
         "pack: given beside [sample]; allowed: either [sample] file = \"...\" or [pack] settings");
   if (!sample && !pack)
     throw ConfigError(
         "sample is missing; allowed: a [sample] table with file = \"path\", or a [pack] table");
-  if (sample) {
-    TableReader r(*sample, "sample");
-    if (!r.has("file"))
-      throw ConfigError("sample.file is missing; allowed: the path of a demcrete sample file");
-    c.sampleFile = r.text("file", "");
-    if (c.sampleFile.is_relative()) c.sampleFile = file.parent_path() / c.sampleFile;
-    c.meanLinks = r.quantity("mean_links", Dimension::none, c.meanLinks, positive());
-    r.finish();
-  } else {
-    c.pack = readPackTable(pack);
-    c.meanLinks = c.pack->mean_links;
+  SampleSource s;
+  if (pack) {
+    s.pack = readPackTable(pack);
+    s.meanLinks = s.pack->mean_links;
+    return s;
   }
+  TableReader r(*sample, "sample");
+  if (!r.has("file"))
+    throw ConfigError("sample.file is missing; allowed: the path of a demcrete sample file");
+  s.file = r.text("file", "");
+  if (s.file.is_relative()) s.file = configDir / s.file;
+  s.meanLinks = r.quantity("mean_links", Dimension::none, s.meanLinks, positive());
+  r.finish();
+  return s;
+}
+
+RunConfig readRunConfig(const std::filesystem::path& file) {
+  const toml::table root = parseConfigFile(file.string());
+  TableReader top(root, "");
+  RunConfig c;
+
+  const SampleSource source =
+      readSampleSource(top.subtable("sample"), top.subtable("pack"), file.parent_path());
+  c.sampleFile = source.file;
+  c.pack = source.pack;
+  c.meanLinks = source.meanLinks;
 
   const toml::table material = expandMaterialTable(top.subtable("material"), file.parent_path());
   c.material = readMaterial(&material);

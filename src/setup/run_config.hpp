@@ -38,6 +38,16 @@ inline SimulationSettings labTestSimulation() {
   return s;
 }
 
+// where a config's sample comes from: [sample] file (relative to the config's folder) and
+// mean_links, or a [pack] table; exactly one of the two (ConfigErrors otherwise)
+struct SampleSource {
+  std::filesystem::path file;  // empty with [pack]
+  std::optional<PackConfig> pack;
+  double meanLinks = defaultMeanLinks;
+};
+SampleSource readSampleSource(const toml::table* sample, const toml::table* pack,
+                              const std::filesystem::path& configDir);
+
 struct RunConfig {
   std::filesystem::path sampleFile;  // empty with [pack]
   std::optional<PackConfig> pack;

@@ -80,14 +80,8 @@ grep -q "tensile_strength = $t" "$work/run/config.resolved.toml" ||
 
 report="$work/cal/report.html"
 [ -s "$report" ] || fail "no report.html"
-images=$(/usr/bin/python3 "$root/tests/regression/report_check.py" "$report") ||
-  fail "report images: $images"
+images=$(report_images "$report") || fail "$images"
 [ "$images" -ge 6 ] || fail "report has $images images"
-if command -v chromium > /dev/null; then
-  loaded=$(timeout 120 chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=5000 \
-    --dump-dom "file://$report" 2> /dev/null | grep -o 'data-images-ok="[^"]*"')
-  [ "$loaded" = "data-images-ok=\"$images/$images\"" ] || fail "Chromium loaded $loaded of $images"
-fi
 
 # bad input: one line naming the key, earlier results kept
 sed 's|^file = "targets/targets.toml"|file = "targets/none.toml"|' "$work/cal.toml" > "$work/bad.toml"

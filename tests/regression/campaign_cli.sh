@@ -59,14 +59,8 @@ grep -q "alt='reference'" "$report" || fail "report lacks the reference plot"
 for group in "Results: calibration" "Results: prediction" "Results: tests" "calibrated.toml"; do
   grep -q "$group" "$report" || fail "report lacks '$group'"
 done
-images=$(/usr/bin/python3 "$root/tests/regression/report_check.py" "$report") ||
-  fail "report images: $images"
+images=$(report_images "$report") || fail "$images"
 [ "$images" -eq 15 ] || fail "report has $images images, 15 expected (sample, limit states, 3 x 4, reference)"
-if command -v chromium > /dev/null; then
-  loaded=$(timeout 120 chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=5000 \
-    --dump-dom "file://$report" 2> /dev/null | grep -o 'data-images-ok="[^"]*"')
-  [ "$loaded" = "data-images-ok=\"$images/$images\"" ] || fail "Chromium loaded $loaded of $images"
-fi
 
 # refused before anything runs: a bad protocol key names the test
 sed 's/^confinement = .*/confinement = "10 mm"/' "$work/c.toml" > "$work/bad.toml"

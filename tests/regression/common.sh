@@ -24,3 +24,17 @@ expect_refused() {
 tiny_pack() {
   printf '[pack]\nn_particles = 300\nbox = ["20 mm", "40 mm", "20 mm"]\ncompacity = 0.55\nseed = 2\n'
 }
+
+# report_images REPORT: the number of images REPORT embeds, each decoded (report_check.py)
+# and, where Chromium is installed, loaded by a headless browser; fails otherwise
+report_images() {
+  local report=$1 images loaded
+  images=$(/usr/bin/python3 "$root/tests/regression/report_check.py" "$report") ||
+    fail "report images: $images"
+  if command -v chromium > /dev/null; then
+    loaded=$(timeout 120 chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=5000 \
+      --dump-dom "file://$report" 2> /dev/null | grep -o 'data-images-ok="[^"]*"')
+    [ "$loaded" = "data-images-ok=\"$images/$images\"" ] || fail "Chromium loaded $loaded of $images"
+  fi
+  echo "$images"
+}
