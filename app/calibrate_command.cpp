@@ -270,6 +270,21 @@ bool isMatched(const std::string& name) {
   return name != "transition_p" && name != "transition_eps1";
 }
 
+// how far the verification is from meeting its matched targets: the sum of the squared
+// errors beyond tolerance (ln for scalars, the RMS for the curve); 0 when all are met
+double missed(const Achieved& a) {
+  double sum = 0;
+  for (const auto& [name, target] : a.targets) {
+    if (!isMatched(name)) continue;
+    if (!a.values.contains(name)) return HUGE_VAL;
+    if (a.met.contains(name) && a.met.at(name)) continue;
+    const double e = name == "hydrostatic_rms" ? a.errors.at(name)
+                                               : std::log(std::max(1 + a.errors.at(name), 1e-3));
+    sum += e * e;
+  }
+  return sum;
+}
+
 void printAchieved(const char* what, const Achieved& a) {
   for (const auto& [name, target] : a.targets) {
     if (!a.values.contains(name)) {
@@ -291,6 +306,7 @@ void printAchieved(const char* what, const Achieved& a) {
 Json runStage(StageKind k, int pass, const CalibrationConfig& c, Evaluator& evaluator,
               Material& current) {
   StageSettings joint;
+  joint.maxEvaluations = 0;
   if (k == StageKind::joint) {
     for (StageKind part : {StageKind::elastic, StageKind::strength}) {
       const StageSettings& s = c.stages.at(part);
@@ -386,6 +402,11 @@ Json runStage(StageKind k, int pass, const CalibrationConfig& c, Evaluator& eval
         Json records;
         evaluate({materialAt(values)}, scores, records);
         const Score& s = scores[0];
+        // a start that does not run will not teach the search anything: say why and stop
+        if (s.failed && evaluations.empty())
+          throw std::runtime_error(fmt::format(
+              "calibrate: the {} stage's first simulation failed (see its run.log in {})",
+              stageName(k), records[0]["folders"].dump()));
         Json e;
         e["index"] = evaluations.size();
         Json params = Json::object(), vals = Json::object(), errs = Json::object();
@@ -512,6 +533,7 @@ int coresFor(int jobs) {
 
 int runCalibrate(const std::string& file, const std::string& out, int jobs) {
   const CalibrationConfig c = readCalibrationConfig(file);
+  checkTestProtocols(c);
   const fs::path dir = fs::absolute(out.empty() ? fs::path("out/calibration") : fs::path(out));
   fs::create_directories(dir);
   const int cores = coresFor(jobs > 0 ? jobs : c.jobs);
@@ -526,31 +548,49 @@ int runCalibrate(const std::string& file, const std::string& out, int jobs) {
 
   Material current = c.start;
   Json stages = Json::array();
+  // the result: the verified point closest to the targets over the passes (a later stage
+  // of a pass can move what an earlier one met)
+  Material best = c.start;
   Verification v;
+  double bestMiss = HUGE_VAL;
+  int bestPass = 0;
   for (int pass = 1; pass <= c.passes; ++pass) {
     // after the first pass the elastic and strength stages run as one (they are coupled)
     std::vector<StageKind> order(stageOrder.begin(), stageOrder.end());
     if (pass > 1 && !c.stages.at(StageKind::elastic).free.empty() &&
         !c.stages.at(StageKind::strength).free.empty())
       order = {StageKind::joint, StageKind::compaction, StageKind::lambda};
+    const toml::table before = materialTable(current);
     for (StageKind k : order) {
       Json s = runStage(k, pass, c, evaluator, current);
       if (pass == 1 || s["status"] == "done") stages.push_back(s);
     }
-    v = verify(evaluator, c, current);
-    printAchieved(fmt::format("pass {}:", pass).c_str(), v.achieved);
-    const bool allMet =
-        std::all_of(v.achieved.targets.begin(), v.achieved.targets.end(), [&](const auto& t) {
-          return !isMatched(t.first) ||
-                 (v.achieved.met.contains(t.first) && v.achieved.met.at(t.first));
-        });
-    if (allMet) break;
+    const Verification now = verify(evaluator, c, current);
+    printAchieved(fmt::format("pass {}:", pass).c_str(), now.achieved);
+    const double miss = missed(now.achieved);
+    if (miss < bestMiss) {
+      bestMiss = miss;
+      best = current;
+      v = now;
+      bestPass = pass;
+    }
+    if (miss == 0) break;
+    if (pass > 1 && materialTable(current) == before) {
+      std::fprintf(stderr, "calibrate: pass %d changed nothing: no further pass\n", pass);
+      break;
+    }
     if (pass < c.passes)
       std::fprintf(stderr,
                    "calibrate: a target is missed at the calibrated point: pass %d runs the "
                    "stages again from there, elastic and strength as one stage\n",
                    pass + 1);
   }
+  if (bestMiss > 0)
+    std::fprintf(stderr,
+                 "calibrate: warning: not every target met after %d pass(es); the result is "
+                 "pass %d's, the closest (calibration.json says which are missed)\n",
+                 c.passes, bestPass);
+  current = best;
 
   // the calibrated [material], loadable by run and campaign ([material] file = ...)
   std::ostringstream text;
@@ -581,6 +621,7 @@ int runCalibrate(const std::string& file, const std::string& out, int jobs) {
   j["calibrated_material"] = materialJson(current);
   j["stages"] = stages;
   j["verification"] = v.folders;
+  j["result_pass"] = bestPass;
   // the result first: a check that fails later leaves it written
   writeFileAtomically(dir / "calibrated.toml", calibratedText);
   writeFileAtomically(dir / "calibration.json", j.dump(2) + "\n");
@@ -616,6 +657,7 @@ int runCalibrate(const std::string& file, const std::string& out, int jobs) {
 int runTargets(const std::string& file, const std::string& out, int jobs) {
   CalibrationConfig c = readCalibrationConfig(file);
   c.targets = Targets{};  // the tests' defaults, not a target's extent
+  checkTestProtocols(c);
   const fs::path dir = fs::absolute(out.empty() ? fs::path("out/targets") : fs::path(out));
   fs::create_directories(dir);
   Evaluator evaluator(c, dir, coresFor(jobs > 0 ? jobs : c.jobs));
@@ -633,7 +675,7 @@ int runTargets(const std::string& file, const std::string& out, int jobs) {
   for (const TestOutcome& o : runs)
     if (!o.ok) throw std::runtime_error("targets: " + o.error);
   auto value = [&](std::size_t i, const char* key) {
-    if (!runs[i].summary.contains(key))
+    if (!runs[i].summary.contains(key) || !runs[i].summary[key].is_number())
       throw std::runtime_error(fmt::format("targets: {} gave no {}", folders[i], key));
     return runs[i].summary[key].get<double>();
   };

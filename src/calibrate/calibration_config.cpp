@@ -155,7 +155,8 @@ StageSettings readStage(StageKind k, const toml::table* table, int maxEvaluation
         const ParameterInfo* info = findParameter(k2);
         const std::string name = fmt::format("{}.bounds.{}", where, k2);
         if (!info || std::find(allowed.begin(), allowed.end(), k2) == allowed.end())
-          throw ConfigError(fmt::format("{}: allowed keys: {}", name, fmt::join(allowed, ", ")));
+          throw ConfigError(fmt::format("{} = {}: allowed keys: {}", name, describe(value),
+                                        fmt::join(allowed, ", ")));
         const toml::array* pair = value.as_array();
         if (!pair || pair->size() != 2)
           throw ConfigError(fmt::format("{} = {}: allowed: [lower, upper]", name, describe(value)));
@@ -193,7 +194,10 @@ StageSettings readStage(StageKind k, const toml::table* table, int maxEvaluation
   // bounds of the default free keys are applied once those are known (readCalibrationConfig)
   for (const auto& [key, b] : bounds)
     if (std::find(keys.begin(), keys.end(), key) == keys.end() && s.freeGiven)
-      throw ConfigError(fmt::format("{}.bounds.{}: the key is not in {}.free", where, key, where));
+      throw ConfigError(
+          fmt::format("{}.bounds.{}: the key is not in {}.free; allowed: bounds of "
+                      "the keys in free",
+                      where, key, where));
   if (!s.freeGiven)
     for (const auto& [key, b] : bounds) {
       const ParameterInfo* info = findParameter(key);
@@ -280,6 +284,13 @@ CalibrationConfig readCalibrationConfig(const fs::path& file) {
           if (b.key == key) p = b;
         s.free.push_back(p);
       }
+      for (const FreeParameter& b : withBounds)
+        if (std::none_of(s.free.begin(), s.free.end(),
+                         [&](const FreeParameter& p) { return p.key == b.key; }))
+          throw ConfigError(fmt::format(
+              "stages.{}.bounds.{}: the stage does not set {} free (its targets do not ask for "
+              "it); allowed: bounds of its free keys, or stages.{}.free = [...] naming it",
+              stageName(k), b.key, b.key, stageName(k)));
     }
     for (const FreeParameter& p : s.free) {
       const double v = parameterValue(c.start, p.key);
@@ -320,6 +331,11 @@ CalibrationConfig readCalibrationConfig(const fs::path& file) {
         throw ConfigError(
             "check.n_particles: needs a [pack] table; allowed with [sample]: check.file");
       c.checkParticles = r.positiveInteger("n_particles", 10000);
+      if (c.pack->settings.r_min > 0)
+        throw ConfigError(fmt::format(
+            "check.n_particles = {}: [pack] gives r_min and r_max, so more spheres would not fit "
+            "the box; allowed: [pack] with compacity, or a [check.pack] table",
+            *c.checkParticles));
     }
     if (const toml::table* p = r.subtable("pack")) c.checkPack = readPackTable(p);
     if (r.has("file")) {

@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "setup/config_reader.hpp"
+#include "setup/protocol_config.hpp"
 
 namespace demcrete {
 
@@ -58,6 +61,18 @@ toml::table testProtocol(const std::string& test, const CalibrationConfig& c) {
   if (c.testOverrides.contains(test))
     for (const auto& [key, value] : c.testOverrides.at(test)) p.insert_or_assign(key.str(), value);
   return p;
+}
+
+void checkTestProtocols(const CalibrationConfig& c) {
+  for (const char* test : calibrationTestNames) {
+    const toml::table p = testProtocol(test, c);
+    try {
+      readProtocolTable(&p);
+    } catch (const ConfigError& e) {
+      throw ConfigError(
+          fmt::format("tests.{} (with the calibration's defaults): {}", test, e.what()));
+    }
+  }
 }
 
 std::vector<std::string> stageTests(StageKind k, const Targets& t, int pass) {
@@ -124,6 +139,7 @@ Score scoreStage(StageKind k, const Targets& t, const std::map<std::string, Test
   };
   static const nlohmann::json none = nlohmann::json::object();
   std::vector<double> curveResiduals;
+  bool transitionFound = true;  // the model's ev falls after its transition
   switch (k) {
     case StageKind::elastic:
     case StageKind::joint: {
@@ -161,6 +177,7 @@ Score scoreStage(StageKind k, const Targets& t, const std::map<std::string, Test
     case StageKind::lambda: {
       std::optional<Transition> tr;
       if (summary("triaxial")) tr = runTransition(runs.at("triaxial").curveFile);
+      transitionFound = tr && tr->found;
       std::optional<double> target;
       if (t.transition) target = t.transition->q;
       add("transition_q", tr ? std::optional(tr->q) : std::nullopt, target, false);
@@ -189,9 +206,9 @@ Score scoreStage(StageKind k, const Targets& t, const std::map<std::string, Test
     // a curve, and the transition read off one, are met at the curve tolerance
     const bool fromCurve = curve || s.names[i] == "transition_q";
     s.met = s.met && std::abs(s.errors[i]) <= (fromCurve ? curveTolerance : tolerance);
+    if (s.names[i] == "transition_q") s.met = s.met && transitionFound;
   }
-  if (s.failed)
-    s.residuals.assign(count, std::sqrt(failedObjective / double(std::max<std::size_t>(1, count))));
+  if (s.failed) s.residuals.assign(count, failedResidual);
   for (double r : s.residuals) s.objective += r * r;
   for (std::size_t i = 0; i < s.names.size(); ++i) {
     if (s.names[i] == "hydrostatic_rms" || s.names[i] == "transition_p" ||

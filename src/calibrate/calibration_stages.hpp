@@ -27,6 +27,10 @@ namespace demcrete {
 // above, the targets, and [tests.NAME]
 toml::table testProtocol(const std::string& test, const CalibrationConfig& c);
 
+// every test's protocol read as `run` will read it: a bad [tests.NAME] key is a ConfigError
+// before anything runs
+void checkTestProtocols(const CalibrationConfig& c);
+
 // the tests a stage runs, given the targets it has; after the first pass the elastic stage
 // reads E and nu from the full compression test, the one the verification reads
 std::vector<std::string> stageTests(StageKind k, const Targets& t, int pass);
@@ -75,7 +79,8 @@ struct Achieved {
 Achieved achievedValues(const Targets& t, const std::map<std::string, TestOutcome>& runs,
                         double checkTolerance, double curveTolerance);
 
-// the objective when a test failed: far above any reachable one
-inline constexpr double failedObjective = 100.0;
+// each residual of a point whose test failed: above any a finished test gives (ln of the
+// smallest ratio, 1e-3, is -6.9)
+inline constexpr double failedResidual = 10.0;
 
 }  // namespace demcrete

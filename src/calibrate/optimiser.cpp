@@ -109,7 +109,9 @@ struct Search {
     std::vector<double> r = (*residuals)(values, stop);
     ++evaluations;
     const double f = squaredNorm(r);
-    if (f < bestValue) {
+    // the best is the least |r|^2, or the point that met the targets (a smaller sum can
+    // miss one)
+    if ((f < bestValue && !stopped) || (stop && !stopped)) {
       bestValue = f;
       best = values;
     }

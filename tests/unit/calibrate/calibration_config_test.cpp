@@ -84,6 +84,13 @@ TEST(CalibrationConfig, BadInputIsOneLineNamingTheKey) {
               {"stages.strength.bounds.cohesion", "2 mm", "MPa"});
   expectError(pack + "[targets]\nfile = \"/no/such.toml\"\n", {"targets.file", "no such file"});
   expectError(pack + "[calibration]\ntolerance = 0.9\n", {"calibration.tolerance", "0.9"});
+  expectError(pack + "[stages.elastic.bounds]\nrolling_stiffness = [0.1, 5]\n",
+              {"stages.elastic.bounds.rolling_stiffness", "does not set", "free"});
+  // a [tests.NAME] key the protocol does not know is refused before anything runs
+  const std::string misspelt = writeConfig(pack + "[tests.tension]\nstrain_rat = 0.5\n");
+  const CalibrationConfig bad = readCalibrationConfig(misspelt);
+  test::expectMessage(errorOf([&] { checkTestProtocols(bad); }), misspelt,
+                      {"tests.tension", "strain_rat"});
   const std::string hydro = writeConfig("eps1,s1\n0,0\n0.01,5e6\n");
   expectError(pack + "[targets]\nhydrostatic = \"" + hydro + "\"\n",
               {"targets.hydrostatic", "ev,p"});

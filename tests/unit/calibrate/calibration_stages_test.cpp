@@ -83,7 +83,9 @@ TEST(CalibrationStages, AFailedTestScoresFarAway) {
                  {{"tension", failed}, {"compression", outcome({{"sigma_c", 30e6}})}}, 0.005, 0.01);
   EXPECT_TRUE(s.failed);
   EXPECT_FALSE(s.met);
-  EXPECT_NEAR(s.objective, failedObjective, 1e-9);
+  // both residuals at failedResidual: the failed test's and, as it cannot be told apart,
+  // the finished one's
+  EXPECT_NEAR(s.objective, 2 * failedResidual * failedResidual, 1e-9);
 }
 
 TEST(CalibrationStages, CompactionScoresTheCurve) {
@@ -127,6 +129,18 @@ TEST(CalibrationStages, LambdaReadsTheTransitionOffTheRunsCurve) {
   EXPECT_NEAR(s.errors[0], 0.1, 1e-12);
   EXPECT_NEAR(s.objective, std::pow(std::log(1.1), 2), 1e-12);  // p and eps1 are read only
   EXPECT_FALSE(s.met);
+  // within the tolerance but not found (the run still contracting at its end): not met
+  const std::string rising = writeConfig(
+      "step,stage,eps1,eps2,eps3,s1,s2,s3\n"
+      "0,hydrostatic,0,0,0,0,0,0\n"
+      "1,hydrostatic,0.002,0.002,0.002,50e6,50e6,50e6\n"
+      "2,deviatoric,0.010,0.001,0.0015,190e6,50e6,50e6\n");
+  Targets close = t;
+  close.transition->q = 140e6;
+  EXPECT_FALSE(
+      scoreStage(StageKind::lambda, close, {{"triaxial", outcome({}, rising)}}, 0.005, 0.01).met);
+  EXPECT_TRUE(
+      scoreStage(StageKind::lambda, close, {{"triaxial", outcome({}, curve)}}, 0.005, 0.01).met);
   // the verification: q matched at the check tolerance, p and eps1 reported but never met
   const Achieved a = achievedValues(t, {{"triaxial", outcome({}, curve)}}, 0.02, 0.03);
   EXPECT_NEAR(a.errors.at("transition_q"), 0.1, 1e-12);
