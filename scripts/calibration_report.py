@@ -19,7 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from report import IMAGES_SCRIPT, figure_uri, read_csv  # noqa: E402  (this folder)
+from report import IMAGES_SCRIPT, figure_uri, read_csv, write_atomically  # noqa: E402  (this folder)
 
 # the columns of a target curve
 COLUMNS = {"hydrostatic_curve": ("ev", "p"), "triaxial_curve": ("eps1", "eps2", "s1", "confinement")}
@@ -328,10 +328,7 @@ def main():
         out = build(root, cal)
     except (KeyError, TypeError, AttributeError, ValueError, IndexError) as e:
         sys.exit(f"calibration_report: {source}: malformed ({type(e).__name__}: {e})")
-    target = os.path.join(root, "report.html")
-    with open(target + ".tmp", "w") as f:
-        f.write("\n".join(out))
-    os.replace(target + ".tmp", target)
+    write_atomically(os.path.join(root, "report.html"), out)
 
 
 if __name__ == "__main__":

@@ -67,6 +67,13 @@ def read_csv(path):
     return table
 
 
+def write_atomically(target, lines):
+    """The lines to target through a temporary file: a failure leaves the old one."""
+    with open(target + ".tmp", "w") as f:
+        f.write("\n".join(lines))
+    os.replace(target + ".tmp", target)
+
+
 # counts the images that loaded into body data-images-ok (the tests read it headless)
 IMAGES_SCRIPT = ("<script>window.addEventListener('load',function(){var i=document.images,n=0;"
                  "for(var k=0;k<i.length;k++)if(i[k].complete&&i[k].naturalWidth>0)n++;"
@@ -206,10 +213,7 @@ def main():
             out.append(f"<img alt='reference' src='{uri}'>")
     out.append(IMAGES_SCRIPT)
     out.append("</body></html>")
-    target = os.path.join(root, "report.html")
-    with open(target + ".tmp", "w") as f:
-        f.write("\n".join(out))
-    os.replace(target + ".tmp", target)
+    write_atomically(os.path.join(root, "report.html"), out)
 
 
 if __name__ == "__main__":

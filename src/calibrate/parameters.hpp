@@ -1,8 +1,7 @@
 #pragma once
 // The local parameters a calibration may set free (SPEC section 10 keys), each with the
-// bounds it is searched in by default and whether it is searched on a log scale.
-#include <span>
-#include <string>
+// Material field it sets, the bounds it is searched in by default and whether it is
+// searched on a log scale.
 #include <string_view>
 
 #include "model/material.hpp"
@@ -11,20 +10,15 @@
 namespace demcrete {
 
 struct ParameterInfo {
-  std::string_view key;  // the [material] key
-  Dimension dimension;   // how bounds are read from a config
-  double lower, upper;   // default search bounds, in the key's base unit
-  bool logScale;         // searched in ln(value): the parameters that span decades
+  std::string_view key;     // the [material] key
+  double Material::*field;  // what it sets
+  Dimension dimension;      // how bounds are read from a config
+  double lower, upper;      // default search bounds, in the key's base unit
+  bool logScale;            // searched in ln(value): the parameters that span decades
 };
-
-// every calibratable parameter, in the paper's order
-std::span<const ParameterInfo> calibratableParameters();
 
 // nullptr when `key` cannot be calibrated
 const ParameterInfo* findParameter(std::string_view key);
-
-// the allowed keys, comma separated, for messages
-std::string calibratableKeys();
 
 // the Material field of a calibratable key (findParameter(key) must be non-null)
 double& parameterValue(Material& m, std::string_view key);

@@ -4,10 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "../setup/config_errors.hpp"
 #include "calibrate/calibration_config.hpp"
 #include "calibrate/calibration_stages.hpp"
+#include "calibrate/parameters.hpp"
+#include "setup/material_config.hpp"
 
 namespace demcrete {
 namespace {
@@ -23,6 +26,19 @@ std::string targetsFile() {
 
 void expectError(const std::string& text, const std::vector<std::string>& parts) {
   test::expectMessage(errorOf([&] { readCalibrationConfig(writeConfig(text)); }), text, parts);
+}
+
+TEST(CalibrationConfig, EachParameterSetsTheMaterialKeyOfItsName) {
+  for (const char* key : {"alpha", "beta", "rolling_stiffness", "tensile_strength", "softening",
+                          "cohesion", "friction_angle_link", "friction_angle_contact", "eps_max",
+                          "zeta1", "zeta2", "zeta3", "lambda"}) {
+    ASSERT_NE(findParameter(key), nullptr) << key;
+    Material m;
+    parameterValue(m, key) = 123.5;
+    EXPECT_EQ(materialTable(m)[key].value<double>(), 123.5) << key;
+    EXPECT_EQ(parameterValue(std::as_const(m), key), 123.5) << key;
+  }
+  EXPECT_EQ(findParameter("density"), nullptr);  // not calibratable
 }
 
 TEST(CalibrationConfig, TargetsFromAFileAndTheConfig) {
