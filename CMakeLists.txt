@@ -30,6 +30,7 @@ add_library(demcrete_lib
   src/detect/incidence.cpp
   src/detect/plate_detection.cpp
   src/sim/simulation.cpp
+  src/sim/link_loop.cpp
   src/sim/time_step.cpp
   src/setup/link_detection.cpp
   src/setup/spatial_order.cpp

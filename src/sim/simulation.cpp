@@ -13,6 +13,7 @@
 #include "sim/gather.hpp"
 #include "sim/integrator.hpp"
 #include "sim/interaction_loop.hpp"
+#include "sim/link_loop.hpp"
 #include "sim/plate_loop.hpp"
 
 namespace demcrete {
@@ -121,7 +122,7 @@ void Simulation::step() {
   }
 
   // forces: every interaction writes its own result, then every sphere gathers its own
-  evaluatePairs(links, linkLaw_, particles, dt_);
+  evaluateLinks(links, linkLaw_, particles, dt_);
   evaluatePairs(contacts, contactLaw_, particles, dt_);
   evaluatePlateContacts(plateContacts, plates, contactLaw_, particles, dt_);
   gatherForces(particles, links, contacts, plateContacts);
