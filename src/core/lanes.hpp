@@ -37,6 +37,7 @@ template <class F>
 }
 
 // comparisons, lane-wise
+[[gnu::always_inline]] inline LaneMask equal(Lanes a, Lanes b) { return (LaneMask)(a == b); }
 [[gnu::always_inline]] inline LaneMask lessThan(Lanes a, Lanes b) { return (LaneMask)(a < b); }
 [[gnu::always_inline]] inline LaneMask lessEqual(Lanes a, Lanes b) { return (LaneMask)(a <= b); }
 [[gnu::always_inline]] inline LaneMask greaterThan(Lanes a, Lanes b) { return (LaneMask)(a > b); }
@@ -61,6 +62,20 @@ template <class F>
   for (int l = 0; l < laneCount; ++l) r[l] = std::sqrt(v[l]);
   return r;
 #endif
+}
+
+// a 4 x 4 transpose: row l (four consecutive doubles of object l) becomes column l, so that
+// r_j afterwards holds word j of the four objects, lane by lane
+[[gnu::always_inline]] inline void transpose4(Lanes& r0, Lanes& r1, Lanes& r2, Lanes& r3) {
+  static_assert(laneCount == 4);
+  const Lanes t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);
+  const Lanes t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+  const Lanes t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);
+  const Lanes t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+  r0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  r1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  r2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  r3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
 // std::min and std::max, lane-wise, with their rule for ties and NaN

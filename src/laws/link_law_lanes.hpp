@@ -35,7 +35,7 @@ struct LaneLinkState {  // LinkState of intact links, lane by lane
 struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   Lanes normalForce;
   LaneVec3 forceOnB, torqueOnA, torqueOnB;
-  InteractionState state[laneCount];
+  LaneMask state;  // InteractionState values
 };
 
 // pairKinematics
@@ -148,14 +148,14 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   out.forceOnB = fn * n + s.shear;
   out.torqueOnA = -k.armA * nxs - moment;
   out.torqueOnB = -k.armB * nxs + moment;
+  // the InteractionState of each lane, as LinkLaw::intactState decides it
+  static_assert(int(InteractionState::tension) == 0 && int(InteractionState::softening) == 1 &&
+                int(InteractionState::compressionLinear) == 2 &&
+                int(InteractionState::compressionHardening) == 3);
   const LaneMask pulled = lessThan(fn, broadcast(0.0));
-  const LaneMask softened = greaterThan(s.maxOpening, uPeak);
-  const LaneMask hardened = lessThan(d, linearEnd);
-  for (int l = 0; l < laneCount; ++l)
-    out.state[l] = pulled[l]
-                       ? (softened[l] ? InteractionState::softening : InteractionState::tension)
-                       : (hardened[l] ? InteractionState::compressionHardening
-                                      : InteractionState::compressionLinear);
+  const LaneMask softened = greaterThan(s.maxOpening, uPeak) & 1;
+  const LaneMask hardened = lessThan(d, linearEnd) & 1;
+  out.state = (pulled & softened) | (~pulled & (hardened + 2));
   return true;
 }
 
