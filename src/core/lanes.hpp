@@ -45,14 +45,24 @@ template <class F>
 
 // where m: a, elsewhere: b
 [[gnu::always_inline]] inline Lanes select(LaneMask m, Lanes a, Lanes b) {
+#if defined(__AVX__)
+  return _mm256_blendv_pd(b, a, (Lanes)m);
+#else
   return (Lanes)((m & (LaneMask)a) | (~m & (LaneMask)b));
+#endif
 }
 
 [[gnu::always_inline]] inline bool any(LaneMask m) {
+#if defined(__AVX__)
+  return _mm256_movemask_pd((Lanes)m) != 0;
+#else
   std::int64_t bits = 0;
   for (int l = 0; l < laneCount; ++l) bits |= m[l];
   return bits != 0;
+#endif
 }
+
+[[gnu::always_inline]] inline bool all(LaneMask m) { return !any(~m); }
 
 [[gnu::always_inline]] inline Lanes sqrt(Lanes v) {
 #if defined(__AVX__)

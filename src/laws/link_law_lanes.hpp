@@ -58,6 +58,7 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   return k;
 }
 
+// Divisions and square roots whose lanes would all be discarded are skipped.
 // the law on the lanes of s (updated); false when a lane ruptures or breaks in shear, and
 // then s and out are to be discarded
 [[gnu::always_inline]] inline bool linkLawLanes(const LinkLaw& law, const LaneKinematics& k,
@@ -76,8 +77,9 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
     const LaneVec3 sum = s.normal + n;
     const Lanes inverse = 1.0 / (1.0 + dot(s.normal, n));
     const Lanes t = 0.5 * k.twistAngle, t2 = t * t;
-    const Lanes scale = select(lessThan(t2, broadcast(TangentRotation::smallSpin)),
-                               1.0 - t2 + t2 * t2, 1.0 / (1.0 + t2));
+    const LaneMask smallSpin = lessThan(t2, broadcast(TangentRotation::smallSpin));
+    Lanes scale = 1.0 - t2 + t2 * t2;
+    if (!all(smallSpin)) scale = select(smallSpin, scale, 1.0 / (1.0 + t2));
     const Lanes keep = scale * (1.0 - t2), mix = scale * 2.0 * t;
     auto carry = [&](const LaneVec3& v) {
       const LaneVec3 r = v - (dot(v, n) * inverse) * sum;
@@ -105,8 +107,11 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   const Lanes uRupture = uPeak * (1.0 + normal.softening);
   if (any(opening & greaterThan(u, uRupture))) return false;
   const Lanes maxOpening = select(opening & greaterThan(u, s.maxOpening), u, s.maxOpening);
-  const Lanes tension = select(lessEqual(maxOpening, uPeak), -kn * u,
-                               (maxOpening - uRupture) * kn / normal.softening * (u / maxOpening));
+  const LaneMask beforePeak = lessEqual(maxOpening, uPeak);
+  Lanes tension = -kn * u;
+  if (!all(beforePeak))
+    tension = select(beforePeak, tension,
+                     (maxOpening - uRupture) * kn / normal.softening * (u / maxOpening));
   Lanes fn = select(loading, kn * (s.dEq - d),
                     select(unloadingLine, kn * s.unloadRatio * (s.dRef - d), tension));
   s.dMin = select(loading, d, s.dMin);
@@ -128,18 +133,21 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   const Lanes s2 = dot(s.shear, s.shear);
   const LaneMask sheared = ~lessEqual(s2, limit * limit);
   if (law.shearFailure == LinkShearFailure::breakLink && any(sheared)) return false;
-  const Lanes shearScale =
-      select(greaterThan(s2, broadcast(0.0)), limit / sqrt(s2), broadcast(0.0));
-  s.shear = select(sheared, s.shear * shearScale, s.shear);
+  if (any(sheared)) {
+    const Lanes scale = select(greaterThan(s2, broadcast(0.0)), limit / sqrt(s2), broadcast(0.0));
+    s.shear = select(sheared, s.shear * scale, s.shear);
+  }
 
   // capMoment
   const Lanes momentLimit = law.rollingPlasticity * max(fn, broadcast(0.0)) * rAvg;
   const Lanes m2 = dot(s.bending, s.bending) + s.twisting * s.twisting;
   const LaneMask rolled = ~lessEqual(m2, momentLimit * momentLimit);
-  const Lanes momentScale =
-      select(greaterThan(m2, broadcast(0.0)), momentLimit / sqrt(m2), broadcast(0.0));
-  s.bending = select(rolled, s.bending * momentScale, s.bending);
-  s.twisting = select(rolled, s.twisting * momentScale, s.twisting);
+  if (any(rolled)) {
+    const Lanes scale =
+        select(greaterThan(m2, broadcast(0.0)), momentLimit / sqrt(m2), broadcast(0.0));
+    s.bending = select(rolled, s.bending * scale, s.bending);
+    s.twisting = select(rolled, s.twisting * scale, s.twisting);
+  }
 
   // momentOf, pairForces and LinkLaw::intactState
   const LaneVec3 moment = s.bending + s.twisting * n;
