@@ -27,7 +27,7 @@ std::string curveCsv(const Protocol& protocol, const RunLog& log) {
   std::string out =
       "step,time,stage,eps1,eps2,eps3,ev,ev_sum,s1,s2,s3,p,q,eps1_in,eps2_in,eps3_in,ev_in";
   for (InteractionState s : allInteractionStates)
-    if (s != InteractionState::broken) out += "," + columnName(s);
+    if (s != InteractionState::broken) out += fmt::format(",{}", columnName(s));
   out += ",n_broken,unbalanced,rate_factor";
   for (const char* plate : plateNames) out += fmt::format(",{}_position", plate);
   for (const char* plate : plateNames) out += fmt::format(",{}_force", plate);

@@ -2,7 +2,9 @@
 // Leapfrog (velocities at half steps) for spheres, with Cundall's non-viscous local
 // damping on each degree of freedom: F_damped = F - d |F| sign(v) (SPEC section 5).
 // A sphere glued to a plate (particles.heldBy) moves with the plate and does not spin.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "core/parallel.hpp"
@@ -11,10 +13,16 @@
 
 namespace demcrete {
 
-// one component of Cundall's damping: the force less d |F| in the direction of motion
-inline double damped(double f, double v, double d) {
-  return f - d * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
+// sign(v): 1, -1, or 0 (for 0 and NaN), from comparison masks rather than a branch (the
+// signs of velocities are random, so a branch mispredicts half the time)
+inline double signOf(double v) {
+  const std::uint64_t positive = -std::uint64_t(v > 0), negative = -std::uint64_t(v < 0);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(1.0) & positive) |
+                               (std::bit_cast<std::uint64_t>(-1.0) & negative));
 }
+
+// one component of Cundall's damping: the force less d |F| in the direction of motion
+inline double damped(double f, double v, double d) { return f - d * std::abs(f) * signOf(v); }
 
 inline Vec3 damped(const Vec3& f, const Vec3& v, double d) {
   return {damped(f.x, v.x, d), damped(f.y, v.y, d), damped(f.z, v.z, d)};

@@ -95,9 +95,10 @@ static_assert(offsetof(TangentialState, shear) == 0 && offsetof(TangentialState,
 
 }  // namespace
 
-LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, const Particles& p, double dt) {
+LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, const Particles& p, double dt,
+                             bool inLanes) {
   const long n = long(links.size()), groups = n / laneCount;
-  const bool lanes = law.normalLaw.unloading == CompactionUnloading::plastic;
+  const bool lanes = inLanes && law.normalLaw.unloading == CompactionUnloading::plastic;
   std::size_t laneGroups = 0, scalarLinks = 0;
 #pragma omp parallel for schedule(static) if (groups * laneCount >= minParallelItems) \
     reduction(+ : laneGroups, scalarLinks)

@@ -143,7 +143,7 @@ LinkLoopCounts compareLoops(const Material& material, std::size_t n, int steps,
   LinkLoopCounts total;
   for (int step = 0; step < steps; ++step) {
     evaluatePairs(scalar, law, set.particles, dt);
-    const LinkLoopCounts counts = evaluateLinks(lanes, law, set.particles, dt);
+    const LinkLoopCounts counts = evaluateLinks(lanes, law, set.particles, dt, true);
     total.laneGroups += counts.laneGroups;
     total.scalarLinks += counts.scalarLinks;
     expectSameBits(scalar, lanes);
