@@ -22,7 +22,10 @@ endif()
 
 # bitwise reproducibility: no FMA contraction, never -ffast-math (docs/ARCHITECTURE.md)
 # -fno-math-errno only drops errno setting of sqrt/exp: results are unchanged
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
+# -Wno-psabi: without AVX, GCC and Clang note that 32-byte vectors (core/lanes.hpp) would
+# pass between functions differently from AVX builds; ours are inlined and never cross a
+# library boundary
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -Wno-psabi)
 
 add_library(demcrete_lib
   src/detect/cell_grid.cpp
@@ -73,7 +76,7 @@ endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
   app/run_command.cpp app/python_scripts.cpp
-  app/campaign_command.cpp app/child_runs.cpp app/calibrate_command.cpp)
+  app/campaign_command.cpp app/child_runs.cpp app/calibrate_command.cpp app/cpu_check.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}"
                                    DEMCRETE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")

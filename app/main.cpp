@@ -11,16 +11,6 @@
 #include "setup/config_reader.hpp"
 
 int main(int argc, char** argv) {
-#if defined(__AVX2__)
-  // the release preset targets x86-64-v3: say so rather than die on an illegal instruction
-  if (!__builtin_cpu_supports("avx2")) {
-    std::fputs(
-        "demcrete: this build needs a CPU with AVX2 (x86-64-v3); on this one, build "
-        "the portable preset: cmake --preset portable && cmake --build --preset portable\n",
-        stderr);
-    return 1;
-  }
-#endif
   CLI::App app{"demcrete: discrete element simulation of concrete under extreme confinement"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(DEMCRETE_VERSION));

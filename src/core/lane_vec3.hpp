@@ -7,9 +7,6 @@
 #include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace demcrete {
 
 struct LaneVec3 {
@@ -82,5 +79,3 @@ DEMCRETE_LANE_INLINE LaneVec3 select(LaneMask m, const LaneVec3& a, const LaneVe
 #undef DEMCRETE_LANE_INLINE
 
 }  // namespace demcrete
-
-#pragma GCC diagnostic pop

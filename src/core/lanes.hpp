@@ -13,11 +13,6 @@
 #include <immintrin.h>
 #endif
 
-// without AVX, GCC notes that 32-byte vectors would pass differently in calls: every
-// function here is inlined, so no such call exists
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace demcrete {
 
 inline constexpr int laneCount = 4;
@@ -93,5 +88,3 @@ template <class F>
 [[gnu::always_inline]] inline Lanes max(Lanes a, Lanes b) { return select(lessThan(a, b), b, a); }
 
 }  // namespace demcrete
-
-#pragma GCC diagnostic pop

@@ -13,9 +13,6 @@
 #include "laws/link_law.hpp"
 #include "model/interaction_state.hpp"
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace demcrete {
 
 struct LaneKinematics {  // PairKinematics, lane by lane
@@ -168,5 +165,3 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
 }
 
 }  // namespace demcrete
-
-#pragma GCC diagnostic pop

@@ -7,9 +7,6 @@
 #include "laws/link_law_lanes.hpp"
 #include "sim/interaction_loop.hpp"
 
-// 32-byte vectors in a build without AVX: no call passes one (everything is inlined)
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace demcrete {
 
 namespace {

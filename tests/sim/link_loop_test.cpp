@@ -55,23 +55,41 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
     if (branch == 6 && (commonOnly || k % 40 != 6)) branch = 7;
     auto load = [&](double d) { law.normalLaw(d, c.kn, c.area, s.normal); };
     switch (branch) {
-      case 0: distance = dEq * (1 - 0.5 * epsMax * (1 + u())); break;  // linear
-      case 1: distance = dEq * (1 - epsMax * (3 + u())); break;        // envelope
-      case 2:
+      case 0:  // linear compression
+        distance = dEq * (1 - 0.5 * epsMax * (1 + u()));
+        break;
+      case 1:  // loading on the compaction envelope
+        distance = dEq * (1 - epsMax * (3 + u()));
+        break;
+      case 2:  // on the unloading line
         load(dEq * (1 - 4 * epsMax));
         distance = dEq * (1 - 3 * epsMax);
-        break;                                                  // unload
-      case 3: distance = dEq + 0.5 * uPeak * (1 + u()); break;  // tension
-      case 4:
+        break;
+      case 3:  // tension before the peak
+        distance = dEq + 0.5 * uPeak * (1 + u());
+        break;
+      case 4:  // softening
         load(dEq + 2 * uPeak);
         distance = dEq + (1.5 + u()) * uPeak;
-        break;                                                                // softening
-      case 5: distance = dEq + uPeak * (law.normalLaw.softening + 2); break;  // rupture
-      case 6:
+        break;
+      case 5:  // rupture
+        distance = dEq + uPeak * (law.normalLaw.softening + 2);
+        break;
+      case 6:  // broken
         s.broken = true;
         distance = dEq * (1 - epsMax * u());
-        break;                                                          // broken
-      default: distance = dEq * (1 - 0.5 * epsMax * (1 + u())); break;  // compression
+        break;
+      case 8:  // deep on the envelope (tangent above 1), then back on the unloading line
+        load(dEq * (1 - 0.08));
+        distance = dEq * (1 - 0.075);
+        break;
+      case 9:  // softened in tension, then compressed again
+        load(dEq + 2 * uPeak);
+        distance = dEq * (1 - 0.5 * epsMax);
+        break;
+      default:  // compression
+        distance = dEq * (1 - 0.5 * epsMax * (1 + u()));
+        break;
     }
     p.position.push_back(centre);
     p.position.push_back(centre + distance * dir);
@@ -95,9 +113,11 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
   }
   p.velocity.resize(p.position.size());
   p.spin.resize(p.position.size());
+  // the spheres of every third link spin fast enough for the exact spin factor
+  // 1 / (1 + t^2) (t^2 above TangentRotation::smallSpin), the others for its series
   for (std::size_t i = 0; i < p.position.size(); ++i) {
     p.velocity[i] = u.vector(0.1);
-    p.spin[i] = u.vector(50.0);
+    p.spin[i] = u.vector((i / 2) % 3 == 0 ? 3e4 : 50.0);
   }
   set.links.results.resize(n);
   return set;
@@ -172,6 +192,30 @@ TEST(LinkLoop, IntactLinksOnEveryBranchRunInLanes) {
        {InteractionState::tension, InteractionState::softening, InteractionState::compressionLinear,
         InteractionState::compressionHardening})
     EXPECT_GT(seen[std::size_t(st)], 100) << name(st);
+}
+
+TEST(LinkLoop, TheSetReachesTheRareCasesOfTheLanes) {
+  // besides the plain branches: an unloading line steeper than Kn, a softened link in
+  // compression, and spins past the series of the spin factor
+  const LinkLaw law = linkLawOf(Material{});
+  const LinkSet set = linkSet(law, 4001, 7, true);
+  const Particles& p = set.particles;
+  int steep = 0, softenedInCompression = 0, fastSpins = 0;
+  for (std::size_t k = 0; k < set.links.size(); ++k) {
+    const LinkNormalState& s = set.links.state[k].normal;
+    const Index a = set.links.a[k], b = set.links.b[k];
+    const double distance = norm(p.position[b] - p.position[a]);
+    const PairConstants c = pairConstants(law.stiffness, p.radius[a], p.radius[b]);
+    const double uPeak = law.normalLaw.tensileStrength * c.area / c.kn;
+    if (s.unloadRatio > 1 && distance > s.dMin && distance <= s.dRef) ++steep;
+    if (s.maxOpening > uPeak && distance < s.dRef) ++softenedInCompression;
+    const Vec3 n = (1.0 / distance) * (p.position[b] - p.position[a]);
+    const double t = 0.25 * dot(p.spin[a] + p.spin[b], n) * 1e-7;  // dt of compareLoops
+    if (t * t > TangentRotation::smallSpin) ++fastSpins;
+  }
+  EXPECT_GT(steep, 100);
+  EXPECT_GT(softenedInCompression, 100);
+  EXPECT_GT(fastSpins, 100);
 }
 
 TEST(LinkLoop, LanesGiveTheScalarLawsBitsWhenLinksBreakInShear) {
