@@ -55,9 +55,9 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   return k;
 }
 
-// Divisions and square roots whose lanes would all be discarded are skipped.
 // the law on the lanes of s (updated); false when a lane ruptures or breaks in shear, and
-// then s and out are to be discarded
+// then s and out are to be discarded. A division or square root whose every lane would be
+// discarded by its select is skipped.
 [[gnu::always_inline]] inline bool linkLawLanes(const LinkLaw& law, const LaneKinematics& k,
                                                 LaneLinkState& s, LaneLinkResult& out) {
   // pairConstants
