@@ -10,6 +10,25 @@
 #include "app/commands.hpp"
 #include "setup/config_reader.hpp"
 
+namespace {
+
+// a subcommand of the shape CONFIG --out DIR --jobs N (campaign, calibrate, targets)
+struct FolderCommand {
+  std::string config, out;
+  int jobs = 0;
+  CLI::App* command = nullptr;
+};
+
+void addFolderCommand(CLI::App& app, FolderCommand& c, const char* name, const char* description,
+                      const char* configHelp, const char* outHelp, const char* jobsHelp) {
+  c.command = app.add_subcommand(name, description);
+  c.command->add_option("config", c.config, configHelp)->required();
+  c.command->add_option("--out", c.out, outHelp);
+  c.command->add_option("--jobs", c.jobs, jobsHelp);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"demcrete: discrete element simulation of concrete under extreme confinement"};
   app.require_subcommand(1);
@@ -46,35 +65,22 @@ int main(int argc, char** argv) {
   CLI::App* plot = app.add_subcommand("plot", "plot a run folder into DIR/plots/ (PNG and SVG)");
   plot->add_option("dir", plotDir, "a folder written by demcrete run")->required();
 
-  std::string campaignFile, campaignOut;
-  int campaignJobs = 0;
-  CLI::App* campaign = app.add_subcommand(
-      "campaign", "run a list of lab tests from one sample in parallel; write report.html");
-  campaign->add_option("config", campaignFile, "campaign (TOML: the tables of run, [[test]]s)")
-      ->required();
-  campaign->add_option("--out", campaignOut, "output folder (default out/campaign)");
-  campaign->add_option("--jobs", campaignJobs, "tests at a time (default: one per core)");
-
-  std::string calibrateFile, calibrateOut;
-  int calibrateJobs = 0;
-  CLI::App* calibrate = app.add_subcommand(
-      "calibrate",
-      "fit the local parameters to lab targets, stage by stage; write calibrated.toml");
-  calibrate
-      ->add_option("config", calibrateFile,
-                   "calibration (TOML: [pack] or [sample], [material], [targets], [stages.*])")
-      ->required();
-  calibrate->add_option("--out", calibrateOut, "output folder (default out/calibration)");
-  calibrate->add_option("--jobs", calibrateJobs, "simulations at a time (default: one per core)");
-
-  std::string targetsFile, targetsOut;
-  int targetsJobs = 0;
-  CLI::App* targets = app.add_subcommand(
-      "targets", "make calibration targets with the model from a calibration config's [material]");
-  targets->add_option("config", targetsFile, "calibration config (its [material] is the truth)")
-      ->required();
-  targets->add_option("--out", targetsOut, "output folder (default out/targets)");
-  targets->add_option("--jobs", targetsJobs, "simulations at a time (default: one per core)");
+  FolderCommand campaign, calibrate, targets;
+  addFolderCommand(app, campaign, "campaign",
+                   "run a list of lab tests from one sample in parallel; write report.html",
+                   "campaign (TOML: the tables of run, [[test]]s)",
+                   "output folder (default out/campaign)",
+                   "tests at a time (default: one per core)");
+  addFolderCommand(app, calibrate, "calibrate",
+                   "fit the local parameters to lab targets, stage by stage; write calibrated.toml",
+                   "calibration (TOML: [pack] or [sample], [material], [targets], [stages.*])",
+                   "output folder (default out/calibration)",
+                   "simulations at a time (default: one per core)");
+  addFolderCommand(app, targets, "targets",
+                   "make calibration targets with the model from a calibration config's [material]",
+                   "calibration config (its [material] is the truth)",
+                   "output folder (default out/targets)",
+                   "simulations at a time (default: one per core)");
 
   demcrete::BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand(
@@ -98,10 +104,12 @@ int main(int argc, char** argv) {
     if (pack->parsed()) return demcrete::runPack(packConfig, packOut, packExport, packImport);
     if (run->parsed()) return demcrete::runRun(runConfig, runOut, runThreads, !noPlot);
     if (plot->parsed()) return demcrete::plotRun(plotDir);
-    if (campaign->parsed()) return demcrete::runCampaign(campaignFile, campaignOut, campaignJobs);
-    if (calibrate->parsed())
-      return demcrete::runCalibrate(calibrateFile, calibrateOut, calibrateJobs);
-    if (targets->parsed()) return demcrete::runTargets(targetsFile, targetsOut, targetsJobs);
+    if (campaign.command->parsed())
+      return demcrete::runCampaign(campaign.config, campaign.out, campaign.jobs);
+    if (calibrate.command->parsed())
+      return demcrete::runCalibrate(calibrate.config, calibrate.out, calibrate.jobs);
+    if (targets.command->parsed())
+      return demcrete::runTargets(targets.config, targets.out, targets.jobs);
     if (benchCommand->parsed()) return demcrete::runBench(bench);
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());

@@ -15,14 +15,6 @@ struct LaneVec3 {
 
 #define DEMCRETE_LANE_INLINE [[gnu::always_inline]] inline
 
-// lane l holds v(l)
-template <class F>
-DEMCRETE_LANE_INLINE LaneVec3 laneVec3Of(F&& v) {
-  return {lanesOf([&](int l) { return v(l).x; }), lanesOf([&](int l) { return v(l).y; }),
-          lanesOf([&](int l) { return v(l).z; })};
-}
-DEMCRETE_LANE_INLINE Vec3 lane(const LaneVec3& v, int l) { return {v.x[l], v.y[l], v.z[l]}; }
-
 // loads v[index[0..3]] (four scattered vectors): x and y of each in one 16-byte load
 DEMCRETE_LANE_INLINE LaneVec3 gatherLanes(const Vec3* v, const std::uint32_t* index) {
   static_assert(laneCount == 4 && sizeof(Vec3) == 3 * sizeof(double));
