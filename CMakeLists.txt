@@ -35,8 +35,8 @@ add_library(demcrete_lib
   src/sim/simulation.cpp
   src/sim/link_loop.cpp
   src/sim/time_step.cpp
-  src/setup/link_detection.cpp
-  src/setup/spatial_order.cpp
+  src/detect/link_detection.cpp
+  src/detect/spatial_order.cpp
   src/laws/material_laws.cpp
   src/record/atomic_file.cpp
   src/record/pair_csv.cpp
@@ -66,8 +66,17 @@ add_library(demcrete_lib
   src/calibrate/calibration_config.cpp
   src/calibrate/calibration_stages.cpp
   src/calibrate/optimiser.cpp
+  src/calibrate/evaluator.cpp
+  src/calibrate/stage_search.cpp
+  src/calibrate/calibration.cpp
+  src/campaign/campaign.cpp
+  src/launch/child_runs.cpp
+  src/launch/python_scripts.cpp
+  src/protocol/lab_test.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# where the plot and report scripts are (launch/python_scripts.cpp; DEMCRETE_SCRIPTS overrides)
+target_compile_definitions(demcrete_lib PRIVATE DEMCRETE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
                       NLopt::nlopt_cxx)
 if(DEMCRETE_OPENMP)
@@ -75,11 +84,9 @@ if(DEMCRETE_OPENMP)
 endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
-  app/run_command.cpp app/python_scripts.cpp
-  app/campaign_command.cpp app/child_runs.cpp app/calibrate_command.cpp app/cpu_check.cpp)
+  app/run_command.cpp app/folder_commands.cpp app/cpu_check.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}"
-                                   DEMCRETE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demcrete PRIVATE demcrete_lib CLI11::CLI11)
 
 if(DEMCRETE_TESTS)

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "detect/link_detection.hpp"
 #include "setup/config_reader.hpp"
-#include "setup/link_detection.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
 #include "sim/simulation.hpp"
@@ -40,7 +40,7 @@ void checkOptions(const BenchOptions& o) {
 
 }  // namespace
 
-int runBench(const BenchOptions& o) {
+int benchCommand(const BenchOptions& o) {
   using Clock = std::chrono::steady_clock;
   checkOptions(o);
   if (o.threads > 0) omp_set_num_threads(o.threads);

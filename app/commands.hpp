@@ -1,33 +1,27 @@
 #pragma once
-// The subcommands of demcrete, one function each; they return the exit status.
+// The subcommands of demcrete, one function each: they translate the arguments into a
+// library call (src/), print what it gives and return the exit status.
 #include <cstdint>
 #include <string>
 
 namespace demcrete {
 
-int runLaw(const std::string& config, const std::string& out);
+int lawCommand(const std::string& config, const std::string& out);
 
 // config "" for the defaults; exportText and importText "" when not asked for
-int runPack(const std::string& config, const std::string& out, const std::string& exportText,
-            const std::string& importText);
+int packCommand(const std::string& config, const std::string& out, const std::string& exportText,
+                const std::string& importText);
 
 // out "" for out/run; threads 0 for OpenMP's default; plot: make the plots at the end
-int runRun(const std::string& config, const std::string& out, int threads, bool plot);
+int runCommand(const std::string& config, const std::string& out, int threads, bool plot);
 
-// the plots of a run folder (DIR/plots/), by scripts/plot_run.py
-int plotRun(const std::string& dir);
+// the plots of a run folder (DIR/plots/)
+int plotCommand(const std::string& dir);
 
-// out "" for out/campaign; jobs 0 for one per core
-int runCampaign(const std::string& file, const std::string& out, int jobs);
-// DIR/report.html of a campaign folder, by scripts/report.py
-void makeReport(const std::string& dir);
-
-// out "" for out/calibration; jobs 0 for one per core
-int runCalibrate(const std::string& file, const std::string& out, int jobs);
-// DIR/report.html of a calibration folder, by scripts/calibration_report.py
-void makeCalibrationReport(const std::string& dir);
-// target values and curves from the model itself (the calibration config's [material])
-int runTargets(const std::string& file, const std::string& out, int jobs);
+// out "" for the command's default folder; jobs 0 for one per core
+int campaignCommand(const std::string& file, const std::string& out, int jobs);
+int calibrateCommand(const std::string& file, const std::string& out, int jobs);
+int targetsCommand(const std::string& file, const std::string& out, int jobs);
 
 struct BenchOptions {
   std::int64_t steps = 1000;
@@ -41,6 +35,6 @@ struct BenchOptions {
   double strainRate = 10.0;     // affine axial compression [1/s]
   bool densityScaling = false;  // per-sphere mass scaling to the median stable step
 };
-int runBench(const BenchOptions& options);
+int benchCommand(const BenchOptions& options);
 
 }  // namespace demcrete

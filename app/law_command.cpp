@@ -8,7 +8,7 @@
 
 namespace demcrete {
 
-int runLaw(const std::string& config, const std::string& out) {
+int lawCommand(const std::string& config, const std::string& out) {
   const LawConfig c = readLawConfig(config);
   const std::vector<PairSample> samples = drivePair(c.material, c.pair, c.path);
   writePairCsv(out, samples);

@@ -100,17 +100,17 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (law->parsed()) return demcrete::runLaw(lawConfig, lawOut);
-    if (pack->parsed()) return demcrete::runPack(packConfig, packOut, packExport, packImport);
-    if (run->parsed()) return demcrete::runRun(runConfig, runOut, runThreads, !noPlot);
-    if (plot->parsed()) return demcrete::plotRun(plotDir);
+    if (law->parsed()) return demcrete::lawCommand(lawConfig, lawOut);
+    if (pack->parsed()) return demcrete::packCommand(packConfig, packOut, packExport, packImport);
+    if (run->parsed()) return demcrete::runCommand(runConfig, runOut, runThreads, !noPlot);
+    if (plot->parsed()) return demcrete::plotCommand(plotDir);
     if (campaign.command->parsed())
-      return demcrete::runCampaign(campaign.config, campaign.out, campaign.jobs);
+      return demcrete::campaignCommand(campaign.config, campaign.out, campaign.jobs);
     if (calibrate.command->parsed())
-      return demcrete::runCalibrate(calibrate.config, calibrate.out, calibrate.jobs);
+      return demcrete::calibrateCommand(calibrate.config, calibrate.out, calibrate.jobs);
     if (targets.command->parsed())
-      return demcrete::runTargets(targets.config, targets.out, targets.jobs);
-    if (benchCommand->parsed()) return demcrete::runBench(bench);
+      return demcrete::targetsCommand(targets.config, targets.out, targets.jobs);
+    if (benchCommand->parsed()) return demcrete::benchCommand(bench);
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());
     return 2;

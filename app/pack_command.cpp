@@ -15,8 +15,8 @@
 
 namespace demcrete {
 
-int runPack(const std::string& config, const std::string& out, const std::string& exportText,
-            const std::string& importText) {
+int packCommand(const std::string& config, const std::string& out, const std::string& exportText,
+                const std::string& importText) {
   const PackConfig c = readPackConfig(config);
   const auto start = std::chrono::steady_clock::now();
 

@@ -25,9 +25,9 @@
 
 #include "boundary/servo.hpp"
 #include "model/material.hpp"
+#include "model/simulation_settings.hpp"
 #include "setup/pack_config.hpp"
 #include "setup/protocol_config.hpp"
-#include "sim/simulation.hpp"
 
 namespace demcrete {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "detect/cell_grid.hpp"
-#include "setup/link_detection.hpp"
+#include "detect/link_detection.hpp"
 
 namespace demcrete {
 

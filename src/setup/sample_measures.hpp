@@ -1,7 +1,7 @@
 #pragma once
 // Measures a sample for its report: radii, compacity, overlaps, and the links at the
 // interaction range gamma that gives the requested mean number of links per sphere
-// (setup/link_detection.hpp), with their fabric and orientation histogram.
+// (detect/link_detection.hpp), with their fabric and orientation histogram.
 #include "model/sample.hpp"
 #include "record/sample_report.hpp"
 

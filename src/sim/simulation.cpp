@@ -7,9 +7,9 @@
 
 #include "boundary/held_layer.hpp"
 #include "detect/incidence.hpp"
+#include "detect/link_detection.hpp"
+#include "detect/spatial_order.hpp"
 #include "laws/material_laws.hpp"
-#include "setup/link_detection.hpp"
-#include "setup/spatial_order.hpp"
 #include "sim/gather.hpp"
 #include "sim/integrator.hpp"
 #include "sim/interaction_loop.hpp"

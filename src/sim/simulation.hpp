@@ -2,7 +2,7 @@
 // Simulation: spheres, their links and contacts, and the time loop that moves them.
 // `step()` is the architecture: detection, forces (per interaction, then gathered per
 // sphere), motion. The spheres are stored in Morton order of their initial positions
-// (setup/spatial_order.hpp); particles.sampleIndex maps them back to the sample.
+// (detect/spatial_order.hpp); particles.sampleIndex maps them back to the sample.
 #include <cstdint>
 
 #include "boundary/servo.hpp"
@@ -14,21 +14,10 @@
 #include "model/particles.hpp"
 #include "model/plates.hpp"
 #include "model/sample.hpp"
+#include "model/simulation_settings.hpp"
 #include "sim/time_step.hpp"
 
 namespace demcrete {
-
-struct SimulationSettings {
-  double timeStepSafety = 0.5;  // dt = safety * min over spheres of sqrt(m / K) [-]
-  double skinFraction = 0.2;    // Verlet skin of contact detection, in R_min [-]
-  bool densityScaling = false;  // per-sphere mass scaling to a common target step
-  double targetTimeStep = 0;    // with densityScaling [s]; 0: safety * median of dt_i
-  double timeStep = 0;          // imposed step [s]; 0: from the estimate
-  bool spatialOrder = true;     // store the spheres in Morton order (false: sample order)
-  // re-estimate the critical step this often [steps] and shorten dt when compaction has
-  // stiffened the links (never with an imposed step or density scaling); 0: never
-  std::int64_t timeStepCheckInterval = 1000;
-};
 
 class Simulation {
  public:

@@ -3,9 +3,9 @@
 // it, for the protocol checks.
 #include <algorithm>
 
+#include "detect/link_detection.hpp"
 #include "protocol/analysis.hpp"
 #include "protocol/runner.hpp"
-#include "setup/link_detection.hpp"
 #include "setup/packing.hpp"
 #include "sim/state_hash.hpp"
 

@@ -12,8 +12,8 @@
 
 #include "core/random.hpp"
 #include "detect/cell_grid.hpp"
+#include "detect/link_detection.hpp"
 #include "record/sample_report.hpp"
-#include "setup/link_detection.hpp"
 #include "setup/packing.hpp"
 
 namespace demcrete {

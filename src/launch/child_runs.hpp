@@ -18,8 +18,10 @@ struct ChildRun {
 // the cores this process may run on (its affinity), at least 1
 int usableCores();
 
-// this program, for child runs of itself
-std::string selfExecutable();
+// the demcrete executable that child runs start: $DEMCRETE_PROGRAM when set (a front end
+// that is not the demcrete binary itself, such as the Python module, sets it), else this
+// process's own executable
+std::string demcreteProgram();
 
 // runs every child, `parallel` at a time; `started(i)` and `finished(i)` are told of each
 void runChildren(std::vector<ChildRun>& runs, int parallel,

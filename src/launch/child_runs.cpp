@@ -1,4 +1,4 @@
-#include "app/child_runs.hpp"
+#include "launch/child_runs.hpp"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -48,7 +49,10 @@ int usableCores() {
   return int(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::string selfExecutable() { return fs::read_symlink("/proc/self/exe").string(); }
+std::string demcreteProgram() {
+  if (const char* program = std::getenv("DEMCRETE_PROGRAM"); program && *program) return program;
+  return fs::read_symlink("/proc/self/exe").string();
+}
 
 void runChildren(std::vector<ChildRun>& runs, int parallel,
                  const std::function<void(std::size_t)>& started,

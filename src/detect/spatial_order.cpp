@@ -1,4 +1,4 @@
-#include "setup/spatial_order.hpp"
+#include "detect/spatial_order.hpp"
 
 #include <algorithm>
 #include <cstdint>

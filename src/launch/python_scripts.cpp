@@ -1,6 +1,5 @@
-// The Python scripts behind `demcrete plot` and the campaign report (scripts/plot_run.py,
-// scripts/report.py), run with Debian's /usr/bin/python3 and matplotlib.
-// DEMCRETE_PYTHON and DEMCRETE_SCRIPTS override the interpreter and the scripts folder.
+#include "launch/python_scripts.hpp"
+
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -12,8 +11,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-
-#include "app/commands.hpp"
 
 extern char** environ;
 
@@ -51,12 +48,11 @@ void runScript(const std::string& name, const std::string& arg) {
 
 }  // namespace
 
-int plotRun(const std::string& dir) {
+void plotRun(const std::string& dir) {
   if (!std::filesystem::exists(std::filesystem::path(dir) / "curve.csv"))
     throw std::runtime_error(
         fmt::format("plot {}: no curve.csv there; allowed: a folder written by demcrete run", dir));
   runScript("plot_run.py", dir);
-  return 0;
 }
 
 void makeReport(const std::string& dir) { runScript("report.py", dir); }

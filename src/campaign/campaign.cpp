@@ -1,11 +1,5 @@
-// demcrete campaign CAMPAIGN.toml [--out DIR] [--jobs N]: a list of lab tests from one
-// sample, run as independent `demcrete run` processes (up to N at a time, the cores by
-// default), then DIR/report.html (scripts/report.py). The campaign file holds the shared
-// [sample] or [pack], [material], [simulation] and [output] tables of `run`, and one
-// [[test]] per test: name, an optional reference curve (CSV, ../shared/reference format,
-// relative to the campaign file), an optional role ("calibration": a test the parameters
-// were fitted on, "prediction": one they were not; the report shows them apart) and its
-// [test.protocol] table. [material] file = "calibrated.toml" takes a calibration's result.
+#include "campaign/campaign.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -17,8 +11,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/child_runs.hpp"
-#include "app/commands.hpp"
+#include "launch/child_runs.hpp"
+#include "launch/python_scripts.hpp"
 #include "record/atomic_file.hpp"
 #include "record/sample_report.hpp"
 #include "setup/config_reader.hpp"
@@ -75,10 +69,12 @@ void checkReference(const fs::path& file, std::size_t i) {
 
 }  // namespace
 
-int runCampaign(const std::string& file, const std::string& out, int jobs) {
+CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions& options) {
+  const int jobs = options.jobs;
   if (jobs < 0)
     throw ConfigError(fmt::format("campaign --jobs = {}: allowed: an integer > 0", jobs));
-  const fs::path campaignFile = file, dir = out.empty() ? fs::path("out/campaign") : fs::path(out);
+  const fs::path& dir = options.out;
+  const std::string file = campaignFile.string();
   const toml::table root = parseConfigFile(file);
   TableReader top(root, "");
   const toml::table* sampleTable = top.subtable("sample");
@@ -178,7 +174,7 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
   const int cores = usableCores();
   const int parallel = std::min<int>(jobs > 0 ? jobs : cores, int(list.size()));
   const int threads = std::max(1, cores / parallel);
-  const std::string self = selfExecutable();
+  const std::string self = demcreteProgram();
   std::vector<ChildRun> runs;
   for (const CampaignTest& t : list)
     runs.push_back({{self, "run", (t.folder / "config.toml").string(), "--out", t.folder.string(),
@@ -188,17 +184,17 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
   runChildren(
       runs, parallel,
       [&](std::size_t i) {
-        std::fprintf(stderr, "campaign: %s started (%d threads)\n", list[i].name.c_str(), threads);
+        options.log(fmt::format("campaign: {} started ({} threads)", list[i].name, threads));
       },
       [&](std::size_t i) {
         CampaignTest& t = list[i];
         t.status = runs[i].status;
         t.wall = runs[i].wall;
         if (t.status == 127 && t.wall == 0)
-          std::fprintf(stderr, "campaign: %s not started\n", t.name.c_str());
+          options.log(fmt::format("campaign: {} not started", t.name));
         else
-          std::fprintf(stderr, "campaign: %s %s in %.1f s\n", t.name.c_str(),
-                       t.status == 0 ? "done" : "FAILED (see its run.log)", t.wall);
+          options.log(fmt::format("campaign: {} {} in {:.1f} s", t.name,
+                                  t.status == 0 ? "done" : "FAILED (see its run.log)", t.wall));
       });
 
   // what the report reads
@@ -213,7 +209,7 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
   j["jobs"] = parallel;
   j["threads_per_run"] = threads;
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
-  int failed = 0;
+  std::size_t failed = 0;
   for (const CampaignTest& t : list) {
     entries.push_back({{"name", t.name},
                        {"folder", t.name},
@@ -226,13 +222,7 @@ int runCampaign(const std::string& file, const std::string& out, int jobs) {
   j["tests"] = entries;
   writeFileAtomically(dir / "campaign.json", j.dump(2) + "\n");
   makeReport(dir.string());
-  fmt::print("{}\n", (fs::absolute(dir) / "report.html").string());
-  if (failed) {
-    std::fprintf(stderr, "demcrete: error: %d of %zu tests failed; the report lists them\n", failed,
-                 list.size());
-    return 1;
-  }
-  return 0;
+  return {fs::absolute(dir) / "report.html", list.size(), failed};
 }
 
 }  // namespace demcrete

@@ -1,4 +1,4 @@
-#include "setup/link_detection.hpp"
+#include "detect/link_detection.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,141 @@
+#include "calibrate/evaluator.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "launch/child_runs.hpp"
+#include "record/atomic_file.hpp"
+#include "setup/material_config.hpp"
+
+namespace demcrete {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fileText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string lastLine(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+}  // namespace
+
+std::uint64_t fnv1a(std::string_view text, std::uint64_t h) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+toml::table runMaterialTable(const Material& m, bool interactionRangeGiven) {
+  toml::table t = materialTable(m);
+  if (!interactionRangeGiven) t.erase("interaction_range");
+  return t;
+}
+
+Evaluator::Evaluator(const CalibrationConfig& c, fs::path dir, int cores)
+    : c_(c), dir_(std::move(dir)), cores_(cores), program_(demcreteProgram()) {
+  // a rebuilt demcrete runs every simulation again
+  programHash_ = fnv1a(fileText(program_));
+}
+
+void Evaluator::useSample(const fs::path& file, double meanLinks) {
+  sampleFile_ = fs::absolute(file);
+  sampleHash_ = fnv1a(fileText(sampleFile_));
+  meanLinks_ = meanLinks;
+}
+
+std::vector<TestOutcome> Evaluator::run(const std::vector<Job>& jobs, std::vector<bool>& cached,
+                                        std::vector<std::string>& folders, double& wall) {
+  std::vector<ChildRun> children;
+  std::vector<std::size_t> childJob;
+  cached.assign(jobs.size(), false);
+  folders.assign(jobs.size(), "");
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const std::string name = fmt::format("{}-{:016x}", jobs[i].test, key(jobs[i]));
+    const fs::path folder = dir_ / "evaluations" / name;
+    folders[i] = fs::path("evaluations") / name;
+    if (fs::exists(folder / "summary.json")) {
+      cached[i] = true;
+      continue;
+    }
+    // the same simulation twice in one batch runs once
+    if (std::any_of(childJob.begin(), childJob.end(),
+                    [&](std::size_t j) { return folders[j] == folders[i]; }))
+      continue;
+    const std::string text = configText(jobs[i]);
+    fs::create_directories(folder);
+    writeFileAtomically(folder / "config.toml", text);
+    children.push_back({{}, folder / "run.json", folder / "run.log"});
+    childJob.push_back(i);
+  }
+  const int parallel = std::min<int>(cores_, std::max<int>(1, int(children.size())));
+  const int threads = std::max(1, cores_ / parallel);
+  for (std::size_t k = 0; k < children.size(); ++k) {
+    const fs::path folder = dir_ / folders[childJob[k]];
+    children[k].args = {
+        program_,        "run",       (folder / "config.toml").string(), "--out",
+        folder.string(), "--threads", std::to_string(threads),           "--no-plot"};
+  }
+  wall = 0;
+  runChildren(
+      children, parallel, [](std::size_t) {},
+      [&](std::size_t k) { wall = std::max(wall, children[k].wall); });
+  std::vector<TestOutcome> out(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const fs::path folder = dir_ / folders[i];
+    TestOutcome& o = out[i];
+    if (fs::exists(folder / "summary.json")) {
+      o.ok = true;
+      std::ifstream in(folder / "summary.json");
+      o.summary = nlohmann::json::parse(in);
+      o.curveFile = (folder / "curve.csv").string();
+    } else {
+      o.error = fmt::format("{} failed: {}", folders[i], lastLine(folder / "run.log"));
+    }
+  }
+  return out;
+}
+
+// what a run reads, but the sample's path
+toml::table Evaluator::runTable(const Job& job) const {
+  toml::table root{{"sample", toml::table{{"mean_links", meanLinks_}}},
+                   {"material", runMaterialTable(job.material, interactionRangeGiven())},
+                   {"protocol", testProtocol(job.test, c_)},
+                   {"output", toml::table{{"snapshots", false}}}};
+  if (!c_.simulationTable.empty()) root.insert("simulation", c_.simulationTable);
+  return root;
+}
+
+// the cache key: the run's tables, the sample's bytes and the program's bytes, not where
+// any of them lie
+std::uint64_t Evaluator::key(const Job& job) const {
+  std::ostringstream s;
+  s << runTable(job);
+  return fnv1a(s.str(), sampleHash_ ^ programHash_);
+}
+
+std::string Evaluator::configText(const Job& job) const {
+  toml::table root = runTable(job);
+  root["sample"].as_table()->insert("file", sampleFile_.string());
+  std::ostringstream s;
+  s << "# a simulation of demcrete calibrate " << c_.file.string() << "\n" << root << "\n";
+  return s.str();
+}
+
+bool Evaluator::interactionRangeGiven() const {
+  return c_.materialTable.contains("interaction_range");
+}
+
+}  // namespace demcrete

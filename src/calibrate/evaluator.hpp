@@ -1,0 +1,64 @@
+#pragma once
+// The calibration's simulations (calibrate/calibration.hpp): each a `demcrete run` process
+// in DIR/evaluations/TEST-HASH/, HASH of its config, its sample's bytes and the program's
+// bytes; a folder with a summary.json is done, so a calibration run again (after an
+// interruption) takes those from disk and goes on from where it stopped. The runs of one
+// batch go in parallel, the cores shared among them.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "calibrate/calibration_config.hpp"
+#include "calibrate/calibration_stages.hpp"
+#include "model/material.hpp"
+
+namespace demcrete {
+
+// a 64-bit FNV-1a hash of text, from h
+std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603ull);
+
+// the [material] a run reads: gamma left out unless the calibration's start gives it, so
+// that every sample solves it for its own mean link count
+toml::table runMaterialTable(const Material& m, bool interactionRangeGiven);
+
+struct Job {
+  std::string test;  // calibrationTestNames
+  Material material;
+};
+
+// runs the jobs of one batch as parallel `demcrete run` processes, from the cache when a
+// job was run before
+class Evaluator {
+ public:
+  Evaluator(const CalibrationConfig& c, std::filesystem::path dir, int cores);
+
+  // a sample for the runs: its file, the hash of its bytes, and the links per sphere gamma
+  // is solved for
+  void useSample(const std::filesystem::path& file, double meanLinks);
+
+  // outcome per job, in order; `cached[i]` when job i was on disk; `folders[i]` its folder
+  // relative to DIR; `wall` the batch's time
+  std::vector<TestOutcome> run(const std::vector<Job>& jobs, std::vector<bool>& cached,
+                               std::vector<std::string>& folders, double& wall);
+
+ private:
+  toml::table runTable(const Job& job) const;
+  std::uint64_t key(const Job& job) const;
+  std::string configText(const Job& job) const;
+  bool interactionRangeGiven() const;
+
+  const CalibrationConfig& c_;
+  std::filesystem::path dir_;
+  int cores_;
+  std::string program_;
+  std::uint64_t programHash_ = 0;
+  std::filesystem::path sampleFile_;
+  std::uint64_t sampleHash_ = 0;
+  double meanLinks_ = defaultMeanLinks;
+};
+
+}  // namespace demcrete

@@ -1,0 +1,30 @@
+#pragma once
+// A campaign (`demcrete campaign`): a list of lab tests from one sample, run as independent
+// `demcrete run` processes (up to `jobs` at a time), then DIR/report.html
+// (scripts/report.py). The campaign file holds the shared [sample] or [pack], [material],
+// [simulation] and [output] tables of `run`, and one [[test]] per test: name, an optional
+// reference curve (CSV, ../shared/reference format, relative to the campaign file), an
+// optional role ("calibration": a test the parameters were fitted on, "prediction": one
+// they were not; the report shows them apart) and its [test.protocol] table. Every test's
+// config is checked before the sample is made or anything runs.
+#include <cstddef>
+#include <filesystem>
+
+#include "core/message_log.hpp"
+
+namespace demcrete {
+
+struct CampaignOptions {
+  std::filesystem::path out = "out/campaign";
+  int jobs = 0;                  // tests at a time; 0: one per usable core
+  MessageLog log = logToStderr;  // a line as each test starts and ends
+};
+
+struct CampaignOutcome {
+  std::filesystem::path report;  // DIR/report.html
+  std::size_t tests = 0, failed = 0;
+};
+
+CampaignOutcome runCampaign(const std::filesystem::path& file, const CampaignOptions& options);
+
+}  // namespace demcrete

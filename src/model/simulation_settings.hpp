@@ -1,0 +1,20 @@
+#pragma once
+// The settings of a simulation's time loop (sim/simulation.hpp): data only, so that the
+// configs (setup/) can hold them without depending on the time loop.
+#include <cstdint>
+
+namespace demcrete {
+
+struct SimulationSettings {
+  double timeStepSafety = 0.5;  // dt = safety * min over spheres of sqrt(m / K) [-]
+  double skinFraction = 0.2;    // Verlet skin of contact detection, in R_min [-]
+  bool densityScaling = false;  // per-sphere mass scaling to a common target step
+  double targetTimeStep = 0;    // with densityScaling [s]; 0: safety * median of dt_i
+  double timeStep = 0;          // imposed step [s]; 0: from the estimate
+  bool spatialOrder = true;     // store the spheres in Morton order (false: sample order)
+  // re-estimate the critical step this often [steps] and shorten dt when compaction has
+  // stiffened the links (never with an imposed step or density scaling); 0: never
+  std::int64_t timeStepCheckInterval = 1000;
+};
+
+}  // namespace demcrete
