@@ -55,7 +55,9 @@ add_library(demcrete_lib
   src/setup/run_config.cpp
   src/protocol/interior_strain.cpp
   src/protocol/macro_state.cpp
-  src/protocol/protocols.cpp
+  src/protocol/protocol.cpp
+  src/setup/protocol_presets.cpp
+  src/setup/stage_table.cpp
   src/protocol/runner.cpp
   src/protocol/analysis.cpp
   src/protocol/run_outputs.cpp

@@ -2,8 +2,11 @@
 """Plot a `demcrete run` folder (its curve.csv and summary.json) into DIR/plots/, each as
 PNG and SVG: stress_strain (s1 versus eps1 and the lateral strains, paper figs. 12, 14),
 q_eps1, p_ev (fig. 13), ev_eps1, states (interaction-state counts and broken links versus
-eps1, figs. 20-21), unbalanced (the unbalanced-force ratio), and overview.png with
-stress_strain, p_ev, ev_eps1 and states. Plate-based strains solid, interior strains dashed; compression positive.
+eps1, figs. 20-21), unbalanced (the unbalanced-force ratio), stress_path (q against p, one
+colour per stage: the loading path), stress_ratios (s2/s1 and s3/s1 against eps1: K0 on an
+oedometric path, k on a proportional one), and overview.png with stress_strain, p_ev,
+ev_eps1 and states (stress_path instead of ev_eps1 for a path of several stages).
+Plate-based strains solid, interior strains dashed; compression positive.
 Usage: /usr/bin/python3 scripts/plot_run.py DIR"""
 import csv
 import json
@@ -89,8 +92,42 @@ def unbalanced(ax, c, s):
            yscale="log", title="quasi-static quality")
 
 
+def stages(c):
+    """(name, first row, last row) of each stage, in order."""
+    out, start = [], 0
+    for i in range(1, len(c["stage"]) + 1):
+        if i == len(c["stage"]) or c["stage"][i] != c["stage"][start]:
+            out.append((c["stage"][start], start, i))
+            start = i
+    return out
+
+
+def stress_path(ax, c, s):
+    for k, (name, lo, hi) in enumerate(stages(c)):
+        lo = max(lo - 1, 0)  # joined to the stage before
+        ax.plot(mpa(c, "p")[lo:hi], mpa(c, "q")[lo:hi], color=f"C{k % 10}", label=name)
+    if "transition_q" in s:
+        ax.plot([s["transition_p"] / 1e6], [s["transition_q"] / 1e6], "kv",
+                label="contraction-dilatancy transition")
+    ax.axhline(0, color="gray", lw=0.5)
+    ax.set(xlabel="p [MPa]", ylabel="q [MPa]", title="stress path")
+    if len(stages(c)) <= 12:
+        ax.legend(fontsize=7)
+
+
+def stress_ratios(ax, c, s):
+    rows = [i for i, v in enumerate(c["s1"]) if abs(v) > 1e5]  # where s1 is not about 0
+    e1 = [100 * c["eps1"][i] for i in rows]
+    ax.plot(e1, [c["s2"][i] / c["s1"][i] for i in rows], label="s2 / s1")
+    ax.plot(e1, [c["s3"][i] / c["s1"][i] for i in rows], ls="--", label="s3 / s1")
+    ax.set(xlabel="eps1 [%]", ylabel="lateral / axial stress [-]",
+           title="stress ratios (K0 on an oedometric path)")
+    ax.legend(fontsize=7)
+
+
 PLOTS = [("stress_strain", stress_strain), ("q_eps1", q_eps1), ("p_ev", p_ev),
-         ("ev_eps1", ev_eps1), ("states", states), ("unbalanced", unbalanced)]
+         ("ev_eps1", ev_eps1), ("states", states), ("unbalanced", unbalanced),
+         ("stress_path", stress_path), ("stress_ratios", stress_ratios)]
 
 
 def main():
@@ -110,7 +147,8 @@ def main():
             fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
         plt.close(fig)
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
-    for ax, (_, draw) in zip(axes.flat, [PLOTS[0], PLOTS[2], PLOTS[3], PLOTS[4]]):
+    third = PLOTS[6] if s.get("protocol") == "path" and len(stages(c)) > 1 else PLOTS[3]
+    for ax, (_, draw) in zip(axes.flat, [PLOTS[0], PLOTS[2], third, PLOTS[4]]):
         draw(ax, c, s)
     fig.suptitle(f"{folder}: {title}")
     fig.tight_layout()

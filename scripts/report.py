@@ -4,7 +4,10 @@ test's results and plots, the sample's radius and link-orientation histograms, t
 limit-state points of the triaxial tests in the (p, q)
 plane, and, where a test names a reference curve (CSV, ../shared/reference/README.md
 format), the experimental curve beside the simulated one. Self-contained: every image is
-embedded. A script in the page records how many images loaded (body data-images-ok).
+embedded. Every test's loading path shows in the (p, q) plane, and each test's stages in a
+table (name, steps, what stopped it, p and q at its end): paths and presets alike. A test
+that ended at max_steps (exit status 3) shows its results, marked as unfinished. A script
+in the page records how many images loaded (body data-images-ok).
 Usage: /usr/bin/python3 scripts/report.py DIR"""
 import base64
 import csv
@@ -23,7 +26,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-TEST_PLOTS = ["stress_strain", "q_eps1", "p_ev", "states"]
+TEST_PLOTS = ["stress_strain", "q_eps1", "p_ev", "states", "stress_path"]
+MAX_STEPS = 3  # the exit status of a run whose stage ended at max_steps (results written)
 RESULTS = [("young", "E [GPa]", 1e-9), ("poisson", "nu [-]", 1), ("sigma_c", "sigma_c [MPa]", 1e-6),
            ("sigma_t", "sigma_t [MPa]", 1e-6), ("confinement", "p_c [MPa]", 1e-6),
            ("peak_q", "peak q [MPa]", 1e-6), ("eps1_at_peak", "eps1 at peak [%]", 100),
@@ -104,27 +108,48 @@ def reference_figure(name, folder, reference):
     return figure_uri(fig)
 
 
-def limit_state_figure(tests):
+def limit_state_figure(tests, root):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     shown = False
+    # every test's loading path, faint, under the transitions
+    for k, t in enumerate(tests):
+        if "summary" not in t:
+            continue
+        curve = read_csv(os.path.join(root, t["folder"], "curve.csv"))
+        ax.plot(curve["p"] / 1e6, curve["q"] / 1e6, color=f"C{k % 10}", lw=0.8, alpha=0.5,
+                label=t["name"])
+        shown = True
     for t in tests:
         s = t.get("summary", {})
         if "transition_p" not in s:
             continue
         found = s.get("transition_found", True)
-        ax.plot([s["transition_p"] / 1e6], [s["transition_q"] / 1e6], "o",
-                mfc="C0" if found else "none", mec="C0")
+        ax.plot([s["transition_p"] / 1e6], [s["transition_q"] / 1e6], "ko",
+                mfc="k" if found else "none")
         ax.annotate(t["name"], (s["transition_p"] / 1e6, s["transition_q"] / 1e6), fontsize=7)
-        shown = True
     if not shown:
         plt.close(fig)
         return None
+    ax.axhline(0, color="gray", lw=0.5)
     ax.set(xlabel="p [MPa]", ylabel="q [MPa]",
-           title="contraction-dilatancy transition (open: not reached yet)")
+           title="loading paths and contraction-dilatancy transitions (o; open: not reached)")
     ax.set_xlim(left=0)
-    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=6)
     fig.tight_layout()
     return figure_uri(fig)
+
+
+def stages_table(s):
+    rows = ["<table><tr><th>stage</th><th>steps</th><th>stopped by</th><th>p at its end [MPa]</th>"
+            "<th>q [MPa]</th><th>eps1 [%]</th><th>ev [%]</th></tr>"]
+    for k, st in enumerate(s.get("stages", [])):
+        end = st.get("end", {})
+        num = lambda key, scale: f"{end[key] * scale:.4g}" if key in end else ""  # noqa: E731
+        rows.append(f"<tr><td>{k + 1} {html.escape(st['name'])}</td><td>{st['steps']}</td>"
+                    f"<td>{html.escape(st['stopped_by'])}</td><td>{num('p', 1e-6)}</td>"
+                    f"<td>{num('q', 1e-6)}</td><td>{num('eps1', 100)}</td><td>{num('ev', 100)}</td></tr>")
+    rows.append("</table>")
+    return rows
 
 
 def cell(v, scale):
@@ -146,7 +171,7 @@ def main():
     for t in tests:
         folder = os.path.join(root, t["folder"])
         # a failed test shows no results: its folder may hold an earlier run's
-        if t["status"] == 0 and os.path.exists(os.path.join(folder, "summary.json")):
+        if t["status"] in (0, MAX_STEPS) and os.path.exists(os.path.join(folder, "summary.json")):
             t["summary"] = json.load(open(os.path.join(folder, "summary.json")))
             plots = [os.path.join(folder, "plots", p + ".png") for p in TEST_PLOTS]
             if not all(os.path.exists(p) for p in plots):
@@ -181,7 +206,9 @@ def main():
         out.append("</tr>")
         for t in members:
             s = t.get("summary", {})
-            status = "ok" if t["status"] == 0 else f"<span class='failed'>failed ({t['status']})</span>"
+            status = ("ok" if t["status"] == 0 else
+                      "<span class='failed'>unfinished (max_steps)</span>" if t["status"] == MAX_STEPS
+                      else f"<span class='failed'>failed ({t['status']})</span>")
             out.append(f"<tr><td>{html.escape(t['name'])}</td><td>{html.escape(s.get('protocol', ''))}"
                        f"</td><td>{status}</td>")
             out += [f"<td>{cell(s.get(key), scale)}</td>" for key, _, scale in RESULTS]
@@ -197,15 +224,16 @@ def main():
                    f"{sample['mean_links']:.2f} links per sphere, isotropy "
                    f"{sample['isotropy']:.4f} (0: isotropic).</p>")
         out.append(f"<img alt='sample' src='{embed(os.path.join(root, 'sample.png'))}'>")
-    limit = limit_state_figure(tests)
+    limit = limit_state_figure(tests, root)
     if limit:
-        out.append(f"<h2>Limit states</h2><img alt='limit states' src='{limit}'>")
+        out.append(f"<h2>Limit states and loading paths</h2><img alt='limit states' src='{limit}'>")
     for t in [t for _, members in groups for t in members]:
         out.append(f"<h2>{html.escape(t['name'])} ({html.escape(t.get('role') or 'test')})</h2>")
         if "summary" not in t:
             out.append(f"<p class='failed'>No results: see {html.escape(t['folder'])}/run.log.</p>")
             continue
         folder = os.path.join(root, t["folder"])
+        out += stages_table(t["summary"])
         for plot in TEST_PLOTS:
             out.append(f"<img alt='{plot}' src='{embed(os.path.join(folder, 'plots', plot + '.png'))}'>")
         if t.get("reference"):

@@ -30,6 +30,7 @@ demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
   unit/setup/config_test.cpp
   unit/setup/run_config_test.cpp
+  unit/setup/path_config_test.cpp
   unit/protocol/interior_strain_test.cpp
 )
 demcrete_test(calibrate_tests unit
@@ -41,7 +42,7 @@ demcrete_test(calibrate_tests unit
 
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp)
+  demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp)
 endif()
 
 # the command-line scripts: each gets the binary and the source folder
@@ -50,7 +51,11 @@ function(demcrete_cli_test name)
            $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS regression)
 endfunction()
-foreach(name law pack bench run campaign)
+# the floors of docs/ARCHITECTURE.md: no include runs up a floor
+add_test(NAME architecture.floors COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/regression/floors_check.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(architecture.floors PROPERTIES LABELS unit)
+foreach(name law pack bench run paths campaign)
   demcrete_cli_test(${name})
 endforeach()
 

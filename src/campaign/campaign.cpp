@@ -115,10 +115,31 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
     }
     test.role = r.choice("role", "", {"", "calibration", "prediction"});
     const toml::table* protocol = r.subtable("protocol");
+    toml::table borrowed;  // the [protocol] of another config (protocol_from)
+    if (r.has("protocol_from")) {
+      const fs::path from = campaignFile.parent_path() / r.text("protocol_from", "");
+      if (protocol)
+        throw ConfigError(fmt::format(
+            "test[{}].protocol_from = \"{}\": given beside [test.protocol]; allowed: one of "
+            "the two",
+            i, from.string()));
+      if (!fs::exists(from))
+        throw ConfigError(
+            fmt::format("test[{}].protocol_from = \"{}\": no such file", i, from.string()));
+      const toml::table other = parseConfigFile(from.string());
+      const toml::table* p = other["protocol"].as_table();
+      if (!p)
+        throw ConfigError(fmt::format(
+            "test[{}].protocol_from = \"{}\": it has no [protocol] table; allowed: a run "
+            "config",
+            i, from.string()));
+      borrowed = *p;
+      protocol = &borrowed;
+    }
     if (!protocol)
       throw ConfigError(
-          fmt::format("test[{}].protocol is missing; allowed: a [test.protocol] "
-                      "table as the [protocol] of demcrete run",
+          fmt::format("test[{}].protocol is missing; allowed: a [test.protocol] table as the "
+                      "[protocol] of demcrete run, or protocol_from = \"a run config\"",
                       i));
     r.finish();
     test.folder = dir / test.name;

@@ -5,7 +5,9 @@
 // [simulation] and [output] tables of `run`, and one [[test]] per test: name, an optional
 // reference curve (CSV, ../shared/reference format, relative to the campaign file), an
 // optional role ("calibration": a test the parameters were fitted on, "prediction": one
-// they were not; the report shows them apart) and its [test.protocol] table. Every test's
+// they were not; the report shows them apart) and its [test.protocol] table, or
+// protocol_from = "run.toml" (relative to the campaign file) to take the [protocol] of a
+// run config (the examples' paths, without a copy of their stages). Every test's
 // config is checked before the sample is made or anything runs.
 #include <cstddef>
 #include <filesystem>

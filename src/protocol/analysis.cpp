@@ -25,18 +25,37 @@ std::optional<double> slope(const std::vector<double>& x, const std::vector<doub
 
 namespace {
 
-const StageLog* stageNamed(const RunLog& log, const std::string& name) {
-  for (const StageLog& s : log.stages)
-    if (s.name == name) return &s;
-  return nullptr;
+using Drive = AxisGoal::Drive;
+
+bool confining(const AxisGoal& g) { return g.drive == Drive::stress || g.drive == Drive::hold; }
+
+// every plate to one stress target
+bool hydrostatic(const Stage& s) {
+  return s.axial.drive == Drive::stress && s.lateral[0].drive == Drive::stress &&
+         s.lateral[1].drive == Drive::stress && s.lateral[0].stress == s.axial.stress &&
+         s.lateral[1].stress == s.axial.stress;
 }
 
+bool loading(const Stage& s) {
+  for (const AxisGoal& g : s.lateral)
+    if (!confining(g) && g.drive != Drive::removed) return false;
+  return (s.axial.drive == Drive::strainRate || s.axial.drive == Drive::stress) && !hydrostatic(s);
+}
+
+// +1 when the stage loads the platens in compression, -1 in extension
+double senseOf(const Stage& s, const MacroState& first) {
+  const AxisGoal& a = s.axial;
+  return (a.drive == Drive::strainRate && a.strainRate < 0) ||
+                 (a.drive == Drive::stress && a.stress < first.stress[0])
+             ? -1.0
+             : 1.0;
+}
 // E, nu over the stage's rows before its peak whose axial strain increment is within
 // (0, limit] and whose load is under half the peak: the load (q from the stage's start)
 // against the interior strain
-void fitModulus(const RunLog& log, const StageLog& stage, double limit, TestResults& r) {
+void fitModulus(const RunLog& log, const StageLog& stage, double limit, double sense,
+                TestResults& r) {
   const MacroState& first = log.rows[stage.firstRow];
-  const double sense = stage.name == "tension" ? -1.0 : 1.0;
   double peak = 0;
   std::size_t peakRow = stage.firstRow;
   for (std::size_t k = stage.firstRow; k < stage.firstRow + stage.rows; ++k)
@@ -79,36 +98,58 @@ void fitPeak(const RunLog& log, const StageLog& stage, double sense, TestResults
 
 TestResults analyse(const Protocol& protocol, const RunLog& log) {
   TestResults r;
-  const ProtocolConfig& c = protocol.config;
-  if (c.type == "uniaxial-compression" || c.type == "uniaxial-tension" || c.type == "triaxial") {
-    const std::string name = c.type == "uniaxial-compression"
-                                 ? "compression"
-                                 : (c.type == "uniaxial-tension" ? "tension" : "deviatoric");
-    const StageLog* stage = stageNamed(log, name);
-    if (!stage || stage->rows == 0) return r;
-    const double sense = c.type == "uniaxial-tension" ? -1.0 : 1.0;
-    fitModulus(log, *stage, c.modulus_strain, r);
-    fitPeak(log, *stage, sense, r);
-    if (c.type == "uniaxial-compression") r.sigma_c = r.peak_s1;
-    if (c.type == "uniaxial-tension" && r.peak_s1) r.sigma_t = -*r.peak_s1;
-    if (c.type == "triaxial") {
-      r.confinement = c.confinement;
-      const MacroState* most = nullptr;
-      for (std::size_t k = stage->firstRow; k < stage->firstRow + stage->rows; ++k)
-        if (!most || log.rows[k].ev > most->ev) most = &log.rows[k];
-      r.transition_found = most != &log.rows[stage->firstRow + stage->rows - 1];
-      r.transition_p = most->p;
-      r.transition_q = most->q;
-      r.transition_ev = most->ev;
-      r.transition_eps1 = most->strain[0];
+  const std::size_t n = std::min(log.stages.size(), protocol.stages.size());
+  for (std::size_t k = 0; k < n && !r.loadingStage; ++k)
+    if (loading(protocol.stages[k]) && log.stages[k].rows > 0) r.loadingStage = k;
+  if (r.loadingStage) {
+    const Stage& stage = protocol.stages[*r.loadingStage];
+    const StageLog& run = log.stages[*r.loadingStage];
+    const MacroState& first = log.rows[run.firstRow];
+    const double sense = senseOf(stage, first);
+    fitModulus(log, run, protocol.config.modulus_strain, sense, r);
+    fitPeak(log, run, sense, r);
+    const bool removed =
+        stage.lateral[0].drive == Drive::removed && stage.lateral[1].drive == Drive::removed;
+    if (removed && sense > 0) r.sigma_c = r.peak_s1;
+    if (removed && sense < 0 && r.peak_s1) r.sigma_t = -*r.peak_s1;
+    if (confining(stage.lateral[0]) && confining(stage.lateral[1])) {
+      // the lateral stress the stage holds: its targets (a held one: where it started)
+      auto held = [&](int d) {
+        const AxisGoal& g = stage.lateral[d];
+        return g.drive == Drive::stress ? g.stress : first.stress[d + 1];
+      };
+      r.confinement = stage.lateralShared && stage.lateral[0].drive == Drive::stress
+                          ? stage.lateral[0].stress
+                          : 0.5 * (held(0) + held(1));
+      if (sense > 0) {
+        const MacroState* most = nullptr;
+        for (std::size_t k = run.firstRow; k < run.firstRow + run.rows; ++k)
+          if (!most || log.rows[k].ev > most->ev) most = &log.rows[k];
+        r.transition_found = most != &log.rows[run.firstRow + run.rows - 1];
+        r.transition_p = most->p;
+        r.transition_q = most->q;
+        r.transition_ev = most->ev;
+        r.transition_eps1 = most->strain[0];
+      }
     }
+    return r;
   }
-  if (c.type == "hydrostatic") {
-    const StageLog* stage = stageNamed(log, "hydrostatic");
-    if (stage && stage->rows > 0) {
-      const MacroState& last = log.rows[stage->firstRow + stage->rows - 1];
+  // the hydrostatic results where the test's highest p lies on a hydrostatic stage (not,
+  // say, the seating stage of an oedometric path)
+  std::size_t highest = 0;
+  for (std::size_t k = 0; k < log.rows.size(); ++k)
+    if (log.rows[k].p > log.rows[highest].p) highest = k;
+  if (log.rows.empty() || log.rowStage[highest] >= n ||
+      !hydrostatic(protocol.stages[log.rowStage[highest]]))
+    return r;
+  for (std::size_t k = 0; k < n; ++k) {
+    const StageLog& run = log.stages[k];
+    if (!hydrostatic(protocol.stages[k]) || run.rows == 0) continue;
+    const MacroState& last = log.rows[run.firstRow + run.rows - 1];
+    if (!r.p_reached || last.p > *r.p_reached) {
       r.p_reached = last.p;
       r.ev_at_p_reached = last.ev;
+      r.hydrostaticStage = k;
     }
   }
   return r;

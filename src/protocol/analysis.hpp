@@ -1,8 +1,15 @@
 #pragma once
-// What a lab test's curve says (SPEC sections 7 and 8): E and nu from the initial slope of
-// the loading stage, the peaks, and the contraction-dilatancy transition. E and nu use the
-// interior strain (SPEC section 7: plate strains include the soft boundary layer); the
-// platen-based E is reported beside them.
+// What a lab test's curve says (SPEC sections 7 and 8), read off the stages where it
+// applies, for a preset or any path alike:
+// - the loading stage, the first whose platens are driven (a strain rate, or a stress
+//   other than the lateral one) while the lateral plates hold a stress or are removed:
+//   E and nu from its initial slope, its peak (sigma_c or sigma_t with the lateral plates
+//   removed), and, confined and in compression, its confinement and the
+//   contraction-dilatancy transition (its largest ev). E and nu use the interior strain
+//   (SPEC section 7: plate strains include the soft boundary layer); the platen-based E is
+//   reported beside them;
+// - without a loading stage, the hydrostatic stage (every plate to one stress target) that
+//   reached the highest p: p and ev at its end.
 #include <optional>
 #include <string>
 
@@ -22,6 +29,7 @@ struct TestResults {
   std::optional<double> transition_p, transition_q, transition_ev, transition_eps1;
   std::optional<bool> transition_found;  // false: ev still rose at the stage's end
   std::string modulusBasis;              // what the fitted E and nu used
+  std::optional<std::size_t> loadingStage, hydrostaticStage;  // the stages read (indices)
 };
 
 // the slope of y on x by least squares; nullopt under 3 points or with no spread in x

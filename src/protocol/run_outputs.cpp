@@ -1,6 +1,7 @@
 #include "protocol/run_outputs.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -21,31 +22,66 @@ void put(nlohmann::ordered_json& j, const char* key, const std::optional<T>& v) 
   if (v) j[key] = *v;
 }
 
+// appends the value as curve.csv writes it
+void append(std::string& out, const CurveValue& v) {
+  auto to = std::back_inserter(out);
+  switch (v.digits) {
+    case 0: fmt::format_to(to, "{}", std::int64_t(v.value)); break;
+    case 6: fmt::format_to(to, "{:.6g}", v.value); break;
+    case 12: fmt::format_to(to, "{:.12g}", v.value); break;
+    default: fmt::format_to(to, "{:.9g}", v.value); break;
+  }
+}
+
+nlohmann::ordered_json stageRef(const RunLog& log, std::size_t k) {
+  return {{"stage", k + 1}, {"name", log.stages[k].name}};
+}
+
 }  // namespace
 
-std::string curveCsv(const Protocol& protocol, const RunLog& log) {
-  std::string out =
-      "step,time,stage,eps1,eps2,eps3,ev,ev_sum,s1,s2,s3,p,q,eps1_in,eps2_in,eps3_in,ev_in";
+std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor) {
+  std::vector<CurveValue> v = {{"step", double(m.step), 0}, {"time", m.time, 9}};
+  const char* strains[3] = {"eps1", "eps2", "eps3"};
+  for (int d = 0; d < 3; ++d) v.push_back({strains[d], m.strain[d], 9});
+  v.push_back({"ev", m.ev, 9});
+  v.push_back({"ev_sum", m.evSum, 9});
+  const char* stresses[3] = {"s1", "s2", "s3"};
+  for (int d = 0; d < 3; ++d) v.push_back({stresses[d], m.stress[d], 9});
+  v.push_back({"p", m.p, 9});
+  v.push_back({"q", m.q, 9});
+  const char* interior[3] = {"eps1_in", "eps2_in", "eps3_in"};
+  for (int d = 0; d < 3; ++d) v.push_back({interior[d], m.interiorStrain[d], 9});
+  v.push_back({"ev_in", m.evInterior, 9});
   for (InteractionState s : allInteractionStates)
-    if (s != InteractionState::broken) out += fmt::format(",{}", columnName(s));
-  out += ",n_broken,unbalanced,rate_factor";
-  for (const char* plate : plateNames) out += fmt::format(",{}_position", plate);
-  for (const char* plate : plateNames) out += fmt::format(",{}_force", plate);
+    if (s != InteractionState::broken)
+      v.push_back({columnName(s), double(m.counts[std::size_t(s)]), 0});
+  v.push_back({"n_broken", double(m.broken), 0});
+  v.push_back({"unbalanced", m.unbalanced, 6});
+  v.push_back({"rate_factor", rateFactor, 6});
+  for (std::size_t n = 0; n < 6; ++n)
+    v.push_back({fmt::format("{}_position", plateNames[n]), m.platePosition[n], 12});
+  for (std::size_t n = 0; n < 6; ++n)
+    v.push_back({fmt::format("{}_force", plateNames[n]), m.plateForce[n], 9});
+  return v;
+}
+
+std::string curveCsv(const Protocol& protocol, const RunLog& log) {
+  // the stage's name is the third column
+  std::string out = "step,time,stage";
+  const std::vector<CurveValue> names = curveValues(MacroState{}, 1);
+  for (std::size_t i = 2; i < names.size(); ++i)
+    fmt::format_to(std::back_inserter(out), ",{}", names[i].name);
   out += '\n';
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
-    const MacroState& m = log.rows[k];
-    out += fmt::format("{},{:.9g},{}", m.step, m.time, protocol.stages[log.rowStage[k]].name);
-    for (double v : m.strain) out += fmt::format(",{:.9g}", v);
-    out += fmt::format(",{:.9g},{:.9g}", m.ev, m.evSum);
-    for (double v : m.stress) out += fmt::format(",{:.9g}", v);
-    out += fmt::format(",{:.9g},{:.9g}", m.p, m.q);
-    for (double v : m.interiorStrain) out += fmt::format(",{:.9g}", v);
-    out += fmt::format(",{:.9g}", m.evInterior);
-    for (InteractionState s : allInteractionStates)
-      if (s != InteractionState::broken) out += fmt::format(",{}", m.counts[std::size_t(s)]);
-    out += fmt::format(",{},{:.6g},{:.6g}", m.broken, m.unbalanced, log.rowRateFactor[k]);
-    for (double v : m.platePosition) out += fmt::format(",{:.12g}", v);
-    for (double v : m.plateForce) out += fmt::format(",{:.9g}", v);
+    const std::vector<CurveValue> v = curveValues(log.rows[k], log.rowRateFactor[k]);
+    append(out, v[0]);
+    out += ',';
+    append(out, v[1]);
+    fmt::format_to(std::back_inserter(out), ",{}", protocol.stages[log.rowStage[k]].name);
+    for (std::size_t i = 2; i < v.size(); ++i) {
+      out += ',';
+      append(out, v[i]);
+    }
     out += '\n';
   }
   return out;
@@ -73,6 +109,10 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
   put(j, "transition_ev", r.transition_ev);
   put(j, "transition_eps1", r.transition_eps1);
   put(j, "transition_found", r.transition_found);
+  nlohmann::ordered_json analysed = nlohmann::ordered_json::object();
+  if (r.loadingStage) analysed["loading"] = stageRef(log, *r.loadingStage);
+  if (r.hydrostaticStage) analysed["hydrostatic"] = stageRef(log, *r.hydrostaticStage);
+  j["analysed_stages"] = analysed;
 
   double sum = 0, most = 0;
   for (const MacroState& m : log.rows) {
@@ -86,8 +126,23 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
   j["interior_spheres"] = log.reference.interior.size();
   j["max_steps_reached"] = log.maxStepsReached;
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
-  for (const StageLog& s : log.stages)
-    stages.push_back({{"name", s.name}, {"steps", s.steps}, {"stopped_by", s.stoppedBy}});
+  for (std::size_t k = 0; k < log.stages.size(); ++k) {
+    const StageLog& s = log.stages[k];
+    nlohmann::ordered_json e{{"name", s.name}, {"steps", s.steps}, {"stopped_by", s.stoppedBy}};
+    if (k < protocol.stages.size() && protocol.stages[k].cycle > 0)
+      e["cycle"] = protocol.stages[k].cycle;
+    if (s.rows > 0) {
+      const std::size_t last = s.firstRow + s.rows - 1;
+      nlohmann::ordered_json end = nlohmann::ordered_json::object();
+      for (const CurveValue& v : curveValues(log.rows[last], log.rowRateFactor[last]))
+        if (v.digits == 0)
+          end[v.name] = std::int64_t(v.value);
+        else
+          end[v.name] = v.value;
+      e["end"] = end;
+    }
+    stages.push_back(e);
+  }
   j["stages"] = stages;
   return j;
 }

@@ -2,6 +2,7 @@
 // The results of a lab test: curve.csv (one row per recorded step) and the summary JSON
 // (SPEC section 9). Both are built in memory and written atomically by the caller.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,7 +16,18 @@ namespace demcrete {
 // far), unbalanced, rate_factor, and each plate's position and normal force
 std::string curveCsv(const Protocol& protocol, const RunLog& log);
 
-// the test's results and stages; the caller adds the run's facts (sizes, dt, timing)
+// one recorded row's columns (but the stage's name), in curve.csv's order: the name, the
+// value, and the significant digits curve.csv writes (0: an integer)
+struct CurveValue {
+  std::string name;
+  double value;
+  int digits;
+};
+std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor);
+
+// the test's results, the stages they were read from, and each stage's name, steps, what
+// stopped it, its cycle (in a repeated group) and its end state (the curve's columns at its
+// last row); the caller adds the run's facts (sizes, dt, timing)
 nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
                                    const TestResults& results);
 

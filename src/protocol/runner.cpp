@@ -10,13 +10,16 @@ namespace demcrete {
 
 namespace {
 
+using Drive = AxisGoal::Drive;
+
 // a stress goal's target, ramped at its rate from the stage's start value to its final one
+// (a held stress: the start value throughout)
 struct Ramp {
   double target = 0, final = 0, amplitude = 0;
 
   void start(const AxisGoal& g, double now) {
     target = now;
-    final = g.stress;
+    final = g.drive == Drive::hold ? now : g.stress;
     amplitude = std::abs(final - now);
   }
   void advance(const AxisGoal& g, double factor, double dt) {
@@ -29,38 +32,133 @@ struct Ramp {
   }
 };
 
-void control(Simulation& sim, const AxisGoal& goal, const Ramp& ramp, int axis, double length0,
+// the controls of the two plates normal to `axis`; `servoTarget` is the stress a servo
+// goal aims at now
+void control(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis, double length0,
              double factor) {
   for (int n : {2 * axis, 2 * axis + 1}) {
     PlateControl& c = sim.plateControls[n];
-    sim.plates[n].active = goal.drive != AxisGoal::Drive::removed;
+    sim.plates[n].active = goal.drive != Drive::removed;
     switch (goal.drive) {
-      case AxisGoal::Drive::fixed:
-      case AxisGoal::Drive::removed: c = {PlateControl::Mode::fixed, 0}; break;
-      case AxisGoal::Drive::strainRate:
+      case Drive::fixed:
+      case Drive::removed: c = {PlateControl::Mode::fixed, 0}; break;
+      case Drive::strainRate:
         c = {PlateControl::Mode::velocity, 0.5 * goal.strainRate * factor * length0};
         break;
-      case AxisGoal::Drive::stress: c = {PlateControl::Mode::stress, ramp.target}; break;
+      case Drive::stress:
+      case Drive::hold:
+      case Drive::ratio: c = {PlateControl::Mode::stress, servoTarget}; break;
     }
   }
 }
 
 double lateralStress(const PlateReading& r) { return 0.5 * (r.stress[1] + r.stress[2]); }
 
-// how far a stage has come: the larger of its ramps' and its strain limit's progress
-double stageFraction(const Stage& stage, const Ramp& axial, const Ramp& lateral,
-                     double strainIncrement) {
-  double f = 0;
-  // a ramp measures progress only where reaching it ends the stage (not a held confinement)
-  if (stage.stop.stressReached)
-    for (const auto& [goal, ramp] : {std::pair{&stage.axial, &axial}, {&stage.lateral, &lateral}})
-      if (goal->drive == AxisGoal::Drive::stress && ramp->amplitude > 0 &&
-          goal->stress < std::numeric_limits<double>::max())
-        f = std::max(f, 1.0 - std::abs(ramp->final - ramp->target) / ramp->amplitude);
-  if (std::isfinite(stage.stop.axialStrain))
-    f = std::max(f, std::abs(strainIncrement) / stage.stop.axialStrain);
-  return std::clamp(f, 0.0, 1.0);
+// 1 - V / V0 of the plates' box
+double volumetricStrain(const PlateReading& r) {
+  return 1.0 - (1.0 - r.strain[0]) * (1.0 - r.strain[1]) * (1.0 - r.strain[2]);
 }
+
+// one stage under way: its goals' ramps (direction 0 axial, 1 and 2 lateral; a shared
+// lateral goal keeps one ramp, in slot 1), its start, and its stop tests' memory
+class StageRun {
+ public:
+  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep)
+      : stage_(stage), start_(start), last_(start), firstStep_(firstStep) {
+    ramps_[0].start(stage.axial, start.stress[0]);
+    if (stage.lateralShared) {
+      ramps_[1].start(stage.lateral[0], lateralStress(start));
+    } else {
+      for (int d = 1; d < 3; ++d) ramps_[d].start(stage.lateral[d - 1], start.stress[d]);
+    }
+    // the axial load whose peak ends a loading stage: q, signed along the loading
+    const AxisGoal& a = stage.axial;
+    sense_ = (a.drive == Drive::strainRate && a.strainRate < 0) ||
+                     (a.drive == Drive::stress && a.stress < start.stress[0])
+                 ? -1.0
+                 : 1.0;
+    pUp_ = stage.stop.p && start.p < *stage.stop.p;
+    qUp_ = stage.stop.q && start.q < *stage.stop.q;
+  }
+
+  const AxisGoal& goal(int d) const { return d == 0 ? stage_.axial : stage_.lateral[d - 1]; }
+  const Ramp& ramp(int d) const { return ramps_[stage_.lateralShared && d == 2 ? 1 : d]; }
+
+  // the plates' controls for the next step
+  void control(Simulation& sim, const MacroReference& ref, double factor) {
+    const double dt = sim.timeStep();
+    for (int d = 0; d < 3; ++d)
+      if (goal(d).drive == Drive::stress && !(stage_.lateralShared && d == 2))
+        ramps_[d].advance(goal(d), factor, dt);
+    for (int d = 0; d < 3; ++d) {
+      const AxisGoal& g = goal(d);
+      // a ratio follows the axial stress measured at the last step
+      const double target = g.drive == Drive::ratio ? g.ratio * last_.stress[0] : ramp(d).target;
+      demcrete::control(sim, g, target, ref.axes[d], ref.length0[d], factor);
+    }
+  }
+
+  // after a step: what stops the stage now ("" while none does)
+  std::string stop(const PlateReading& now, std::int64_t step, double tolerance) {
+    last_ = now;
+    const StopTest& t = stage_.stop;
+    // the load from the stage's start; its peak counts once the stage has strained past
+    // the start-up transient
+    const double strained = std::abs(now.strain[0] - start_.strain[0]);
+    const double load = sense_ * (now.q - start_.q);
+    if (strained >= t.peakMinStrain) peak_ = std::max(peak_, load);
+    std::string stop;
+    if (t.stressReached) {
+      bool reached = true;
+      for (int d = 0; d < 3; ++d)
+        if (goal(d).drive == Drive::stress)
+          reached = reached && ramp(d).reached(now.stress[d], tolerance);
+      if (reached) stop = "stress reached";
+    }
+    if (strained >= t.axialStrain) stop = "axial strain limit";
+    if (std::abs(volumetricStrain(now) - volumetricStrain(start_)) >= t.volumetricStrain)
+      stop = "volumetric strain limit";
+    if (t.p && (pUp_ ? now.p >= *t.p : now.p <= *t.p)) stop = "p reached";
+    if (t.q && (qUp_ ? now.q >= *t.q : now.q <= *t.q)) stop = "q reached";
+    if (t.steps > 0 && step - firstStep_ >= t.steps) stop = "steps";
+    if (t.peakFraction > 0 && peak_ > 0 && load < t.peakFraction * peak_) stop = "past the peak";
+    return stop;
+  }
+
+  // how far the stage has come, as far as its stop tests tell (0 .. 1)
+  double fraction(const PlateReading& now, std::int64_t step) const {
+    const StopTest& t = stage_.stop;
+    double f = 0;
+    auto toward = [&](double from, double to, double at) {
+      if (to != from) f = std::max(f, (at - from) / (to - from));
+    };
+    // a ramp measures progress only where reaching it ends the stage (not a held confinement)
+    if (t.stressReached)
+      for (int d = 0; d < 3; ++d) {
+        const Ramp& r = ramp(d);
+        if (goal(d).drive == Drive::stress && r.amplitude > 0 &&
+            goal(d).stress < std::numeric_limits<double>::max())
+          f = std::max(f, 1.0 - std::abs(r.final - r.target) / r.amplitude);
+      }
+    if (std::isfinite(t.axialStrain))
+      f = std::max(f, std::abs(now.strain[0] - start_.strain[0]) / t.axialStrain);
+    if (std::isfinite(t.volumetricStrain))
+      f = std::max(f,
+                   std::abs(volumetricStrain(now) - volumetricStrain(start_)) / t.volumetricStrain);
+    if (t.p) toward(start_.p, *t.p, now.p);
+    if (t.q) toward(start_.q, *t.q, now.q);
+    if (t.steps > 0) f = std::max(f, double(step - firstStep_) / double(t.steps));
+    return std::clamp(f, 0.0, 1.0);
+  }
+
+ private:
+  const Stage& stage_;
+  PlateReading start_, last_;
+  std::int64_t firstStep_;
+  std::array<Ramp, 3> ramps_;
+  double sense_ = 1, peak_ = 0;
+  bool pUp_ = false, qUp_ = false;
+};
 
 }  // namespace
 
@@ -72,11 +170,11 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
   RunLog log;
   // removed plates are out of the sample's way before the reference is taken
   if (!protocol.stages.empty()) {
-    const Ramp none;
+    const Stage& first = protocol.stages.front();
     const MacroReference box = referenceOf(sim, settings.interiorMargin);
-    control(sim, protocol.stages.front().axial, none, loading, box.length0[0], 1.0);
+    control(sim, first.axial, 0.0, loading, box.length0[0], 1.0);
     for (int d = 1; d < 3; ++d)
-      control(sim, protocol.stages.front().lateral, none, box.axes[d], box.length0[d], 1.0);
+      control(sim, first.lateral[d - 1], 0.0, box.axes[d], box.length0[d], 1.0);
   }
   if (protocol.glueEnds)
     for (int n : {2 * loading, 2 * loading + 1})
@@ -96,47 +194,17 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
   for (std::size_t s = 0; s < protocol.stages.size() && !log.maxStepsReached; ++s) {
     const Stage& stage = protocol.stages[s];
     StageLog stageLog{stage.name, sim.steps(), 0, "", log.rows.size(), 0};
-    const PlateReading start = readPlates(sim, ref);
-    Ramp axialRamp, lateralRamp;
-    axialRamp.start(stage.axial, start.stress[0]);
-    lateralRamp.start(stage.lateral, lateralStress(start));
-    // the axial load whose peak ends a loading stage: q, signed along the loading
-    const double sense =
-        stage.axial.drive == AxisGoal::Drive::strainRate && stage.axial.strainRate < 0 ? -1.0 : 1.0;
-    double peak = 0;
+    StageRun run(stage, readPlates(sim, ref), sim.steps());
     if (log.rows.empty() || log.rows.back().step != sim.steps()) record(s);
     if (progress) progress({s, protocol.stages.size(), &stage.name, &log.rows.back(), false});
 
     while (true) {
-      const double dt = sim.timeStep();
-      if (stage.axial.drive == AxisGoal::Drive::stress) axialRamp.advance(stage.axial, factor, dt);
-      if (stage.lateral.drive == AxisGoal::Drive::stress)
-        lateralRamp.advance(stage.lateral, factor, dt);
-      control(sim, stage.axial, axialRamp, loading, ref.length0[0], factor);
-      for (int d = 1; d < 3; ++d)
-        control(sim, stage.lateral, lateralRamp, ref.axes[d], ref.length0[d], factor);
+      run.control(sim, ref, factor);
       sim.step();
       ++totalSteps;
 
       const PlateReading now = readPlates(sim, ref);
-      const StopTest& t = stage.stop;
-      // the load from the stage's start; its peak counts once the stage has strained
-      // past the start-up transient
-      const double strained = std::abs(now.strain[0] - start.strain[0]);
-      const double load = sense * (now.q - start.q);
-      if (strained >= t.peakMinStrain) peak = std::max(peak, load);
-      std::string stop;
-      if (t.stressReached) {
-        bool reached = true;
-        if (stage.axial.drive == AxisGoal::Drive::stress)
-          reached = reached && axialRamp.reached(now.stress[0], c.stress_tolerance);
-        if (stage.lateral.drive == AxisGoal::Drive::stress)
-          for (int d = 1; d < 3; ++d)
-            reached = reached && lateralRamp.reached(now.stress[d], c.stress_tolerance);
-        if (reached) stop = "stress reached";
-      }
-      if (strained >= t.axialStrain) stop = "axial strain limit";
-      if (t.peakFraction > 0 && peak > 0 && load < t.peakFraction * peak) stop = "past the peak";
+      std::string stop = run.stop(now, sim.steps(), c.stress_tolerance);
       if (stop.empty() && totalSteps >= c.max_steps) {
         stop = "max_steps";
         log.maxStepsReached = true;
@@ -154,9 +222,7 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
         }
         if (progress)
           progress({s, protocol.stages.size(), &stage.name, &log.rows.back(), !stop.empty(),
-                    stop.empty() ? stageFraction(stage, axialRamp, lateralRamp,
-                                                 now.strain[0] - start.strain[0])
-                                 : 1.0});
+                    stop.empty() ? run.fraction(now, sim.steps()) : 1.0});
       }
       if (settings.snapshots && (!stop.empty() || (settings.snapshotInterval > 0 &&
                                                    sim.steps() % settings.snapshotInterval == 0)))

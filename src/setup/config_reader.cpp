@@ -183,6 +183,10 @@ const toml::array* TableReader::array(std::string_view key) {
   throw ConfigError(fmt::format("{} = {}: allowed: an array", name(key), describe(*node)));
 }
 
+void TableReader::allow(std::initializer_list<std::string_view> keys) {
+  for (std::string_view k : keys) read_.emplace(k);
+}
+
 void TableReader::finish() const {
   for (const auto& [key, node] : table_) {
     if (read_.contains(key.str())) continue;

@@ -4,6 +4,7 @@
 // one-line message names the key, the value and what is allowed.
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -51,6 +52,9 @@ class TableReader {
   bool has(std::string_view key) const;
   const toml::table* subtable(std::string_view key);
   const toml::array* array(std::string_view key);
+
+  // keys that may be there though not read (finish() names them among the allowed ones)
+  void allow(std::initializer_list<std::string_view> keys);
 
   // fails on the first key that was never read
   void finish() const;

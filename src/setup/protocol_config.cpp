@@ -3,18 +3,37 @@
 #include <fmt/format.h>
 
 #include "setup/config_reader.hpp"
+#include "setup/protocol_presets.hpp"
+#include "setup/stage_table.hpp"
 
 namespace demcrete {
 
 namespace {
 
 const std::vector<std::string> protocolTypes = {"uniaxial-compression", "uniaxial-tension",
-                                                "hydrostatic", "triaxial"};
+                                                "hydrostatic", "triaxial", "path"};
 
 // tension peaks early: sigma_t changes by 0.3 % from 0.5 to 0.25 1/s (docs/PROTOCOLS.md)
 constexpr double tensionStrainRate = 0.25;
 
 bool uniaxial(const ProtocolConfig& c) { return c.type.rfind("uniaxial", 0) == 0; }
+
+// a removed plate pair stays removed: a direction's plates are removed in every stage or
+// in none (the strains are measured from the plates that are there at the start)
+void checkRemovedThroughout(const std::vector<Stage>& stages) {
+  for (int d = 0; d < 2; ++d) {
+    const bool first = stages.front().lateral[d].drive == AxisGoal::Drive::removed;
+    for (std::size_t k = 1; k < stages.size(); ++k)
+      if ((stages[k].lateral[d].drive == AxisGoal::Drive::removed) != first) {
+        const char* plates = stages[k].lateralShared ? "lateral" : (d == 0 ? "x" : "z");
+        throw ConfigError(fmt::format(
+            "protocol stage {} \"{}\": {} plates {}; allowed: removed plates (removed = "
+            "true) in every stage or in none",
+            k + 1, stages[k].name, plates,
+            first ? "back after stage 1 removed them" : "removed, stage 1 has them"));
+      }
+  }
+}
 
 }  // namespace
 
@@ -22,13 +41,14 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
   if (!table)
     throw ConfigError(
         "protocol is missing; allowed: a [protocol] table with type = one of "
-        "\"uniaxial-compression\", \"uniaxial-tension\", \"hydrostatic\", \"triaxial\"");
+        "\"uniaxial-compression\", \"uniaxial-tension\", \"hydrostatic\", \"triaxial\", "
+        "\"path\"");
   TableReader r(*table, "protocol");
   ProtocolConfig c;
   if (!r.has("type"))
     throw ConfigError(
         "protocol.type is missing; allowed: one of \"uniaxial-compression\", "
-        "\"uniaxial-tension\", \"hydrostatic\", \"triaxial\"");
+        "\"uniaxial-tension\", \"hydrostatic\", \"triaxial\", \"path\"");
   c.type = r.choice("type", "", protocolTypes);
 
   c.stress_tolerance =
@@ -39,6 +59,22 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
   c.rate_factor_max = r.quantity("rate_factor_max", Dimension::none, c.rate_factor_max, atLeast(1));
   c.max_steps = r.positiveInteger("max_steps", c.max_steps);
 
+  if (c.type == "path") {
+    c.modulus_strain =
+        r.quantity("modulus_strain", Dimension::none, c.modulus_strain, halfOpen(1e-6, 0.1));
+    c.glue_ends = r.flag("glue_ends", c.glue_ends);
+    if (c.glue_ends)
+      c.held_layer = r.quantity("held_layer", Dimension::length, c.held_layer, nonNegative());
+    const toml::array* stages = r.array("stage");
+    if (!stages)
+      throw ConfigError(
+          "protocol.stage is missing; allowed: one or more [[protocol.stage]] tables with "
+          "type = \"path\"");
+    c.stages = readStages(*stages, c.modulus_strain);
+    checkRemovedThroughout(c.stages);
+    r.finish();
+    return c;
+  }
   if (c.type != "hydrostatic") {
     const double rate = c.type == "uniaxial-tension" ? tensionStrainRate : c.strain_rate;
     c.strain_rate = r.quantity("strain_rate", Dimension::rate, rate, positive());
@@ -73,9 +109,28 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
   if (c.rate_factor_min > c.rate_factor_max)
     throw ConfigError(fmt::format("protocol.rate_factor_min = {}: allowed: <= rate_factor_max ({})",
                                   c.rate_factor_min, c.rate_factor_max));
+  c.stages = presetStages(c);
+  c.glue_ends = c.type == "uniaxial-tension";
+  // the stage list config.resolved.toml shows: it must be the preset's own
+  if (const toml::array* stages = r.array("stage"))
+    if (readStages(*stages, c.modulus_strain) != c.stages)
+      throw ConfigError(fmt::format(
+          "protocol.stage: not the stages of type = \"{}\" with these settings; allowed: the "
+          "preset's own stage list (as config.resolved.toml writes it), or type = \"path\"",
+          c.type));
   r.finish();
   return c;
 }
+
+namespace {
+
+toml::array stageArray(const std::vector<Stage>& stages) {
+  toml::array a;
+  for (const Stage& s : stages) a.push_back(stageTable(s));
+  return a;
+}
+
+}  // namespace
 
 toml::table protocolTable(const ProtocolConfig& c) {
   toml::table t{{"type", c.type},
@@ -84,7 +139,7 @@ toml::table protocolTable(const ProtocolConfig& c) {
                 {"rate_factor_min", c.rate_factor_min},
                 {"rate_factor_max", c.rate_factor_max},
                 {"max_steps", c.max_steps}};
-  if (c.type != "hydrostatic") {
+  if (c.type != "hydrostatic" && c.type != "path") {
     t.insert("strain_rate", c.strain_rate);
     t.insert("modulus_strain", c.modulus_strain);
   }
@@ -103,6 +158,12 @@ toml::table protocolTable(const ProtocolConfig& c) {
     t.insert("loading", c.loading);
     if (c.loading == "stress") t.insert("axial_stress_rate", c.axial_stress_rate);
   }
+  if (c.type == "path") {
+    t.insert("modulus_strain", c.modulus_strain);
+    t.insert("glue_ends", c.glue_ends);
+    if (c.glue_ends) t.insert("held_layer", c.held_layer);
+  }
+  t.insert("stage", stageArray(c.type == "path" ? c.stages : presetStages(c)));
   return t;
 }
 

@@ -11,16 +11,24 @@
 //   triaxial:   confinement, pressure_rate, loading ("strain" | "stress"),
 //               axial_stress_rate ("100 GPa/s", with loading = "stress"),
 //               axial_strain_limit (0.02), peak_fraction (0: off), unload (false)
-// Unknown keys, keys of another test and bad values are ConfigErrors.
+//   path:       [[protocol.stage]] tables (setup/stage_table.hpp), modulus_strain,
+//               glue_ends (false: the end layers glued to the platens), held_layer
+// Every type resolves to its stage list (`stages`: a preset's expansion,
+// setup/protocol_presets.hpp); a preset given with a stage list (as config.resolved.toml
+// writes it) must list exactly its expansion. Unknown keys, keys of another test and bad
+// values are ConfigErrors.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
+
+#include "model/stage.hpp"
 
 namespace demcrete {
 
 struct ProtocolConfig {
-  std::string type;              // uniaxial-compression | uniaxial-tension | hydrostatic | triaxial
+  std::string type;  // uniaxial-compression | uniaxial-tension | hydrostatic | triaxial | path
   double strain_rate = 1.0;      // axial, compression positive magnitude [1/s]
   double modulus_strain = 1e-3;  // E and nu from the slope up to this axial strain [-]
   double stress_tolerance = 0.01;
@@ -36,6 +44,8 @@ struct ProtocolConfig {
   double confinement = 0;
   std::string loading = "strain";
   double axial_stress_rate = 100e9;  // [Pa/s]
+  bool glue_ends = false;            // path: the end layers glued to the platens
+  std::vector<Stage> stages;         // as read (a path) or expanded (a preset)
 };
 
 ProtocolConfig readProtocolTable(const toml::table* table);

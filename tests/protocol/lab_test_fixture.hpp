@@ -1,6 +1,7 @@
 #pragma once
-// A small packed sample (800 spheres, 25 x 50 x 25 mm) and a runner of the lab tests on
-// it, for the protocol checks.
+// A small packed sample (800 spheres, 25 x 50 x 25 mm), a tiny one (300 spheres, for
+// checks of the mechanism rather than of the material) and a runner of the lab tests on
+// them, for the protocol checks.
 #include <algorithm>
 
 #include "detect/link_detection.hpp"
@@ -23,6 +24,18 @@ inline const Sample& smallPack() {
   return sample;
 }
 
+inline const Sample& tinyPack() {
+  static const Sample sample = [] {
+    PackSettings s;
+    s.box = {0.02, 0.04, 0.02};
+    s.n_particles = 300;
+    s.compacity = 0.55;
+    s.seed = 2;
+    return generatePacking(s);
+  }();
+  return sample;
+}
+
 // no strength, no compaction: the links stay linear elastic
 inline Material elasticOnly(Material m = {}) {
   m.tensile_strength = 1e15;
@@ -39,8 +52,8 @@ struct LabRun {
   std::size_t initialLinks = 0;
 };
 
-inline LabRun runLab(const ProtocolConfig& config, Material m, std::int64_t recordInterval = 50) {
-  const Sample& sample = smallPack();
+inline LabRun runLab(const ProtocolConfig& config, Material m, std::int64_t recordInterval = 50,
+                     const Sample& sample = smallPack()) {
   m.interaction_range = interactionRangeFor(sample, 12);
   Simulation sim(sample, m, SimulationSettings{});
   sim.addBoxPlates(sample.box, 0.0, m.platen_friction, 1);

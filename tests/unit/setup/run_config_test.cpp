@@ -40,10 +40,10 @@ TEST(RunConfig, ReadsATriaxialWithUnits) {
   ASSERT_EQ(p.stages.size(), 4u);
   EXPECT_EQ(p.stages[0].name, "hydrostatic");
   EXPECT_EQ(p.stages[1].axial.drive, AxisGoal::Drive::strainRate);
-  EXPECT_EQ(p.stages[1].lateral.drive, AxisGoal::Drive::stress);
-  EXPECT_DOUBLE_EQ(p.stages[1].lateral.stress, 50e6);
+  EXPECT_EQ(p.stages[1].lateral[0].drive, AxisGoal::Drive::stress);
+  EXPECT_DOUBLE_EQ(p.stages[1].lateral[0].stress, 50e6);
   EXPECT_DOUBLE_EQ(p.stages[2].axial.stress, 50e6);
-  EXPECT_DOUBLE_EQ(p.stages[3].lateral.stress, 0.0);
+  EXPECT_DOUBLE_EQ(p.stages[3].lateral[0].stress, 0.0);
 }
 
 TEST(RunConfig, UniaxialTestsRemoveTheLateralPlates) {
@@ -52,7 +52,7 @@ TEST(RunConfig, UniaxialTestsRemoveTheLateralPlates) {
   const Protocol p = buildProtocol(c.protocol);
   ASSERT_EQ(p.stages.size(), 1u);
   EXPECT_TRUE(p.glueEnds);
-  EXPECT_EQ(p.stages[0].lateral.drive, AxisGoal::Drive::removed);
+  EXPECT_EQ(p.stages[0].lateral[0].drive, AxisGoal::Drive::removed);
   EXPECT_LT(p.stages[0].axial.strainRate, 0.0);  // pulled
   EXPECT_DOUBLE_EQ(p.stages[0].stop.axialStrain, 0.002);
 }

@@ -1,12 +1,12 @@
-// The lab tests of SPEC section 7 as stage lists (protocol/protocol.hpp).
-#include <limits>
+#include "setup/protocol_presets.hpp"
 
-#include "protocol/protocol.hpp"
+#include <limits>
 
 namespace demcrete {
 
 namespace {
 
+// a peak within the first fifth of the modulus window is the start-up transient
 constexpr double peakMinStrainFraction = 0.2;
 
 AxisGoal removed() { return {AxisGoal::Drive::removed}; }
@@ -35,46 +35,44 @@ StopTest whenStressReached() {
 StopTest pastPeakOrStrain(double peakFraction, double strainLimit, double peakMinStrain) {
   StopTest s;
   s.peakFraction = peakFraction;
-  s.peakMinStrain = peakMinStrain;
+  s.peakMinStrain = peakFraction > 0 ? peakMinStrain : 0;
   s.axialStrain = strainLimit;
   return s;
 }
 
 }  // namespace
 
-Protocol buildProtocol(const ProtocolConfig& c) {
-  Protocol p;
-  p.config = c;
-  // a peak within the first fifth of the modulus window is the start-up transient
+std::vector<Stage> presetStages(const ProtocolConfig& c) {
+  std::vector<Stage> stages;
   const StopTest loadingStop = pastPeakOrStrain(c.peak_fraction, c.axial_strain_limit,
                                                 peakMinStrainFraction * c.modulus_strain);
   if (c.type == "uniaxial-compression") {
-    p.stages.push_back({"compression", strainRate(c.strain_rate), removed(), loadingStop});
+    stages.push_back(sharedStage("compression", strainRate(c.strain_rate), removed(), loadingStop));
   } else if (c.type == "uniaxial-tension") {
-    p.glueEnds = true;
-    p.stages.push_back({"tension", strainRate(-c.strain_rate), removed(), loadingStop});
+    stages.push_back(sharedStage("tension", strainRate(-c.strain_rate), removed(), loadingStop));
   } else if (c.type == "hydrostatic") {
     const AxisGoal up = stress(c.p_max, c.pressure_rate);
-    p.stages.push_back({"hydrostatic", up, up, whenStressReached()});
+    stages.push_back(sharedStage("hydrostatic", up, up, whenStressReached()));
     if (c.unload) {
       const AxisGoal down = stress(0, c.pressure_rate);
-      p.stages.push_back({"unloading", down, down, whenStressReached()});
+      stages.push_back(sharedStage("unloading", down, down, whenStressReached()));
     }
-  } else {  // triaxial
+  } else if (c.type == "triaxial") {
     const AxisGoal confining = stress(c.confinement, c.pressure_rate);
     if (c.confinement > 0)
-      p.stages.push_back({"hydrostatic", confining, confining, whenStressReached()});
+      stages.push_back(sharedStage("hydrostatic", confining, confining, whenStressReached()));
+    // stress loading: toward the largest stress there is, until the stage's other stops
     const AxisGoal axial = c.loading == "strain"
                                ? strainRate(c.strain_rate)
                                : stress(std::numeric_limits<double>::max(), c.axial_stress_rate);
-    p.stages.push_back({"deviatoric", axial, confining, loadingStop});
+    stages.push_back(sharedStage("deviatoric", axial, confining, loadingStop));
     if (c.unload) {
-      p.stages.push_back({"axial unloading", confining, confining, whenStressReached()});
+      stages.push_back(sharedStage("axial unloading", confining, confining, whenStressReached()));
       const AxisGoal zero = stress(0, c.pressure_rate);
-      p.stages.push_back({"confinement unloading", zero, zero, whenStressReached()});
+      stages.push_back(sharedStage("confinement unloading", zero, zero, whenStressReached()));
     }
   }
-  return p;
+  return stages;
 }
 
 }  // namespace demcrete
