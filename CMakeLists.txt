@@ -70,8 +70,12 @@ add_library(demcrete_lib
   src/calibrate/stage_search.cpp
   src/calibrate/calibration.cpp
   src/campaign/campaign.cpp
+  src/launch/captured_command.cpp
   src/launch/child_runs.cpp
+  src/launch/launcher.cpp
   src/launch/python_scripts.cpp
+  src/launch/slurm_jobs.cpp
+  src/setup/launcher_config.cpp
   src/protocol/lab_test.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

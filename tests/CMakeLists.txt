@@ -30,6 +30,8 @@ demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
   unit/setup/config_test.cpp
   unit/setup/run_config_test.cpp
+  unit/setup/launcher_config_test.cpp
+  unit/launch/slurm_jobs_test.cpp
   unit/protocol/interior_strain_test.cpp
 )
 demcrete_test(calibrate_tests unit

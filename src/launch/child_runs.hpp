@@ -13,6 +13,11 @@ struct ChildRun {
   std::filesystem::path stdoutFile, stderrFile;
   int status = -1;  // its exit status (128 + signal; 127: not started)
   double wall = 0;  // [s]
+  // through Slurm (launch/slurm_jobs.hpp): its job ("12_3": array job 12, task 3), the job's
+  // last state in the controller (COMPLETED, FAILED, CANCELLED, TIMEOUT, ...) and the file
+  // where Slurm itself writes about the job (a time limit, a cancellation); empty locally
+  std::string job, jobState;
+  std::filesystem::path jobLog;
 };
 
 // the cores this process may run on (its affinity), at least 1
