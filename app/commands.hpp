@@ -4,6 +4,12 @@
 #include <cstdint>
 #include <string>
 
+#include <toml++/toml.h>
+
+namespace CLI {
+class App;
+}
+
 namespace demcrete {
 
 int lawCommand(const std::string& config, const std::string& out);
@@ -18,10 +24,20 @@ int runCommand(const std::string& config, const std::string& out, int threads, b
 // the plots of a run folder (DIR/plots/)
 int plotCommand(const std::string& dir);
 
-// out "" for the command's default folder; jobs 0 for one per core
-int campaignCommand(const std::string& file, const std::string& out, int jobs);
-int calibrateCommand(const std::string& file, const std::string& out, int jobs);
-int targetsCommand(const std::string& file, const std::string& out, int jobs);
+// the arguments of a subcommand of the shape CONFIG --out DIR --jobs N plus the launcher's
+// options (campaign, calibrate, targets): out "" for the command's default folder, jobs 0
+// for one per core, launcher the [launcher] keys given (--launcher is `type`)
+struct FolderArgs {
+  std::string config, out;
+  int jobs = 0;
+  toml::table launcher;
+};
+CLI::App* addFolderCommand(CLI::App& app, FolderArgs& args, const char* name,
+                           const char* description, const char* configHelp, const char* outHelp,
+                           const char* jobsHelp);
+int campaignCommand(const FolderArgs& args);
+int calibrateCommand(const FolderArgs& args);
+int targetsCommand(const FolderArgs& args);
 
 struct BenchOptions {
   std::int64_t steps = 1000;

@@ -1,10 +1,13 @@
-// The subcommands of the shape CONFIG --out DIR --jobs N: demcrete campaign
-// (campaign/campaign.hpp), calibrate and targets (calibrate/calibration.hpp), and demcrete
-// plot DIR. Each prints the path of its main result on stdout.
+// The subcommands of the shape CONFIG --out DIR --jobs N and the launcher's options:
+// demcrete campaign (campaign/campaign.hpp), calibrate and targets
+// (calibrate/calibration.hpp), and demcrete plot DIR. Each prints the path of its main
+// result on stdout. The launcher's options become [launcher] keys, which the library reads
+// and checks as it reads the config's (setup/launcher_config.hpp).
 #include <cstdio>
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "calibrate/calibration.hpp"
@@ -13,11 +16,51 @@
 
 namespace demcrete {
 
-int campaignCommand(const std::string& file, const std::string& out, int jobs) {
+CLI::App* addFolderCommand(CLI::App& app, FolderArgs& a, const char* name, const char* description,
+                           const char* configHelp, const char* outHelp, const char* jobsHelp) {
+  CLI::App* c = app.add_subcommand(name, description);
+  c->add_option("config", a.config, configHelp)->required();
+  c->add_option("--out", a.out, outHelp);
+  c->add_option("--jobs", a.jobs, jobsHelp);
+  auto text = [&a](const char* key) {
+    return [&a, key](const std::string& v) { a.launcher.insert_or_assign(key, v); };
+  };
+  c->add_option_function<std::string>("--launcher", text("type"),
+                                      "where the runs go: local (default) or slurm");
+  c->add_option_function<std::string>("--partition", text("partition"), "Slurm partition");
+  c->add_option_function<std::string>("--account", text("account"), "Slurm account");
+  c->add_option_function<std::string>("--time-limit", text("time_limit"),
+                                      "Slurm time limit of each run (\"2:00:00\")");
+  c->add_option_function<std::string>(
+      "--cpus-per-run",
+      [&a](const std::string& v) {
+        std::size_t used = 0;
+        try {
+          const long long n = std::stoll(v, &used);
+          if (used == v.size()) return void(a.launcher.insert_or_assign("cpus_per_run", n));
+        } catch (const std::logic_error&) {
+        }
+        a.launcher.insert_or_assign("cpus_per_run", v);
+      },
+      "CPUs of each Slurm job, and its run's threads (default 1)");
+  c->add_option_function<std::vector<std::string>>(
+       "--sbatch-arg",
+       [&a](const std::vector<std::string>& v) {
+         toml::array args;
+         for (const std::string& s : v) args.push_back(s);
+         a.launcher.insert_or_assign("sbatch_args", args);
+       },
+       "one more sbatch argument, as --sbatch-arg=--qos=short (repeatable)")
+      ->allow_extra_args(false);
+  return c;
+}
+
+int campaignCommand(const FolderArgs& a) {
   CampaignOptions options;
-  if (!out.empty()) options.out = out;
-  options.jobs = jobs;
-  const CampaignOutcome outcome = runCampaign(file, options);
+  if (!a.out.empty()) options.out = a.out;
+  options.jobs = a.jobs;
+  options.launcher = a.launcher;
+  const CampaignOutcome outcome = runCampaign(a.config, options);
   fmt::print("{}\n", outcome.report.string());
   if (outcome.failed == 0) return 0;
   std::fprintf(stderr, "demcrete: error: %zu of %zu tests failed; the report lists them\n",
@@ -25,13 +68,25 @@ int campaignCommand(const std::string& file, const std::string& out, int jobs) {
   return 1;
 }
 
-int calibrateCommand(const std::string& file, const std::string& out, int jobs) {
-  fmt::print("{}\n", runCalibration(file, {out, jobs}).string());
+namespace {
+
+CalibrationOptions calibrationOptions(const FolderArgs& a) {
+  CalibrationOptions options;
+  options.out = a.out;
+  options.jobs = a.jobs;
+  options.launcher = a.launcher;
+  return options;
+}
+
+}  // namespace
+
+int calibrateCommand(const FolderArgs& a) {
+  fmt::print("{}\n", runCalibration(a.config, calibrationOptions(a)).string());
   return 0;
 }
 
-int targetsCommand(const std::string& file, const std::string& out, int jobs) {
-  fmt::print("{}\n", makeModelTargets(file, {out, jobs}).string());
+int targetsCommand(const FolderArgs& a) {
+  fmt::print("{}\n", makeModelTargets(a.config, calibrationOptions(a)).string());
   return 0;
 }
 

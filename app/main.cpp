@@ -8,26 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "launch/launcher.hpp"
 #include "setup/config_reader.hpp"
-
-namespace {
-
-// a subcommand of the shape CONFIG --out DIR --jobs N (campaign, calibrate, targets)
-struct FolderCommand {
-  std::string config, out;
-  int jobs = 0;
-  CLI::App* command = nullptr;
-};
-
-void addFolderCommand(CLI::App& app, FolderCommand& c, const char* name, const char* description,
-                      const char* configHelp, const char* outHelp, const char* jobsHelp) {
-  c.command = app.add_subcommand(name, description);
-  c.command->add_option("config", c.config, configHelp)->required();
-  c.command->add_option("--out", c.out, outHelp);
-  c.command->add_option("--jobs", c.jobs, jobsHelp);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"demcrete: discrete element simulation of concrete under extreme confinement"};
@@ -65,22 +47,22 @@ int main(int argc, char** argv) {
   CLI::App* plot = app.add_subcommand("plot", "plot a run folder into DIR/plots/ (PNG and SVG)");
   plot->add_option("dir", plotDir, "a folder written by demcrete run")->required();
 
-  FolderCommand campaign, calibrate, targets;
-  addFolderCommand(app, campaign, "campaign",
-                   "run a list of lab tests from one sample in parallel; write report.html",
-                   "campaign (TOML: the tables of run, [[test]]s)",
-                   "output folder (default out/campaign)",
-                   "tests at a time (default: one per core)");
-  addFolderCommand(app, calibrate, "calibrate",
-                   "fit the local parameters to lab targets, stage by stage; write calibrated.toml",
-                   "calibration (TOML: [pack] or [sample], [material], [targets], [stages.*])",
-                   "output folder (default out/calibration)",
-                   "simulations at a time (default: one per core)");
-  addFolderCommand(app, targets, "targets",
-                   "make calibration targets with the model from a calibration config's [material]",
-                   "calibration config (its [material] is the truth)",
-                   "output folder (default out/targets)",
-                   "simulations at a time (default: one per core)");
+  demcrete::FolderArgs campaign, calibrate, targets;
+  CLI::App* campaignApp = demcrete::addFolderCommand(
+      app, campaign, "campaign",
+      "run a list of lab tests from one sample in parallel; write report.html",
+      "campaign (TOML: the tables of run, [[test]]s)", "output folder (default out/campaign)",
+      "tests at a time (default: one per core)");
+  CLI::App* calibrateApp = demcrete::addFolderCommand(
+      app, calibrate, "calibrate",
+      "fit the local parameters to lab targets, stage by stage; write calibrated.toml",
+      "calibration (TOML: [pack] or [sample], [material], [targets], [stages.*])",
+      "output folder (default out/calibration)", "simulations at a time (default: one per core)");
+  CLI::App* targetsApp = demcrete::addFolderCommand(
+      app, targets, "targets",
+      "make calibration targets with the model from a calibration config's [material]",
+      "calibration config (its [material] is the truth)", "output folder (default out/targets)",
+      "simulations at a time (default: one per core)");
 
   demcrete::BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand(
@@ -104,13 +86,13 @@ int main(int argc, char** argv) {
     if (pack->parsed()) return demcrete::packCommand(packConfig, packOut, packExport, packImport);
     if (run->parsed()) return demcrete::runCommand(runConfig, runOut, runThreads, !noPlot);
     if (plot->parsed()) return demcrete::plotCommand(plotDir);
-    if (campaign.command->parsed())
-      return demcrete::campaignCommand(campaign.config, campaign.out, campaign.jobs);
-    if (calibrate.command->parsed())
-      return demcrete::calibrateCommand(calibrate.config, calibrate.out, calibrate.jobs);
-    if (targets.command->parsed())
-      return demcrete::targetsCommand(targets.config, targets.out, targets.jobs);
+    if (campaignApp->parsed()) return demcrete::campaignCommand(campaign);
+    if (calibrateApp->parsed()) return demcrete::calibrateCommand(calibrate);
+    if (targetsApp->parsed()) return demcrete::targetsCommand(targets);
     if (benchCommand->parsed()) return demcrete::benchCommand(bench);
+  } catch (const demcrete::Interrupted& e) {  // Slurm jobs were cancelled
+    std::fprintf(stderr, "demcrete: error: %s\n", e.what());
+    return 128 + e.signal;
   } catch (const demcrete::ConfigError& e) {
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());
     return 2;

@@ -136,6 +136,14 @@ def cell(v, scale):
     return html.escape(str(v))
 
 
+def where(campaign):
+    """How the runs ran: local processes, or Slurm jobs (campaign.json's launcher)."""
+    if campaign.get("launcher") == "slurm":
+        jobs = ", ".join(t["job"] for t in campaign["tests"] if t.get("job"))
+        return f"Slurm jobs {html.escape(jobs)} ({campaign['jobs']} at most at a time)"
+    return f"{campaign['jobs']} runs at a time"
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -163,7 +171,7 @@ def main():
            ".failed{color:#b00}</style></head><body>",
            "<h1>demcrete campaign</h1>",
            f"<p>{html.escape(campaign['campaign'])}; sample {html.escape(campaign['sample'])}; "
-           f"{campaign['jobs']} runs at a time, {campaign['threads_per_run']} thread(s) each.</p>",
+           f"{where(campaign)}, {campaign['threads_per_run']} thread(s) each.</p>",
            "<h2>Local parameters</h2>"]
     if campaign.get("material_file"):
         out.append(f"<p>From {html.escape(campaign['material_file'])} (a demcrete calibrate "
@@ -181,7 +189,8 @@ def main():
         out.append("</tr>")
         for t in members:
             s = t.get("summary", {})
-            status = "ok" if t["status"] == 0 else f"<span class='failed'>failed ({t['status']})</span>"
+            why = t.get("job_state", t["status"])
+            status = "ok" if t["status"] == 0 else f"<span class='failed'>failed ({why})</span>"
             out.append(f"<tr><td>{html.escape(t['name'])}</td><td>{html.escape(s.get('protocol', ''))}"
                        f"</td><td>{status}</td>")
             out += [f"<td>{cell(s.get(key), scale)}</td>" for key, _, scale in RESULTS]

@@ -13,9 +13,11 @@
 #include "calibrate/evaluator.hpp"
 #include "calibrate/stage_search.hpp"
 #include "launch/child_runs.hpp"
+#include "launch/launcher.hpp"
 #include "launch/python_scripts.hpp"
 #include "record/atomic_file.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/launcher_config.hpp"
 #include "setup/material_config.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
@@ -58,7 +60,8 @@ std::vector<std::string> verificationTests(const Targets& t) {
 struct Verification {
   Achieved achieved;
   Json folders = Json::object();
-  std::int64_t links = 0;  // the sample's links, as its runs counted them
+  Json jobs = Json::object();  // the Slurm job of each test that ran through Slurm
+  std::int64_t links = 0;      // the sample's links, as its runs counted them
 };
 
 Verification verify(Evaluator& evaluator, const CalibrationConfig& c, const Material& m,
@@ -74,6 +77,7 @@ Verification verify(Evaluator& evaluator, const CalibrationConfig& c, const Mate
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     runs[jobs[i].test] = out[i];
     v.folders[jobs[i].test] = folders[i];
+    if (!out[i].job.empty()) v.jobs[jobs[i].test] = out[i].job;
     if (out[i].ok && out[i].summary.contains("n_links"))
       v.links = out[i].summary["n_links"].get<std::int64_t>();
     if (!out[i].ok) log(fmt::sprintf("calibrate: verification: %s", out[i].error.c_str()));
@@ -158,9 +162,25 @@ Json materialJson(const Material& m) {
   return j;
 }
 
-int coresFor(int jobs) {
+void checkJobs(int jobs) {
   if (jobs < 0) throw ConfigError(fmt::format("--jobs = {}: allowed: an integer > 0", jobs));
-  return jobs > 0 ? jobs : usableCores();
+}
+
+// the launcher of the config's [launcher] and the command line, checked before anything runs
+LauncherSettings launcherFor(const CalibrationConfig& c, const CalibrationOptions& options,
+                             const char* jobName) {
+  LauncherSettings l = readLauncherTable(&c.launcherTable, options.launcher);
+  l.slurm.jobName = jobName;
+  checkLauncher(l);
+  return l;
+}
+
+// where the simulations run, for the log
+std::string whereText(const LauncherSettings& l, int jobs) {
+  if (l.kind == LauncherKind::local)
+    return fmt::format("{} core(s)", jobs > 0 ? jobs : usableCores());
+  return fmt::format("Slurm jobs of {} CPU(s){}", l.slurm.cpusPerRun,
+                     l.slurm.partition.empty() ? "" : " in partition " + l.slurm.partition);
 }
 
 }  // namespace
@@ -170,16 +190,20 @@ fs::path runCalibration(const fs::path& configFile, const CalibrationOptions& op
   const std::string file = configFile.string();
   const CalibrationConfig c = readCalibrationConfig(file);
   checkTestProtocols(c);
+  checkJobs(options.jobs);
+  const int jobs = options.jobs > 0 ? options.jobs : c.jobs;
+  const LauncherSettings launcher = launcherFor(c, options, "demcrete-calibrate");
   const fs::path dir =
       fs::absolute(options.out.empty() ? fs::path("out/calibration") : options.out);
   fs::create_directories(dir);
-  const int cores = coresFor(options.jobs > 0 ? options.jobs : c.jobs);
-  Evaluator evaluator(c, dir, cores);
+  Evaluator evaluator(c, dir, jobs, launcher,
+                      [&](const std::string& line) { log("calibrate: " + line); });
   const fs::path sampleFile = prepareSample(c, dir);
   evaluator.useSample(sampleFile, c.meanLinks);
   const Sample sample = readSample(sampleFile);
-  log(fmt::sprintf("calibrate: %zu spheres (%s), %d core(s); simulations in %s/evaluations",
-                   sample.radius.size(), sampleFile.string().c_str(), cores, dir.string().c_str()));
+  log(fmt::sprintf("calibrate: %zu spheres (%s), %s; simulations in %s/evaluations",
+                   sample.radius.size(), sampleFile.string().c_str(),
+                   whereText(launcher, jobs).c_str(), dir.string().c_str()));
   for (const auto& [name, where] : c.targets.source)
     log(fmt::sprintf("calibrate: target %s from %s", name.c_str(), where.c_str()));
 
@@ -258,6 +282,7 @@ fs::path runCalibration(const fs::path& configFile, const CalibrationOptions& op
   j["calibrated_material"] = materialJson(current);
   j["stages"] = stages;
   j["verification"] = v.folders;
+  if (!v.jobs.empty()) j["verification_jobs"] = v.jobs;
   j["result_pass"] = bestPass;
   // the result first: a check that fails later leaves it written
   writeFileAtomically(dir / "calibrated.toml", calibratedText);
@@ -278,6 +303,7 @@ fs::path runCalibration(const fs::path& configFile, const CalibrationOptions& op
     cj["n_links"] = check.links;
     cj["sample"] = checkSample.string();
     cj["folders"] = check.folders;
+    if (!check.jobs.empty()) cj["jobs"] = check.jobs;
     j["check"] = cj;
     writeFileAtomically(dir / "calibration.json", j.dump(2) + "\n");
   }
@@ -295,9 +321,13 @@ fs::path makeModelTargets(const fs::path& configFile, const CalibrationOptions& 
   CalibrationConfig c = readCalibrationConfig(configFile.string());
   c.targets = Targets{};  // the tests' defaults, not a target's extent
   checkTestProtocols(c);
+  checkJobs(options.jobs);
+  const int jobs = options.jobs > 0 ? options.jobs : c.jobs;
+  const LauncherSettings launcher = launcherFor(c, options, "demcrete-targets");
   const fs::path dir = fs::absolute(options.out.empty() ? fs::path("out/targets") : options.out);
   fs::create_directories(dir);
-  Evaluator evaluator(c, dir, coresFor(options.jobs > 0 ? options.jobs : c.jobs));
+  Evaluator evaluator(c, dir, jobs, launcher,
+                      [&](const std::string& line) { log("targets: " + line); });
   const fs::path sampleFile = prepareSample(c, dir);
   evaluator.useSample(sampleFile, c.meanLinks);
   std::vector<Job> jobList;
@@ -306,8 +336,8 @@ fs::path makeModelTargets(const fs::path& configFile, const CalibrationOptions& 
   std::vector<bool> cached;
   std::vector<std::string> folders;
   double wall = 0;
-  log(fmt::sprintf("targets: compression, tension, hydrostatic and triaxial runs in %s",
-                   (dir / "evaluations").string().c_str()));
+  log(fmt::sprintf("targets: compression, tension, hydrostatic and triaxial runs in %s (%s)",
+                   (dir / "evaluations").string().c_str(), whereText(launcher, jobs).c_str()));
   const std::vector<TestOutcome> runs = evaluator.run(jobList, cached, folders, wall);
   for (const TestOutcome& o : runs)
     if (!o.ok) throw std::runtime_error("targets: " + o.error);

@@ -6,12 +6,15 @@
 // later stages keeping the earlier results; then the verification at the result, passes
 // again while a target is missed, and a check on a bigger sample when asked. Writes
 // DIR/calibrated.toml ([material], loadable by run and campaign), DIR/calibration.json
-// and DIR/report.html.
+// and DIR/report.html. The simulations run where the config's [launcher] and the command
+// line say: local processes, or Slurm jobs (one job array per batch, files in DIR/slurm/).
 //
 // The model's own targets (`demcrete targets`): the same tests run with the config's
 // [material] as the truth; writes DIR/targets.toml, DIR/hydrostatic.csv,
 // DIR/triaxial.csv and DIR/material.toml, the targets a calibration must then recover.
 #include <filesystem>
+
+#include <toml++/toml.h>
 
 #include "core/message_log.hpp"
 
@@ -20,6 +23,8 @@ namespace demcrete {
 struct CalibrationOptions {
   std::filesystem::path out;     // "": out/calibration (out/targets for the targets)
   int jobs = 0;                  // simulations at a time; 0: [calibration] jobs, else the cores
+                                 // (through Slurm: else no limit)
+  toml::table launcher;          // [launcher] keys from the command line; they win
   MessageLog log = logToStderr;  // what it is doing, a line at a time
 };
 

@@ -248,6 +248,7 @@ CalibrationConfig readCalibrationConfig(const fs::path& file) {
   c.materialTable = expandMaterialTable(top.subtable("material"), dir);
   c.start = readMaterial(&c.materialTable);
   if (const toml::table* sim = top.subtable("simulation")) c.simulationTable = *sim;
+  if (const toml::table* launcher = top.subtable("launcher")) c.launcherTable = *launcher;
   c.targets = readTargets(top.subtable("targets"), dir);
 
   int maxEvaluations = 30;

@@ -18,6 +18,8 @@
 //                        max_evaluations, [stages.NAME.bounds] key = [lower, upper]
 //   [tests.NAME]         NAME elastic | compression | tension | hydrostatic | triaxial:
 //                        [protocol] keys that replace the calibration's defaults
+//   [launcher]           where the simulations run: type = "local" or "slurm", and the
+//                        Slurm options (setup/launcher_config.hpp)
 //   [check]              n_particles (the same [pack] with this many spheres), a
 //                        [check.pack] table, or file (a sample): the calibrated material
 //                        is run there too (how the macro values move with sample size)
@@ -75,6 +77,7 @@ struct CalibrationConfig {
   toml::table materialTable;  // the starting [material], as given (after file = ...)
   Material start;
   toml::table simulationTable;
+  toml::table launcherTable;  // [launcher], as given (read with the command line's keys)
   Targets targets;
   double tolerance = 0.005, curveTolerance = 0.01, checkTolerance = 0.02;
   int passes = 3;

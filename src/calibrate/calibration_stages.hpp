@@ -45,6 +45,7 @@ struct TestOutcome {
   std::string error;       // why not ok
   nlohmann::json summary;  // its summary.json
   std::string curveFile;   // its curve.csv
+  std::string job;         // its Slurm job and that job's last state ("12_3 COMPLETED"); "" else
 };
 
 // the transition of a run's curve.csv as of a target curve: eps2 and the confinement the

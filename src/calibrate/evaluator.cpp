@@ -23,14 +23,6 @@ std::string fileText(const fs::path& file) {
   return s.str();
 }
 
-std::string lastLine(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
-
 }  // namespace
 
 std::uint64_t fnv1a(std::string_view text, std::uint64_t h) {
@@ -44,8 +36,15 @@ toml::table runMaterialTable(const Material& m, bool interactionRangeGiven) {
   return t;
 }
 
-Evaluator::Evaluator(const CalibrationConfig& c, fs::path dir, int cores)
-    : c_(c), dir_(std::move(dir)), cores_(cores), program_(demcreteProgram()) {
+Evaluator::Evaluator(const CalibrationConfig& c, fs::path dir, int jobs, LauncherSettings launcher,
+                     MessageLog log)
+    : c_(c),
+      dir_(std::move(dir)),
+      jobs_(jobs),
+      cores_(jobs > 0 ? jobs : usableCores()),
+      launcher_(std::move(launcher)),
+      log_(std::move(log)),
+      program_(demcreteProgram()) {
   // a rebuilt demcrete runs every simulation again
   programHash_ = fnv1a(fileText(program_));
 }
@@ -77,21 +76,25 @@ std::vector<TestOutcome> Evaluator::run(const std::vector<Job>& jobs, std::vecto
     const std::string text = configText(jobs[i]);
     fs::create_directories(folder);
     writeFileAtomically(folder / "config.toml", text);
-    children.push_back({{}, folder / "run.json", folder / "run.log"});
+    ChildRun child;
+    child.stdoutFile = folder / "run.json";
+    child.stderrFile = folder / "run.log";
+    children.push_back(child);
     childJob.push_back(i);
   }
-  const int parallel = std::min<int>(cores_, std::max<int>(1, int(children.size())));
-  const int threads = std::max(1, cores_ / parallel);
+  const bool slurm = launcher_.kind == LauncherKind::slurm;
+  const LaunchPlan plan = planRuns(launcher_, children.size(), slurm ? jobs_ : cores_, cores_);
   for (std::size_t k = 0; k < children.size(); ++k) {
     const fs::path folder = dir_ / folders[childJob[k]];
     children[k].args = {
         program_,        "run",       (folder / "config.toml").string(), "--out",
-        folder.string(), "--threads", std::to_string(threads),           "--no-plot"};
+        folder.string(), "--threads", std::to_string(plan.threads),      "--no-plot"};
   }
   wall = 0;
-  runChildren(
-      children, parallel, [](std::size_t) {},
-      [&](std::size_t k) { wall = std::max(wall, children[k].wall); });
+  ChildEvents events;
+  events.log = log_;
+  events.finished = [&](std::size_t k) { wall = std::max(wall, children[k].wall); };
+  launchChildren(launcher_, children, plan, dir_ / "slurm", events);
   std::vector<TestOutcome> out(jobs.size());
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const fs::path folder = dir_ / folders[i];
@@ -101,9 +104,15 @@ std::vector<TestOutcome> Evaluator::run(const std::vector<Job>& jobs, std::vecto
       std::ifstream in(folder / "summary.json");
       o.summary = nlohmann::json::parse(in);
       o.curveFile = (folder / "curve.csv").string();
-    } else {
-      o.error = fmt::format("{} failed: {}", folders[i], lastLine(folder / "run.log"));
     }
+    // the run behind this job's folder (the job itself, or the same simulation in the batch)
+    for (std::size_t k = 0; k < children.size(); ++k) {
+      if (folders[childJob[k]] != folders[i]) continue;
+      if (!children[k].job.empty()) o.job = children[k].job + " " + children[k].jobState;
+      if (!o.ok) o.error = fmt::format("{} failed: {}", folders[i], failureText(children[k]));
+    }
+    if (!o.ok && o.error.empty())
+      o.error = fmt::format("{} failed: {}", folders[i], lastLineOf(folder / "run.log"));
   }
   return out;
 }

@@ -3,7 +3,8 @@
 // in DIR/evaluations/TEST-HASH/, HASH of its config, its sample's bytes and the program's
 // bytes; a folder with a summary.json is done, so a calibration run again (after an
 // interruption) takes those from disk and goes on from where it stopped. The runs of one
-// batch go in parallel, the cores shared among them.
+// batch go in parallel, the cores shared among them, or through Slurm as one job array
+// (launch/launcher.hpp; its script and logs in DIR/slurm/), each on its own CPUs.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -14,6 +15,8 @@
 
 #include "calibrate/calibration_config.hpp"
 #include "calibrate/calibration_stages.hpp"
+#include "core/message_log.hpp"
+#include "launch/launcher.hpp"
 #include "model/material.hpp"
 
 namespace demcrete {
@@ -34,14 +37,17 @@ struct Job {
 // job was run before
 class Evaluator {
  public:
-  Evaluator(const CalibrationConfig& c, std::filesystem::path dir, int cores);
+  // jobs: simulations at a time (locally the cores they share; 0: the usable cores; through
+  // Slurm 0 is no limit); `log` hears of each Slurm submission
+  Evaluator(const CalibrationConfig& c, std::filesystem::path dir, int jobs,
+            LauncherSettings launcher, MessageLog log);
 
   // a sample for the runs: its file, the hash of its bytes, and the links per sphere gamma
   // is solved for
   void useSample(const std::filesystem::path& file, double meanLinks);
 
   // outcome per job, in order; `cached[i]` when job i was on disk; `folders[i]` its folder
-  // relative to DIR; `wall` the batch's time
+  // relative to DIR; `wall` the batch's time (the longest run)
   std::vector<TestOutcome> run(const std::vector<Job>& jobs, std::vector<bool>& cached,
                                std::vector<std::string>& folders, double& wall);
 
@@ -53,7 +59,9 @@ class Evaluator {
 
   const CalibrationConfig& c_;
   std::filesystem::path dir_;
-  int cores_;
+  int jobs_, cores_;
+  LauncherSettings launcher_;
+  MessageLog log_;
   std::string program_;
   std::uint64_t programHash_ = 0;
   std::filesystem::path sampleFile_;

@@ -102,18 +102,20 @@ Json runStage(StageKind k, int pass, const CalibrationConfig& c, Evaluator& eval
     scores.clear();
     for (std::size_t p = 0; p < points.size(); ++p) {
       std::map<std::string, TestOutcome> runs;
-      Json where = Json::object();
+      Json where = Json::object(), slurmJobs = Json::object();
       bool fromCache = true;
       for (std::size_t t = 0; t < tests.size(); ++t) {
         const std::size_t i = p * tests.size() + t;
         runs[tests[t]] = out[i];
         where[jobs[i].test] = folders[i];
+        if (!out[i].job.empty()) slurmJobs[jobs[i].test] = out[i].job;
         fromCache = fromCache && cached[i];
         if (!out[i].ok) log(fmt::sprintf("calibrate:   %s", out[i].error.c_str()));
       }
       scores.push_back(scoreStage(k, c.targets, runs, tolerance, c.curveTolerance));
       Json r;
       r["folders"] = where;
+      if (!slurmJobs.empty()) r["jobs"] = slurmJobs;
       r["cached"] = fromCache;
       r["wall_s"] = fromCache ? 0.0 : wall;
       records.push_back(r);
@@ -164,6 +166,7 @@ Json runStage(StageKind k, int pass, const CalibrationConfig& c, Evaluator& eval
         e["cached"] = records[0]["cached"];
         e["wall_s"] = records[0]["wall_s"];
         e["folders"] = records[0]["folders"];
+        if (records[0].contains("jobs")) e["jobs"] = records[0]["jobs"];
         if (s.objective < bestObjective) {
           bestObjective = s.objective;
           bestIndex = int(evaluations.size());

@@ -12,10 +12,12 @@
 #include <nlohmann/json.hpp>
 
 #include "launch/child_runs.hpp"
+#include "launch/launcher.hpp"
 #include "launch/python_scripts.hpp"
 #include "record/atomic_file.hpp"
 #include "record/sample_report.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/launcher_config.hpp"
 #include "setup/material_config.hpp"
 #include "setup/pack_config.hpp"
 #include "setup/packing.hpp"
@@ -33,9 +35,10 @@ struct CampaignTest {
   std::string name;
   fs::path reference;  // empty: none
   fs::path folder;
-  std::string role;  // "calibration", "prediction" or "" (the report groups by it)
-  int status = -1;   // exit status of its run
-  double wall = 0;   // [s]
+  std::string role;           // "calibration", "prediction" or "" (the report groups by it)
+  int status = -1;            // exit status of its run
+  double wall = 0;            // [s]
+  std::string job, jobState;  // its Slurm job and that job's last state ("" locally)
 };
 
 bool validName(const std::string& n) {
@@ -84,11 +87,16 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
   const toml::table* simulation = top.subtable("simulation");
   const toml::table* output = top.subtable("output");
   const toml::array* tests = top.array("test");
+  LauncherSettings launcher = readLauncherTable(top.subtable("launcher"), options.launcher);
+  launcher.slurm.jobName = "demcrete-campaign";
   top.finish();
   if (!tests || tests->empty())
     throw ConfigError(
         "test is missing; allowed: one or more [[test]] tables, each with name and "
         "[test.protocol]");
+
+  // Slurm there and taking these settings before anything is written or submitted
+  checkLauncher(launcher);
 
   // every test's config first, each checked as `run` will read it: nothing runs if one is bad
   std::vector<CampaignTest> list;
@@ -170,32 +178,47 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
   const double meanLinks = sampleEntry["mean_links"].value_or(defaultMeanLinks);
   writeFileAtomically(dir / "sample.json", toJson(measureSample(sample, meanLinks)).dump(2) + "\n");
 
-  // the runs: independent processes, a thread each unless there are fewer tests than cores
-  const int cores = usableCores();
-  const int parallel = std::min<int>(jobs > 0 ? jobs : cores, int(list.size()));
-  const int threads = std::max(1, cores / parallel);
+  // the runs: independent processes or Slurm jobs, a thread each unless there are fewer tests
+  // than cores (through Slurm: each run's own CPUs)
+  const LaunchPlan plan = planRuns(launcher, list.size(), jobs, usableCores());
+  const int threads = plan.threads;
   const std::string self = demcreteProgram();
   std::vector<ChildRun> runs;
-  for (const CampaignTest& t : list)
-    runs.push_back({{self, "run", (t.folder / "config.toml").string(), "--out", t.folder.string(),
-                     "--threads", std::to_string(threads)},
-                    t.folder / "run.json",
-                    t.folder / "run.log"});
-  runChildren(
-      runs, parallel,
-      [&](std::size_t i) {
-        options.log(fmt::format("campaign: {} started ({} threads)", list[i].name, threads));
-      },
-      [&](std::size_t i) {
-        CampaignTest& t = list[i];
-        t.status = runs[i].status;
-        t.wall = runs[i].wall;
-        if (t.status == 127 && t.wall == 0)
-          options.log(fmt::format("campaign: {} not started", t.name));
-        else
-          options.log(fmt::format("campaign: {} {} in {:.1f} s", t.name,
-                                  t.status == 0 ? "done" : "FAILED (see its run.log)", t.wall));
-      });
+  for (const CampaignTest& t : list) {
+    ChildRun run;
+    run.args = {self,
+                "run",
+                (t.folder / "config.toml").string(),
+                "--out",
+                t.folder.string(),
+                "--threads",
+                std::to_string(threads)};
+    run.stdoutFile = t.folder / "run.json";
+    run.stderrFile = t.folder / "run.log";
+    runs.push_back(run);
+  }
+  ChildEvents events;
+  events.log = [&](const std::string& line) { options.log("campaign: " + line); };
+  events.started = [&](std::size_t i) {
+    const std::string job = runs[i].job.empty() ? "" : fmt::format("job {}, ", runs[i].job);
+    options.log(fmt::format("campaign: {} started ({}{} threads)", list[i].name, job, threads));
+  };
+  events.finished = [&](std::size_t i) {
+    CampaignTest& t = list[i];
+    t.status = runs[i].status;
+    t.wall = runs[i].wall;
+    t.job = runs[i].job;
+    t.jobState = runs[i].jobState;
+    if (t.status == 127 && t.wall == 0 && t.job.empty())
+      options.log(fmt::format("campaign: {} not started", t.name));
+    else if (t.status == 0)
+      options.log(fmt::format("campaign: {} done in {:.1f} s{}", t.name, t.wall,
+                              t.job.empty() ? "" : fmt::format(" (job {} {})", t.job, t.jobState)));
+    else
+      options.log(fmt::format("campaign: {} FAILED in {:.1f} s ({})", t.name, t.wall,
+                              failureText(runs[i])));
+  };
+  launchChildren(launcher, runs, plan, dir / "slurm", events);
 
   // what the report reads
   nlohmann::ordered_json j;
@@ -206,7 +229,8 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
         fs::absolute(campaignFile.parent_path() / m->get("file")->value_or(std::string()))
             .lexically_normal()
             .string();
-  j["jobs"] = parallel;
+  j["launcher"] = launcherName(launcher.kind);
+  j["jobs"] = plan.parallel > 0 ? std::min<int>(plan.parallel, int(list.size())) : int(list.size());
   j["threads_per_run"] = threads;
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   std::size_t failed = 0;
@@ -217,6 +241,10 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
                        {"role", t.role},
                        {"status", t.status},
                        {"wall_s", t.wall}});
+    if (!t.job.empty()) {
+      entries.back()["job"] = t.job;
+      entries.back()["job_state"] = t.jobState;
+    }
     failed += t.status != 0;
   }
   j["tests"] = entries;

@@ -6,9 +6,13 @@
 // reference curve (CSV, ../shared/reference format, relative to the campaign file), an
 // optional role ("calibration": a test the parameters were fitted on, "prediction": one
 // they were not; the report shows them apart) and its [test.protocol] table. Every test's
-// config is checked before the sample is made or anything runs.
+// config is checked before the sample is made or anything runs. The runs go through the
+// launcher of the file's [launcher] table and the command line (setup/launcher_config.hpp):
+// local processes, or Slurm jobs (one job array; their files go to DIR/slurm/).
 #include <cstddef>
 #include <filesystem>
+
+#include <toml++/toml.h>
 
 #include "core/message_log.hpp"
 
@@ -16,7 +20,8 @@ namespace demcrete {
 
 struct CampaignOptions {
   std::filesystem::path out = "out/campaign";
-  int jobs = 0;                  // tests at a time; 0: one per usable core
+  int jobs = 0;                  // tests at a time; 0: one per usable core (Slurm: no limit)
+  toml::table launcher;          // [launcher] keys from the command line; they win
   MessageLog log = logToStderr;  // a line as each test starts and ends
 };
 
