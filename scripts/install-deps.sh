@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libbenchmark-dev libnlopt-cxx-dev
   python3-numpy python3-matplotlib
   chromium          # the campaign report test loads report.html headless
+  slurm-wlm munge   # the Slurm launcher's test runs a one-node cluster (tests/regression/slurm_cli.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

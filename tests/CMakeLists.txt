@@ -62,4 +62,9 @@ option(DEMCRETE_SLOW_TESTS "Run the identifiability calibration test" ON)
 if(DEMCRETE_SLOW_TESTS AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_cli_test(calibrate)
   set_tests_properties(cli.calibrate PROPERTIES LABELS "regression;slow" TIMEOUT 1500)
+  # campaigns and targets through a one-node Slurm cluster the test starts (about two
+  # minutes); exit status 77 where the daemons cannot run (not root, not installed)
+  demcrete_cli_test(slurm)
+  set_tests_properties(cli.slurm PROPERTIES LABELS "regression;slurm" TIMEOUT 600
+                       SKIP_RETURN_CODE 77)
 endif()
