@@ -13,22 +13,13 @@ bool slurmTimeLimit(const std::string& text) {
   return std::regex_match(text, format);
 }
 
-LauncherSettings readLauncherTable(const toml::table* config, const toml::table& commandLine) {
-  toml::table table = config ? *config : toml::table{};
-  for (const auto& [key, value] : commandLine) table.insert_or_assign(key, value);
+namespace {
+
+// the Slurm keys of a [launcher] table whose type is "slurm"; any other key is an error
+SlurmSettings readSlurmKeys(const toml::table& table) {
   TableReader r(table, "launcher");
-  LauncherSettings l;
-  const std::string type = r.choice("type", "local", {"local", "slurm"});
-  l.kind = type == "slurm" ? LauncherKind::slurm : LauncherKind::local;
-  if (l.kind == LauncherKind::local) {
-    for (const auto& [key, value] : table)
-      if (key.str() != "type")
-        throw ConfigError(
-            fmt::format("launcher.{} = {}: allowed only with launcher.type = \"slurm\"", key.str(),
-                        describe(value)));
-    return l;
-  }
-  SlurmSettings& s = l.slurm;
+  r.text("type", "");
+  SlurmSettings s;
   s.partition = r.text("partition", "");
   s.account = r.text("account", "");
   s.timeLimit = r.text("time_limit", "");
@@ -49,6 +40,42 @@ LauncherSettings readLauncherTable(const toml::table* config, const toml::table&
   }
   s.pollInterval = r.quantity("poll_interval", Dimension::time, s.pollInterval, atLeast(0.1));
   r.finish();
+  return s;
+}
+
+LauncherKind typeOf(const toml::table& table) {
+  TableReader r(table, "launcher");
+  return r.choice("type", "local", {"local", "slurm"}) == "slurm" ? LauncherKind::slurm
+                                                                  : LauncherKind::local;
+}
+
+// a table of type local holds nothing else
+void checkLocal(const toml::table& table) {
+  for (const auto& [key, value] : table)
+    if (key.str() != "type")
+      throw ConfigError(fmt::format("launcher.{} = {}: allowed only with launcher.type = \"slurm\"",
+                                    key.str(), describe(value)));
+}
+
+}  // namespace
+
+LauncherSettings readLauncherTable(const toml::table* config, const toml::table& commandLine) {
+  const toml::table own = config ? *config : toml::table{};
+  toml::table table = own;
+  for (const auto& [key, value] : commandLine) table.insert_or_assign(key, value);
+  LauncherSettings l;
+  l.kind = typeOf(table);
+  if (l.kind == LauncherKind::slurm) {
+    l.slurm = readSlurmKeys(table);
+    return l;
+  }
+  // locally: the command line gives no Slurm key; a config of type slurm that the command
+  // line runs locally is still checked, so that its errors do not wait for its next use
+  checkLocal(commandLine);
+  if (typeOf(own) == LauncherKind::slurm)
+    readSlurmKeys(own);
+  else
+    checkLocal(own);
   return l;
 }
 

@@ -10,7 +10,8 @@
 //   cpus_per_run   sbatch --cpus-per-task, and the run's --threads (1)
 //   sbatch_args    more sbatch arguments, each a string ("--qos=short", "--mem=4G")
 //   poll_interval  time between two looks at the controller (2 s; at least 0.1 s)
-// The Slurm keys are errors with type = "local".
+// The Slurm keys are errors with type = "local" (a table of type "slurm" that the command
+// line's --launcher local overrides is checked all the same, and not used).
 #include <toml++/toml.h>
 
 #include "launch/launcher.hpp"

@@ -61,6 +61,17 @@ TEST(LauncherConfig, TheCommandLineWins) {
             "b");
 }
 
+TEST(LauncherConfig, TheCommandLineRunsASlurmConfigLocally) {
+  const std::string slurm = "type = \"slurm\"\npartition = \"batch\"\npoll_interval = 1\n";
+  EXPECT_EQ(read(slurm, "type = \"local\"").kind, LauncherKind::local);
+  // still checked
+  expectError(slurm + "partiton = \"x\"", "type = \"local\"",
+              {"launcher.partiton = \"x\": unknown key"});
+  // a Slurm key of its own on the command line is not for a local run
+  expectError(slurm, "type = \"local\"\naccount = \"a\"",
+              {"launcher.account = \"a\": allowed only with launcher.type = \"slurm\""});
+}
+
 TEST(LauncherConfig, SlurmTimeLimits) {
   for (const char* t : {"30", "30:00", "2:00:00", "1-12", "1-12:30", "1-12:30:00"})
     EXPECT_TRUE(slurmTimeLimit(t)) << t;
