@@ -10,6 +10,8 @@
 #   completion log list its jobs; campaign.json holds each job's id and state;
 # - `demcrete targets` through Slurm (--launcher, 2 CPUs per run: --threads 2) gives the
 #   local targets and runs; run again on the local folder it submits nothing (the cache);
+# - `demcrete calibrate` through Slurm records each evaluation's job and state in
+#   calibration.json; run again locally it takes every simulation from its cache;
 # - a bad config caught only at run time (no gamma gives 60 links per sphere) is reported
 #   with each job's state FAILED and its stderr;
 # - scancel of one job mid-run is reported as CANCELLED; SIGTERM on the campaign cancels
@@ -168,6 +170,33 @@ before=$(jobs_known)
 "$bin" targets truth.toml --out targets_local --launcher slurm > /dev/null 2> again.log ||
   fail "cached targets through Slurm: $(tail -3 again.log)"
 [ "$(jobs_known)" -eq "$before" ] || fail "cached runs were submitted again"
+
+# a calibration through Slurm ([launcher] in its config): each evaluation's job in
+# calibration.json and in the controller; run again locally, all from its cache
+young=$(grep '^young' targets_local/targets.toml | cut -d' ' -f3)
+{ printf '[sample]\nfile = "%s"\n[simulation]\nrecord_interval = 20\n' "$work/local/sample.sample"
+  printf '[targets]\nyoung = %s\n' "$(/usr/bin/python3 -c "print(1.08 * $young)")"
+  printf '[calibration]\nmax_evaluations = 3\npasses = 1\nsensitivity_step = 0\n'
+  printf '[stages.elastic]\nfree = ["alpha"]\n'; printf "$launcher"; } > cal.toml
+"$bin" calibrate cal.toml --out cal > /dev/null 2> cal.log || fail "Slurm calibrate: $(tail -5 cal.log)"
+/usr/bin/python3 - cal/calibration.json > cal.jobs <<'PY' || fail "calibration.json lacks the jobs"
+import json, re, sys
+j = json.load(open(sys.argv[1]))
+evaluations = j["stages"][0]["evaluations"]
+assert len(evaluations) >= 2, evaluations
+jobs = [e["jobs"]["elastic"] for e in evaluations] + [j["verification_jobs"]["compression"]]
+for job in jobs:
+    assert re.fullmatch(r"[0-9]+_0 COMPLETED", job), job
+    print(job.split()[0])
+PY
+for id in $(cat cal.jobs); do
+  [ "$(state "$id")" = "COMPLETED" ] || fail "calibration job $id is '$(state "$id")' in the controller"
+done
+cp cal/calibrated.toml calibrated.first
+"$bin" calibrate cal.toml --out cal --launcher local > /dev/null 2> again.log ||
+  fail "local calibrate on the Slurm folder: $(tail -3 again.log)"
+grep -E '\[[0-9.]+ s\]' again.log && fail "the local calibration ran what Slurm had run"
+cmp -s calibrated.first cal/calibrated.toml || fail "calibrated.toml changed on the local resume"
 
 # a bad config that only the runs see: each job FAILED, with the run's stderr
 printf '[sample]\nfile = "%s"\nmean_links = 60\n' "$work/local/sample.sample" > gamma.toml
