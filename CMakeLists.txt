@@ -49,6 +49,7 @@ add_library(demcrete_lib
   src/setup/packing.cpp
   src/setup/sample_file.cpp
   src/setup/sample_measures.cpp
+  src/setup/sample_making.cpp
   src/setup/units.cpp
   src/sim/pair_driver.cpp
   src/setup/protocol_config.cpp

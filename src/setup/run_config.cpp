@@ -32,17 +32,20 @@ SampleSource readSampleSource(const toml::table* sample, const toml::table* pack
 }
 
 RunConfig readRunConfig(const std::filesystem::path& file) {
-  const toml::table root = parseConfigFile(file.string());
+  return readRunTable(parseConfigFile(file.string()), file.parent_path());
+}
+
+RunConfig readRunTable(const toml::table& root, const std::filesystem::path& configDir) {
   TableReader top(root, "");
   RunConfig c;
 
   const SampleSource source =
-      readSampleSource(top.subtable("sample"), top.subtable("pack"), file.parent_path());
+      readSampleSource(top.subtable("sample"), top.subtable("pack"), configDir);
   c.sampleFile = source.file;
   c.pack = source.pack;
   c.meanLinks = source.meanLinks;
 
-  const toml::table material = expandMaterialTable(top.subtable("material"), file.parent_path());
+  const toml::table material = expandMaterialTable(top.subtable("material"), configDir);
   c.material = readMaterial(&material);
   c.interactionRangeGiven = material.contains("interaction_range");
   c.protocol = readProtocolTable(top.subtable("protocol"));

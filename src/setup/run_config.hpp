@@ -67,6 +67,10 @@ struct RunConfig {
 
 RunConfig readRunConfig(const std::filesystem::path& file);
 
+// the same from a parsed table (a front end's own, e.g. a Python dict); relative paths
+// (the sample file, a material file) are taken from `configDir`
+RunConfig readRunTable(const toml::table& root, const std::filesystem::path& configDir);
+
 // the config with every default filled in; `gamma` is the interaction range used,
 // `sampleFile` where the sample is (read, or saved), and the slice as used
 toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile,
