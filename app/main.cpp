@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   std::string runConfig, runOut;
   int runThreads = 0;
   CLI::App* run = app.add_subcommand(
-      "run", "run a lab test (uniaxial, hydrostatic, triaxial); write its curve and summary");
+      "run", "run a lab test (a paper preset or a loading path); write its curve and summary");
   run->add_option("config", runConfig,
                   "run config (TOML: [sample] or [pack], [material], [protocol], [simulation])")
       ->required();

@@ -42,6 +42,10 @@ demcrete_test(calibrate_tests unit
   unit/calibrate/calibration_stages_test.cpp
 )
 
+# every config in examples/ reads
+demcrete_test(examples_tests unit unit/examples_test.cpp)
+target_compile_definitions(examples_tests PRIVATE DEMCRETE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp)
@@ -57,7 +61,7 @@ endfunction()
 add_test(NAME architecture.floors COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/floors_check.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(architecture.floors PROPERTIES LABELS unit)
-foreach(name law pack bench run paths campaign)
+foreach(name law pack bench run paths golden campaign)
   demcrete_cli_test(${name})
 endforeach()
 

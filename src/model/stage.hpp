@@ -1,5 +1,5 @@
 #pragma once
-// A stage of a loading path (SPEC section 7; docs/PATHS.md): a goal for the two platens
+// A stage of a loading path (SPEC section 7; docs/CONFIG.md): a goal for the two platens
 // (the axial direction, y) and one for each lateral direction (x and z), and the stop
 // tests that end it. A lab test is an ordered list of stages: the four paper tests are
 // presets that expand into such lists (setup/protocol_presets.hpp), any other path is
@@ -12,6 +12,12 @@
 #include <string>
 
 namespace demcrete {
+
+// a stress ramp's rate unless given (the presets' pressure_rate too) [Pa/s]
+inline constexpr double defaultStressRate = 100e9;
+// a loading stage's peak counts from this fraction of modulus_strain on (before, the
+// start-up transient of the loading can make a small peak)
+inline constexpr double peakMinStrainFraction = 0.2;
 
 struct AxisGoal {
   enum class Drive {

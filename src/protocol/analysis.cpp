@@ -36,20 +36,19 @@ bool hydrostatic(const Stage& s) {
          s.lateral[1].stress == s.axial.stress;
 }
 
-bool loading(const Stage& s) {
+// platens driven (a strain rate, or a stress of their own) while the lateral plates hold a
+// stress or are removed
+bool loadingCandidate(const Stage& s) {
   for (const AxisGoal& g : s.lateral)
     if (!confining(g) && g.drive != Drive::removed) return false;
   return (s.axial.drive == Drive::strainRate || s.axial.drive == Drive::stress) && !hydrostatic(s);
 }
 
-// +1 when the stage loads the platens in compression, -1 in extension
-double senseOf(const Stage& s, const MacroState& first) {
-  const AxisGoal& a = s.axial;
-  return (a.drive == Drive::strainRate && a.strainRate < 0) ||
-                 (a.drive == Drive::stress && a.stress < first.stress[0])
-             ? -1.0
-             : 1.0;
+// the axial strain the stage went through
+double axialStrainOf(const RunLog& log, const StageLog& s) {
+  return std::abs(log.rows[s.firstRow + s.rows - 1].strain[0] - s.start.strain[0]);
 }
+
 // E, nu over the stage's rows before its peak whose axial strain increment is within
 // (0, limit] and whose load is under half the peak: the load (q from the stage's start)
 // against the interior strain
@@ -99,13 +98,19 @@ void fitPeak(const RunLog& log, const StageLog& stage, double sense, TestResults
 TestResults analyse(const Protocol& protocol, const RunLog& log) {
   TestResults r;
   const std::size_t n = std::min(log.stages.size(), protocol.stages.size());
-  for (std::size_t k = 0; k < n && !r.loadingStage; ++k)
-    if (loading(protocol.stages[k]) && log.stages[k].rows > 0) r.loadingStage = k;
+  // the loading stage: of the candidates, the one that strained the sample most (not a
+  // seating stage before it, nor a stage that sets one lateral stress after another)
+  double most = -1;
+  for (std::size_t k = 0; k < n; ++k)
+    if (loadingCandidate(protocol.stages[k]) && log.stages[k].rows > 0 &&
+        axialStrainOf(log, log.stages[k]) > most) {
+      most = axialStrainOf(log, log.stages[k]);
+      r.loadingStage = k;
+    }
   if (r.loadingStage) {
     const Stage& stage = protocol.stages[*r.loadingStage];
     const StageLog& run = log.stages[*r.loadingStage];
-    const MacroState& first = log.rows[run.firstRow];
-    const double sense = senseOf(stage, first);
+    const double sense = run.sense;
     fitModulus(log, run, protocol.config.modulus_strain, sense, r);
     fitPeak(log, run, sense, r);
     const bool removed =
@@ -116,32 +121,29 @@ TestResults analyse(const Protocol& protocol, const RunLog& log) {
       // the lateral stress the stage holds: its targets (a held one: where it started)
       auto held = [&](int d) {
         const AxisGoal& g = stage.lateral[d];
-        return g.drive == Drive::stress ? g.stress : first.stress[d + 1];
+        return g.drive == Drive::stress ? g.stress : run.start.stress[d + 1];
       };
       r.confinement = stage.lateralShared && stage.lateral[0].drive == Drive::stress
                           ? stage.lateral[0].stress
                           : 0.5 * (held(0) + held(1));
       if (sense > 0) {
-        const MacroState* most = nullptr;
+        const MacroState* top = nullptr;
         for (std::size_t k = run.firstRow; k < run.firstRow + run.rows; ++k)
-          if (!most || log.rows[k].ev > most->ev) most = &log.rows[k];
-        r.transition_found = most != &log.rows[run.firstRow + run.rows - 1];
-        r.transition_p = most->p;
-        r.transition_q = most->q;
-        r.transition_ev = most->ev;
-        r.transition_eps1 = most->strain[0];
+          if (!top || log.rows[k].ev > top->ev) top = &log.rows[k];
+        r.transition_found = top != &log.rows[run.firstRow + run.rows - 1];
+        r.transition_p = top->p;
+        r.transition_q = top->q;
+        r.transition_ev = top->ev;
+        r.transition_eps1 = top->strain[0];
       }
     }
     return r;
   }
-  // the hydrostatic results where the test's highest p lies on a hydrostatic stage (not,
-  // say, the seating stage of an oedometric path)
-  std::size_t highest = 0;
-  for (std::size_t k = 0; k < log.rows.size(); ++k)
-    if (log.rows[k].p > log.rows[highest].p) highest = k;
-  if (log.rows.empty() || log.rowStage[highest] >= n ||
-      !hydrostatic(protocol.stages[log.rowStage[highest]]))
-    return r;
+  // the hydrostatic results where the test's highest p is reached on a hydrostatic stage
+  // (within the stress tolerance: a rest after it may creep a little higher), not, say, on
+  // the oedometric loading after a hydrostatic seating
+  double highest = 0;
+  for (const MacroState& m : log.rows) highest = std::max(highest, m.p);
   for (std::size_t k = 0; k < n; ++k) {
     const StageLog& run = log.stages[k];
     if (!hydrostatic(protocol.stages[k]) || run.rows == 0) continue;
@@ -151,6 +153,11 @@ TestResults analyse(const Protocol& protocol, const RunLog& log) {
       r.ev_at_p_reached = last.ev;
       r.hydrostaticStage = k;
     }
+  }
+  if (r.p_reached && *r.p_reached < (1 - protocol.config.stress_tolerance) * highest) {
+    r.p_reached.reset();
+    r.ev_at_p_reached.reset();
+    r.hydrostaticStage.reset();
   }
   return r;
 }

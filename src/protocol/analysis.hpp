@@ -1,15 +1,16 @@
 #pragma once
 // What a lab test's curve says (SPEC sections 7 and 8), read off the stages where it
 // applies, for a preset or any path alike:
-// - the loading stage, the first whose platens are driven (a strain rate, or a stress
-//   other than the lateral one) while the lateral plates hold a stress or are removed:
-//   E and nu from its initial slope, its peak (sigma_c or sigma_t with the lateral plates
-//   removed), and, confined and in compression, its confinement and the
-//   contraction-dilatancy transition (its largest ev). E and nu use the interior strain
-//   (SPEC section 7: plate strains include the soft boundary layer); the platen-based E is
-//   reported beside them;
-// - without a loading stage, the hydrostatic stage (every plate to one stress target) that
-//   reached the highest p: p and ev at its end.
+// - the loading stage: of the stages whose platens are driven (a strain rate, or a stress
+//   other than the lateral one) while the lateral plates hold a stress or are removed,
+//   the one that strained the sample most. E and nu from its initial slope, its peak
+//   (sigma_c or sigma_t with the lateral plates removed), and, confined and in
+//   compression, its confinement and the contraction-dilatancy transition (its largest
+//   ev). E and nu use the interior strain (SPEC section 7: plate strains include the soft
+//   boundary layer); the platen-based E is reported beside them;
+// - without a loading stage, and where the test's highest p is reached on a hydrostatic
+//   stage (every plate to one stress target; within the stress tolerance): the
+//   hydrostatic stage that ended at the highest p, p and ev at its end.
 #include <optional>
 #include <string>
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fmt/format.h>
+
 namespace demcrete {
 
 namespace {
@@ -64,31 +66,43 @@ double volumetricStrain(const PlateReading& r) {
 class StageRun {
  public:
   StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep)
-      : stage_(stage), start_(start), last_(start), firstStep_(firstStep) {
+      : stage_(stage),
+        start_(start),
+        last_(start),
+        firstStep_(firstStep),
+        // a shared ramp for the four lateral plates, started from the mean of the two
+        // lateral stresses; a held stress is each direction's own
+        shared_(stage.lateralShared && stage.lateral[0].drive != Drive::hold) {
     ramps_[0].start(stage.axial, start.stress[0]);
-    if (stage.lateralShared) {
+    if (shared_) {
       ramps_[1].start(stage.lateral[0], lateralStress(start));
     } else {
       for (int d = 1; d < 3; ++d) ramps_[d].start(stage.lateral[d - 1], start.stress[d]);
     }
-    // the axial load whose peak ends a loading stage: q, signed along the loading
-    const AxisGoal& a = stage.axial;
-    sense_ = (a.drive == Drive::strainRate && a.strainRate < 0) ||
-                     (a.drive == Drive::stress && a.stress < start.stress[0])
-                 ? -1.0
-                 : 1.0;
+    sense_ = senseOf(stage, start);
     pUp_ = stage.stop.p && start.p < *stage.stop.p;
     qUp_ = stage.stop.q && start.q < *stage.stop.q;
   }
 
+  // the axial load whose peak ends a loading stage: q, signed along the loading (-1: the
+  // platens open, or their stress target lies below where the stage starts)
+  static double senseOf(const Stage& stage, const PlateReading& start) {
+    const AxisGoal& a = stage.axial;
+    return (a.drive == Drive::strainRate && a.strainRate < 0) ||
+                   (a.drive == Drive::stress && a.stress < start.stress[0])
+               ? -1.0
+               : 1.0;
+  }
+  double sense() const { return sense_; }
+
   const AxisGoal& goal(int d) const { return d == 0 ? stage_.axial : stage_.lateral[d - 1]; }
-  const Ramp& ramp(int d) const { return ramps_[stage_.lateralShared && d == 2 ? 1 : d]; }
+  const Ramp& ramp(int d) const { return ramps_[shared_ && d == 2 ? 1 : d]; }
 
   // the plates' controls for the next step
   void control(Simulation& sim, const MacroReference& ref, double factor) {
     const double dt = sim.timeStep();
     for (int d = 0; d < 3; ++d)
-      if (goal(d).drive == Drive::stress && !(stage_.lateralShared && d == 2))
+      if (goal(d).drive == Drive::stress && !(shared_ && d == 2))
         ramps_[d].advance(goal(d), factor, dt);
     for (int d = 0; d < 3; ++d) {
       const AxisGoal& g = goal(d);
@@ -155,6 +169,7 @@ class StageRun {
   const Stage& stage_;
   PlateReading start_, last_;
   std::int64_t firstStep_;
+  bool shared_;
   std::array<Ramp, 3> ramps_;
   double sense_ = 1, peak_ = 0;
   bool pUp_ = false, qUp_ = false;
@@ -165,6 +180,12 @@ class StageRun {
 RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings& settings,
                    const std::function<void(const Progress&)>& progress) {
   if (sim.plates.size() != 6) throw std::runtime_error("a lab test needs the six plates");
+  for (std::size_t s = 0; s < protocol.stages.size(); ++s)
+    if (protocol.stages[s].lateralShared &&
+        !(protocol.stages[s].lateral[0] == protocol.stages[s].lateral[1]))
+      throw std::invalid_argument(fmt::format(
+          "stage {} \"{}\": one lateral goal for the four plates, but two different goals", s + 1,
+          protocol.stages[s].name));
   const ProtocolConfig& c = protocol.config;
   const int loading = sim.loadingAxis();
   RunLog log;
@@ -193,8 +214,13 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
 
   for (std::size_t s = 0; s < protocol.stages.size() && !log.maxStepsReached; ++s) {
     const Stage& stage = protocol.stages[s];
-    StageLog stageLog{stage.name, sim.steps(), 0, "", log.rows.size(), 0};
-    StageRun run(stage, readPlates(sim, ref), sim.steps());
+    StageLog stageLog;
+    stageLog.name = stage.name;
+    stageLog.firstStep = sim.steps();
+    stageLog.firstRow = log.rows.size();
+    stageLog.start = readPlates(sim, ref);
+    StageRun run(stage, stageLog.start, sim.steps());
+    stageLog.sense = run.sense();
     if (log.rows.empty() || log.rows.back().step != sim.steps()) record(s);
     if (progress) progress({s, protocol.stages.size(), &stage.name, &log.rows.back(), false});
 
@@ -222,7 +248,7 @@ RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings&
         }
         if (progress)
           progress({s, protocol.stages.size(), &stage.name, &log.rows.back(), !stop.empty(),
-                    stop.empty() ? run.fraction(now, sim.steps()) : 1.0});
+                    stop.empty() || log.maxStepsReached ? run.fraction(now, sim.steps()) : 1.0});
       }
       if (settings.snapshots && (!stop.empty() || (settings.snapshotInterval > 0 &&
                                                    sim.steps() % settings.snapshotInterval == 0)))

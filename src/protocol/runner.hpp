@@ -35,8 +35,13 @@ struct Progress {
 struct StageLog {
   std::string name;
   std::int64_t firstStep = 0, steps = 0;
-  std::string stoppedBy;  // "stress reached", "axial strain limit", "past the peak", "max_steps"
-  std::size_t firstRow = 0, rows = 0;  // its rows in RunLog::rows
+  // "stress reached", "axial strain limit", "volumetric strain limit", "p reached",
+  // "q reached", "steps", "past the peak" or "max_steps"
+  std::string stoppedBy;
+  std::size_t firstRow = 0, rows = 0;  // its rows in RunLog::rows (its start is the row before
+                                       // the first unless it is the test's first stage)
+  PlateReading start;                  // the plates at its start
+  double sense = 1;                    // +1: its platens load in compression, -1 in extension
 };
 
 struct RunLog {

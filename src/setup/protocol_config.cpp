@@ -18,23 +18,6 @@ constexpr double tensionStrainRate = 0.25;
 
 bool uniaxial(const ProtocolConfig& c) { return c.type.rfind("uniaxial", 0) == 0; }
 
-// a removed plate pair stays removed: a direction's plates are removed in every stage or
-// in none (the strains are measured from the plates that are there at the start)
-void checkRemovedThroughout(const std::vector<Stage>& stages) {
-  for (int d = 0; d < 2; ++d) {
-    const bool first = stages.front().lateral[d].drive == AxisGoal::Drive::removed;
-    for (std::size_t k = 1; k < stages.size(); ++k)
-      if ((stages[k].lateral[d].drive == AxisGoal::Drive::removed) != first) {
-        const char* plates = stages[k].lateralShared ? "lateral" : (d == 0 ? "x" : "z");
-        throw ConfigError(fmt::format(
-            "protocol stage {} \"{}\": {} plates {}; allowed: removed plates (removed = "
-            "true) in every stage or in none",
-            k + 1, stages[k].name, plates,
-            first ? "back after stage 1 removed them" : "removed, stage 1 has them"));
-      }
-  }
-}
-
 }  // namespace
 
 ProtocolConfig readProtocolTable(const toml::table* table) {
@@ -71,7 +54,6 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
           "protocol.stage is missing; allowed: one or more [[protocol.stage]] tables with "
           "type = \"path\"");
     c.stages = readStages(*stages, c.modulus_strain);
-    checkRemovedThroughout(c.stages);
     r.finish();
     return c;
   }

@@ -39,13 +39,13 @@ struct ProtocolConfig {
   double axial_strain_limit = 0.01;
   double held_layer = 0;  // [m]; 0: one mean sphere diameter
   double p_max = 650e6;
-  double pressure_rate = 100e9;  // [Pa/s]
+  double pressure_rate = defaultStressRate;  // [Pa/s]
   bool unload = false;
   double confinement = 0;
   std::string loading = "strain";
-  double axial_stress_rate = 100e9;  // [Pa/s]
-  bool glue_ends = false;            // path: the end layers glued to the platens
-  std::vector<Stage> stages;         // as read (a path) or expanded (a preset)
+  double axial_stress_rate = defaultStressRate;  // [Pa/s]
+  bool glue_ends = false;                        // path: the end layers glued to the platens
+  std::vector<Stage> stages;                     // as read (a path) or expanded (a preset)
 };
 
 ProtocolConfig readProtocolTable(const toml::table* table);

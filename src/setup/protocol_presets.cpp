@@ -6,9 +6,6 @@ namespace demcrete {
 
 namespace {
 
-// a peak within the first fifth of the modulus window is the start-up transient
-constexpr double peakMinStrainFraction = 0.2;
-
 AxisGoal removed() { return {AxisGoal::Drive::removed}; }
 
 AxisGoal strainRate(double rate) {

@@ -12,9 +12,6 @@ namespace {
 
 using Drive = AxisGoal::Drive;
 
-constexpr double defaultStressRate = 100e9;  // [Pa/s], as the presets' pressure_rate
-constexpr double peakMinStrainFraction = 0.2;
-
 // the one kind of goal a goal table gives
 const char* const goalKinds[] = {"fixed", "removed", "strain_rate", "stress", "hold", "ratio"};
 
@@ -28,6 +25,14 @@ AxisGoal readGoal(const toml::table& t, const std::string& where, bool axial) {
   std::vector<std::string> kinds;
   for (const char* k : goalKinds)
     if (r.has(k)) kinds.push_back(k);
+  if (kinds.empty() && !t.empty()) {
+    // a misspelt kind: name it
+    const auto first = t.begin();
+    throw ConfigError(fmt::format(
+        "{}.{} = {}: unknown key; allowed: exactly one of fixed = true, removed = true, "
+        "strain_rate, stress (with stress_rate), hold = true, ratio",
+        where, first->first.str(), describe(first->second)));
+  }
   if (kinds.size() != 1)
     throw ConfigError(fmt::format(
         "{}: {}; allowed: exactly one of fixed = true, removed = true, strain_rate, stress "
@@ -194,8 +199,30 @@ auto located(const std::string& where, F&& read) {
 
 }  // namespace
 
+namespace {
+
+// a removed plate pair stays removed: a direction's plates are removed in every stage or
+// in none (the strains are measured from the plates that are there at the start)
+void checkRemovedThroughout(const std::vector<Stage>& stages,
+                            const std::vector<std::string>& where) {
+  for (int d = 0; d < 2; ++d) {
+    const bool first = stages.front().lateral[d].drive == Drive::removed;
+    for (std::size_t k = 1; k < stages.size(); ++k)
+      if ((stages[k].lateral[d].drive == Drive::removed) != first)
+        throw ConfigError(fmt::format(
+            "{}: {} plates {}; allowed: removed plates (removed = true) in every stage or in "
+            "none",
+            where[k], stages[k].lateralShared ? "lateral" : (d == 0 ? "x" : "z"),
+            first ? "back after the first stage removed them"
+                  : "removed, the first stage has them"));
+  }
+}
+
+}  // namespace
+
 std::vector<Stage> readStages(const toml::array& entries, double modulusStrain) {
   std::vector<Stage> stages;
+  std::vector<std::string> where;  // each stage's place in the file, for messages
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const toml::table* t = entries.get(k)->as_table();
     const std::string entry = fmt::format("protocol stage {}", k + 1);
@@ -205,9 +232,9 @@ std::vector<Stage> readStages(const toml::array& entries, double modulusStrain) 
                                   ? fmt::format("{} \"{}\"", entry, nameNode->as_string()->get())
                                   : entry;
     if (!t->contains("repeat")) {
-      stages.push_back(located(named, [&] {
-        return readStage(*t, modulusStrain, fmt::format("stage {}", stages.size() + 1));
-      }));
+      stages.push_back(located(
+          named, [&] { return readStage(*t, modulusStrain, fmt::format("stage {}", k + 1)); }));
+      where.push_back(named);
       continue;
     }
     // a repeated group: its stages, in order, `repeat` times
@@ -224,8 +251,8 @@ std::vector<Stage> readStages(const toml::array& entries, double modulusStrain) 
           repeat));
     for (std::int64_t i = 0; i < repeat; ++i)
       for (std::size_t j = 0; j < group->size(); ++j) {
-        const std::string inner =
-            fmt::format("{} (repeat = {}), its stage {}", entry, repeat, j + 1);
+        const std::string inner = fmt::format("{} (repeat = {}, repetition {}), its stage {}",
+                                              entry, repeat, i + 1, j + 1);
         const toml::table* g = group->get(j)->as_table();
         if (!g) throw ConfigError(fmt::format("{}: allowed: a table", inner));
         if (g->contains("repeat"))
@@ -239,15 +266,17 @@ std::vector<Stage> readStages(const toml::array& entries, double modulusStrain) 
           const toml::table one = repetition(*g, std::size_t(i), std::size_t(repeat), "");
           if (one.contains("cycle"))
             throw ConfigError("cycle: set by repeat; allowed: not inside a repeated group");
-          return readStage(one, modulusStrain, fmt::format("stage {}", j + 1));
+          return readStage(one, modulusStrain, fmt::format("stage {}.{}", k + 1, j + 1));
         });
         s.cycle = int(i + 1);
         if (!namesEach) s.name += fmt::format(" {}", i + 1);
         stages.push_back(s);
+        where.push_back(fmt::format("{} \"{}\"", inner, s.name));
       }
   }
   if (stages.empty())
     throw ConfigError("protocol.stage is missing; allowed: one or more [[protocol.stage]] tables");
+  checkRemovedThroughout(stages, where);
   return stages;
 }
 

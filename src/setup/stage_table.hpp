@@ -1,5 +1,5 @@
 #pragma once
-// The stages of a loading path in the config (docs/PATHS.md): one [[protocol.stage]] table
+// The stages of a loading path in the config (docs/CONFIG.md): one [[protocol.stage]] table
 // per stage, in order, each with
 //   name     its name (default "stage N")
 //   axial    the platens' goal; lateral (the four lateral plates), or x and z apart

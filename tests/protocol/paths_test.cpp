@@ -47,9 +47,9 @@ until = { stress_reached = true }
   const LabRun run = runLab(c, Material{});
   ASSERT_EQ(run.log.stages.size(), 3u);
   for (const StageLog& s : run.log.stages) EXPECT_EQ(s.stoppedBy, "stress reached") << s.name;
-  const StageLog& oedometric = run.log.stages[1];
-  const MacroState& seated = run.log.rows[oedometric.firstRow];
-  for (std::size_t r = oedometric.firstRow; r < run.log.rows.size(); ++r) {
+  // from the seating stage's last row, which is the oedometric stage's start
+  const MacroState& seated = lastRow(run.log, 0);
+  for (std::size_t r = run.log.stages[1].firstRow; r < run.log.rows.size(); ++r) {
     const MacroState& m = run.log.rows[r];
     ASSERT_EQ(m.strain[1], seated.strain[1]) << "step " << m.step;
     ASSERT_EQ(m.strain[2], seated.strain[2]) << "step " << m.step;
@@ -157,9 +157,14 @@ axial = { strain_rate = "4 1/s" }
 x = { hold = true }
 z = { hold = true }
 until = { axial_strain = 0.0015 }
+[[protocol.stage]]
+name = "rest"
+axial = { hold = true }
+lateral = { hold = true }
+until = { steps = 300 }
 )");
   const LabRun run = runLab(c, Material{});
-  ASSERT_EQ(run.log.stages.size(), 3u);
+  ASSERT_EQ(run.log.stages.size(), 4u);
   const StageLog& a = run.log.stages[2];
   EXPECT_EQ(a.stoppedBy, "axial strain limit");
   double worst[2] = {0, 0};
@@ -173,6 +178,10 @@ until = { axial_strain = 0.0015 }
   EXPECT_LT(worst[1], 0.01);
   EXPECT_GT(lastRow(run.log, 2).stress[0], 40e6);  // the axial stress rose past both
   EXPECT_NEAR(run.results.confinement.value(), 22.5e6, 0.3e6);
+  // a shared lateral hold keeps each direction at its own stress, not their mean
+  const MacroState& rest = lastRow(run.log, 3);
+  EXPECT_NEAR(rest.stress[1], 15e6, 0.15e6);
+  EXPECT_NEAR(rest.stress[2], 30e6, 0.3e6);
 }
 
 TEST(Paths, CyclesRunInOrderAndEachStageStopsByItsOwnTest) {
@@ -204,8 +213,7 @@ until = { steps = 300 }
     EXPECT_EQ(run.log.stages[2 * i].stoppedBy, "stress reached");
     EXPECT_EQ(run.log.stages[2 * i + 1].stoppedBy, "stress reached");
     // reached within the stress tolerance (1 %) of each ramp's amplitude
-    const double from = i == 0 ? 0.0 : 5e6;
-    EXPECT_NEAR(lastRow(run.log, 2 * i).p, tops[i], 0.01 * (tops[i] - from));
+    EXPECT_NEAR(lastRow(run.log, 2 * i).p, tops[i], 0.01 * tops[i]);
     EXPECT_NEAR(lastRow(run.log, 2 * i + 1).p, 5e6, 0.01 * (tops[i] - 5e6));
   }
   EXPECT_EQ(run.log.stages[6].stoppedBy, "steps");
@@ -231,9 +239,14 @@ name = "to ev"
 axial = { strain_rate = "4 1/s" }
 lateral = { fixed = true }
 until = { volumetric_strain = 0.0005 }
+[[protocol.stage]]
+name = "down to p"
+axial = { stress = "2 MPa", stress_rate = "300 GPa/s" }
+lateral = { stress = "2 MPa", stress_rate = "300 GPa/s" }
+until = { p = "6 MPa" }
 )");
   const LabRun run = runLab(c, Material{}, 50, tinyPack());
-  ASSERT_EQ(run.log.stages.size(), 3u);
+  ASSERT_EQ(run.log.stages.size(), 4u);
   EXPECT_EQ(run.log.stages[0].stoppedBy, "p reached");
   EXPECT_GE(lastRow(run.log, 0).p, 12e6);
   EXPECT_LT(lastRow(run.log, 0).p, 13e6);
@@ -242,6 +255,49 @@ until = { volumetric_strain = 0.0005 }
   EXPECT_EQ(run.log.stages[2].stoppedBy, "volumetric strain limit");
   EXPECT_GE(lastRow(run.log, 2).ev - lastRow(run.log, 1).ev, 0.0005);
   EXPECT_LT(lastRow(run.log, 2).ev - lastRow(run.log, 1).ev, 0.0006);
+  // p reached from above: the stage started over it and stopped once under it
+  EXPECT_GT(lastRow(run.log, 2).p, 6e6);
+  EXPECT_EQ(run.log.stages[3].stoppedBy, "p reached");
+  EXPECT_LE(lastRow(run.log, 3).p, 6e6);
+  EXPECT_GT(lastRow(run.log, 3).p, 5.5e6);
+}
+
+TEST(Paths, TheLoadingStageIsTheOneThatStrainsNotASeatingStage) {
+  const ProtocolConfig c = pathOf(R"(
+[[protocol.stage]]
+name = "seating"
+axial = { stress = "1 MPa", stress_rate = "300 GPa/s" }
+lateral = { removed = true }
+until = { stress_reached = true }
+[[protocol.stage]]
+name = "compression"
+axial = { strain_rate = "4 1/s" }
+lateral = { removed = true }
+until = { axial_strain = 0.0006 }
+)");
+  const LabRun run = runLab(c, elasticOnly(), 20, tinyPack());
+  ASSERT_EQ(run.log.stages.size(), 2u);
+  EXPECT_EQ(run.results.loadingStage, std::optional<std::size_t>(1));
+  EXPECT_GT(run.results.young.value(), 1e9);
+  EXPECT_GT(run.results.sigma_c.value(), 5e6);  // the compression's, not the seating's 1 MPa
+}
+
+TEST(Paths, AHydrostaticResultSurvivesARestAfterIt) {
+  const ProtocolConfig c = pathOf(R"(
+[[protocol.stage]]
+name = "hydrostatic"
+axial = { stress = "20 MPa", stress_rate = "300 GPa/s" }
+lateral = { stress = "20 MPa", stress_rate = "300 GPa/s" }
+until = { stress_reached = true }
+[[protocol.stage]]
+name = "rest"
+axial = { hold = true }
+lateral = { hold = true }
+until = { steps = 1000 }
+)");
+  const LabRun run = runLab(c, Material{}, 50, tinyPack());
+  EXPECT_EQ(run.results.hydrostaticStage, std::optional<std::size_t>(0));
+  EXPECT_NEAR(run.results.p_reached.value(), 20e6, 0.2e6);
 }
 
 // a preset and its stage list written out as a path (what config.resolved.toml holds)

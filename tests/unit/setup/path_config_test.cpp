@@ -150,9 +150,45 @@ std::vector<Stage> roundTrip(const ProtocolConfig& c) {
   return readText(text.str()).stages;
 }
 
+const std::string trueTriaxial = R"(
+[protocol]
+type = "path"
+[[protocol.stage]]
+axial = { hold = true }
+x = { stress = "50 MPa" }
+z = { ratio = 0.5 }
+until = { steps = 100, q = "-10 MPa", p = "1 MPa" }
+[[protocol.stage]]
+axial = { strain_rate = "-0.5 1/s" }
+lateral = { hold = true }
+until = { peak_fraction = 0.8, volumetric_strain = "0.5 %", axial_strain = 0.01 }
+)";
+
 TEST(PathConfig, StagesWrittenOutReadBackTheSame) {
-  for (const std::string& text : {oedometric, cyclic})
+  for (const std::string& text : {oedometric, cyclic, trueTriaxial})
     EXPECT_EQ(roundTrip(readText(text)), readText(text).stages);
+}
+
+TEST(PathConfig, DefaultNamesFollowTheFile) {
+  const ProtocolConfig c = readText(R"(
+[protocol]
+type = "path"
+[[protocol.stage]]
+axial = { hold = true }
+lateral = { hold = true }
+until = { steps = 1 }
+[[protocol.stage]]
+repeat = 2
+[[protocol.stage.stages]]
+axial = { hold = true }
+lateral = { hold = true }
+until = { steps = 1 }
+)");
+  ASSERT_EQ(c.stages.size(), 3u);
+  EXPECT_EQ(c.stages[0].name, "stage 1");
+  EXPECT_EQ(c.stages[1].name, "stage 2.1 1");
+  EXPECT_EQ(c.stages[2].name, "stage 2.1 2");
+  EXPECT_EQ(c.stages[2].cycle, 2);
 }
 
 TEST(PathConfig, EveryPresetResolvesToItsStagesAndReadsBackAsAPath) {
@@ -210,7 +246,9 @@ TEST(PathConfig, BadInput) {
       {"axial.removed = true", "not on the axial goal"});
   // an unknown key, in a goal, in the stop tests and in the stage
   expectError(head + "axial = { stres = 1 }\nlateral = { fixed = true }\nuntil = { steps = 10 }\n",
-              {"protocol stage 1 \"squeeze\"", "axial", "no goal"});
+              {"protocol stage 1 \"squeeze\"", "axial.stres = 1", "unknown key", "exactly one"});
+  expectError(head + "axial = {}\nlateral = { fixed = true }\nuntil = { steps = 10 }\n",
+              {"protocol stage 1 \"squeeze\"", "axial: no goal"});
   expectError(
       head +
           "axial = { stress = 1, rate = 2 }\nlateral = { fixed = true }\nuntil = { steps = 10 }\n",
@@ -257,14 +295,23 @@ TEST(PathConfig, BadInput) {
           "axial = { strain_rate = 1 }\nlateral = { removed = true }\nuntil = { steps = 1 }\n"
           "[[protocol.stage]]\nname = \"back\"\naxial = { fixed = true }\n"
           "lateral = { fixed = true }\nuntil = { steps = 1 }\n",
-      {"protocol stage 2 \"back\"", "lateral plates back after stage 1 removed them",
+      {"protocol stage 2 \"back\"", "lateral plates back after the first stage removed them",
        "every stage or in none"});
+  // numbered as in the file, a group's stage by its repetition
+  expectError(
+      "[protocol]\ntype = \"path\"\n[[protocol.stage]]\naxial = { strain_rate = 1 }\n"
+      "lateral = { removed = true }\nuntil = { steps = 1 }\n[[protocol.stage]]\nrepeat = 2\n"
+      "[[protocol.stage.stages]]\nname = \"up\"\naxial = { strain_rate = 1 }\n"
+      "lateral = { removed = true }\nuntil = { steps = 1 }\n[[protocol.stage]]\n"
+      "name = \"u\"\naxial = { strain_rate = 1 }\nlateral = { fixed = true }\n"
+      "until = { steps = 1 }\n",
+      {"protocol stage 3 \"u\"", "lateral plates back after the first stage removed them"});
   // a repeated group: wrong count of values, no stages, nested
   expectError(
       "[protocol]\ntype = \"path\"\n[[protocol.stage]]\nrepeat = 2\n[[protocol.stage.stages]]\n"
       "axial = { stress = [1, 2, 3] }\nlateral = { fixed = true }\nuntil = { steps = 1 }\n",
-      {"protocol stage 1 (repeat = 2), its stage 1", "axial.stress = [", "3 values",
-       "one value per repetition (2)"});
+      {"protocol stage 1 (repeat = 2, repetition 1), its stage 1", "axial.stress = [ 1, 2, 3 ]",
+       "3 values", "one value per repetition (2)"});
   expectError("[protocol]\ntype = \"path\"\n[[protocol.stage]]\nrepeat = 2\n",
               {"protocol stage 1", "without stages"});
   expectError("[protocol]\ntype = \"path\"\n[[protocol.stage]]\nrepeat = 0\n",

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The paper's four tests keep their bits: each preset, short, on the 300-sphere sample,
+# writes the very curve.csv (sha256) that the code before loading paths wrote (commit
+# 25f0f38, the gcc release build), and so does its stage list written out as a path
+# (config.resolved.toml). A change that moves any bit of a preset's run fails here;
+# when a change means to (a new default, a new law), make new values and say why.
+set -u
+bin=$1
+root=$2
+source "$(dirname "$0")/common.sh"
+
+declare -A golden=(
+  [compression]=c4aa0c1a9e93b753fcc2e8a34503a855e011a1acbaa9703cf4cddc9bfd9785b1
+  [tension]=76c1defaf991fcb0e2ca007a871b4ba252d60dd6dc1040bbe8a7a408667beb40
+  [hydrostatic]=459c095eae20229c8bb1929f64d1190b76d7eba3352e30db8bd1a194a6956ef1
+  [triaxial]=7dec4fbc3ffb02eb9e9a97011b49cb1e507cfb5a1ebedfa92b3ad2f2e037f357
+  [triaxial_stress]=5692739bb20e7a40bf817aa31336ad29043faea28141f80be2718ec8f0303989
+)
+declare -A protocol=(
+  [compression]='type = "uniaxial-compression"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0005'
+  [tension]='type = "uniaxial-tension"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0003'
+  [hydrostatic]='type = "hydrostatic"\np_max = "30 MPa"\npressure_rate = "300 GPa/s"\nunload = true'
+  [triaxial]='type = "triaxial"\nconfinement = "10 MPa"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0005\npeak_fraction = 0.9\nunload = true'
+  [triaxial_stress]='type = "triaxial"\nconfinement = "5 MPa"\nloading = "stress"\naxial_strain_limit = 0.0003'
+)
+for test in compression tension hydrostatic triaxial triaxial_stress; do
+  { tiny_pack; printf '[simulation]\nrecord_interval = 20\n[output]\nsnapshots = false\n[protocol]\n'
+    printf "${protocol[$test]}\n"; } > "$work/$test.toml"
+  "$bin" run "$work/$test.toml" --out "$work/$test" --threads 1 --no-plot > /dev/null 2>&1 ||
+    fail "$test did not run"
+  sum=$(sha256sum "$work/$test/curve.csv" | cut -d' ' -f1)
+  [ "$sum" = "${golden[$test]}" ] || fail "$test: curve.csv $sum, not ${golden[$test]} (the bits moved)"
+  # its stage list as a path: the same bits
+  /usr/bin/python3 - "$work/$test/config.resolved.toml" "$work/${test}_path.toml" <<'PY' ||
+import sys, tomllib
+c = tomllib.load(open(sys.argv[1], "rb"))
+p = c["protocol"]
+path = {"type": "path", "modulus_strain": p.get("modulus_strain", 0.001),
+        "glue_ends": p["type"] == "uniaxial-tension"}
+def value(v):
+    if isinstance(v, bool): return "true" if v else "false"
+    if isinstance(v, str): return '"%s"' % v
+    if isinstance(v, dict): return "{ " + ", ".join(f"{k} = {value(x)}" for k, x in v.items()) + " }"
+    return repr(v)
+with open(sys.argv[2], "w") as f:
+    for table in ("sample", "material", "simulation", "output"):
+        f.write(f"[{table}]\n" + "".join(f"{k} = {value(v)}\n" for k, v in c[table].items()))
+    f.write("[protocol]\n" + "".join(f"{k} = {value(v)}\n" for k, v in path.items()))
+    for s in p["stage"]:
+        f.write("[[protocol.stage]]\n" + "".join(f"{k} = {value(v)}\n" for k, v in s.items()))
+PY
+    fail "$test: could not write its path"
+  "$bin" run "$work/${test}_path.toml" --out "$work/${test}_path" --threads 2 --no-plot \
+    > /dev/null 2> "$work/log" || fail "$test as a path did not run: $(tail -1 "$work/log")"
+  sum=$(sha256sum "$work/${test}_path/curve.csv" | cut -d' ' -f1)
+  [ "$sum" = "${golden[$test]}" ] || fail "$test as a path: curve.csv $sum (the bits moved)"
+done
+echo "golden: ok"
