@@ -25,11 +25,6 @@ std::string fileText(const fs::path& file) {
 
 }  // namespace
 
-std::uint64_t fnv1a(std::string_view text, std::uint64_t h) {
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
 toml::table runMaterialTable(const Material& m, bool interactionRangeGiven) {
   toml::table t = materialTable(m);
   if (!interactionRangeGiven) t.erase("interaction_range");

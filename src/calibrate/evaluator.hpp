@@ -15,14 +15,12 @@
 
 #include "calibrate/calibration_config.hpp"
 #include "calibrate/calibration_stages.hpp"
+#include "core/hash.hpp"
 #include "core/message_log.hpp"
 #include "launch/launcher.hpp"
 #include "model/material.hpp"
 
 namespace demcrete {
-
-// a 64-bit FNV-1a hash of text, from h
-std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603ull);
 
 // the [material] a run reads: gamma left out unless the calibration's start gives it, so
 // that every sample solves it for its own mean link count
