@@ -1,0 +1,215 @@
+#include "record/durable_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "core/hash.hpp"
+
+namespace demcrete {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string reason() { return std::error_code(errno, std::generic_category()).message(); }
+
+[[noreturn]] void fail(const fs::path& file, const std::string& what) {
+  throw std::runtime_error(fmt::format("{}: {}", file.string(), what));
+}
+
+// DEMCRETE_CHECKPOINT_FAULT=point: the process dies here, as under kill -9
+void faultPoint(const char* point) {
+  const char* fault = std::getenv("DEMCRETE_CHECKPOINT_FAULT");
+  if (fault && std::strcmp(fault, point) == 0) ::raise(SIGKILL);
+}
+
+void writeAll(int fd, std::string_view bytes, const fs::path& file) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(file, fmt::format("write failed: {}", reason()));
+    }
+    bytes.remove_prefix(std::size_t(n));
+  }
+}
+
+void syncFolder(const fs::path& folder) {
+  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail(folder, fmt::format("cannot open the folder to sync it: {}", reason()));
+  const int rc = ::fsync(fd);
+  const std::string why = rc != 0 ? reason() : "";
+  ::close(fd);
+  if (rc != 0) fail(folder, fmt::format("fsync of the folder failed: {}", why));
+}
+
+}  // namespace
+
+fs::path previousOf(const fs::path& target) {
+  fs::path p = target;
+  p += ".previous";
+  return p;
+}
+
+void replaceKeepingPrevious(const fs::path& target, std::string_view bytes) {
+  fs::path temporary = target;
+  temporary += fmt::format(".tmp{}", long(::getpid()));
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(temporary, fmt::format("cannot create it: {}", reason()));
+  faultPoint("open");
+  // the bytes, synced, in the temporary; on any failure it goes and the target stays
+  try {
+    writeAll(fd, bytes.substr(0, bytes.size() / 2), temporary);
+    faultPoint("write");
+    writeAll(fd, bytes.substr(bytes.size() / 2), temporary);
+    faultPoint("fsync");
+    if (::fsync(fd) != 0) fail(temporary, fmt::format("fsync failed: {}", reason()));
+    const int rc = ::close(fd);
+    if (rc != 0) fail(temporary, fmt::format("close failed: {}", reason()));
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    throw;
+  }
+  faultPoint("rename-previous");
+  // the target becomes the previous one, the temporary the target
+  std::error_code error;
+  if (fs::exists(target, error)) {
+    fs::rename(target, previousOf(target), error);
+    if (error) {
+      ::unlink(temporary.c_str());
+      fail(target, fmt::format("cannot rename it to {}: {}", previousOf(target).filename().string(),
+                               error.message()));
+    }
+  }
+  faultPoint("rename");
+  fs::rename(temporary, target, error);
+  if (error) {
+    ::unlink(temporary.c_str());
+    fail(target,
+         fmt::format("cannot rename {} to it: {}", temporary.filename().string(), error.message()));
+  }
+  faultPoint("folder");
+  syncFolder(target.parent_path());
+}
+
+std::string readWholeFile(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(file, fmt::format("cannot open: {}", reason()));
+  std::string bytes;
+  char buffer[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string why = reason();
+      ::close(fd);
+      fail(file, fmt::format("read failed: {}", why));
+    }
+    if (n == 0) break;
+    bytes.append(buffer, std::size_t(n));
+  }
+  ::close(fd);
+  return bytes;
+}
+
+void checkWritableFolder(const fs::path& folder) {
+  std::error_code error;
+  fs::create_directories(folder, error);
+  if (error) fail(folder, fmt::format("cannot make the folder: {}", error.message()));
+  fs::path probe = folder / fmt::format(".write-check.tmp{}", long(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(folder, fmt::format("cannot write there: {}", reason()));
+  const bool written = ::write(fd, "x", 1) == 1;
+  const std::string why = written ? "" : reason();
+  ::close(fd);
+  ::unlink(probe.c_str());
+  if (!written) fail(folder, fmt::format("cannot write there: {}", why));
+}
+
+AppendFile::~AppendFile() { close(); }
+
+AppendFile::AppendFile(AppendFile&& other) noexcept
+    : path_(std::move(other.path_)),
+      fd_(std::exchange(other.fd_, -1)),
+      length_(other.length_),
+      hash_(other.hash_) {}
+
+AppendFile& AppendFile::operator=(AppendFile&& other) noexcept {
+  if (this != &other) {
+    close();
+    path_ = std::move(other.path_);
+    fd_ = std::exchange(other.fd_, -1);
+    length_ = other.length_;
+    hash_ = other.hash_;
+  }
+  return *this;
+}
+
+AppendFile AppendFile::create(const fs::path& file) {
+  AppendFile f;
+  f.path_ = file;
+  f.fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (f.fd_ < 0) fail(file, fmt::format("cannot create it: {}", reason()));
+  f.hash_ = fnvOffset;
+  return f;
+}
+
+AppendFile AppendFile::resume(const fs::path& file, std::uint64_t length, std::uint64_t hash) {
+  AppendFile f;
+  f.path_ = file;
+  f.fd_ = ::open(file.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (f.fd_ < 0) fail(file, fmt::format("cannot open it to continue it: {}", reason()));
+  struct stat st {};
+  if (::fstat(f.fd_, &st) != 0) fail(file, fmt::format("cannot stat it: {}", reason()));
+  if (std::uint64_t(st.st_size) < length)
+    fail(file, fmt::format("{} bytes, fewer than the {} it had at the checkpoint: it was cut since",
+                           st.st_size, length));
+  // the bytes up to the checkpoint's length must be those the checkpoint saw
+  std::uint64_t h = fnvOffset, done = 0;
+  char buffer[1 << 16];
+  while (done < length) {
+    const std::size_t want = std::size_t(std::min<std::uint64_t>(sizeof buffer, length - done));
+    const ssize_t n = ::pread(f.fd_, buffer, want, off_t(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail(file, fmt::format("read failed: {}", n < 0 ? reason() : "end of file"));
+    h = fnv1a(std::string_view(buffer, std::size_t(n)), h);
+    done += std::uint64_t(n);
+  }
+  if (h != hash)
+    fail(file,
+         fmt::format("its first {} bytes are not those of the checkpoint: it was changed since",
+                     length));
+  if (::ftruncate(f.fd_, off_t(length)) != 0)
+    fail(file, fmt::format("cannot cut it back to {} bytes: {}", length, reason()));
+  f.length_ = length;
+  f.hash_ = hash;
+  return f;
+}
+
+void AppendFile::append(std::string_view bytes) {
+  writeAll(fd_, bytes, path_);
+  length_ += bytes.size();
+  hash_ = fnv1a(bytes, hash_);
+}
+
+void AppendFile::sync() {
+  if (fd_ >= 0 && ::fsync(fd_) != 0) fail(path_, fmt::format("fsync failed: {}", reason()));
+}
+
+void AppendFile::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+}  // namespace demcrete
