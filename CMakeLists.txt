@@ -28,6 +28,8 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -Wno-psabi)
 
 add_library(demcrete_lib
+  src/sim/simulation_state.cpp
+  src/sim/motion_check.cpp
   src/record/binary_sections.cpp
   src/record/durable_file.cpp
 )

@@ -6,6 +6,7 @@
 // link list (intact, or broken and still touching) are not candidates: their link carries
 // their contact.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -27,6 +28,17 @@ class ContactDetection {
   void rebuild(const Particles& particles, const Links& links, Contacts& contacts,
                const std::vector<Plate>& plates, PlateContacts& plateContacts);
   std::size_t rebuilds() const { return rebuilds_; }
+
+  // what staleness is measured from (the positions at the last build), for checkpoints
+  const std::vector<Vec3>& positionsAtBuild() const { return positionAtBuild_; }
+  const std::vector<double>& platePositionsAtBuild() const { return platePositionAtBuild_; }
+  // back to a saved build, without rebuilding (the lists are restored with it)
+  void restore(std::vector<Vec3> positions, std::vector<double> platePositions,
+               std::size_t rebuilds) {
+    positionAtBuild_ = std::move(positions);
+    platePositionAtBuild_ = std::move(platePositions);
+    rebuilds_ = rebuilds;
+  }
 
  private:
   double skin_;

@@ -19,14 +19,18 @@ void rebuildPlateContacts(const Particles& particles, const std::vector<Plate>& 
       next.state.push_back(known ? contacts.state[c] : TangentialState{});
     }
   next.results.resize(next.size());
-  // one-sided incidence: entry 2 k, the sphere is side a of contact k
-  next.incidence.offsets.assign(particles.size() + 1, 0);
-  for (Index i : next.a) ++next.incidence.offsets[i + 1];
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    next.incidence.offsets[i + 1] += next.incidence.offsets[i];
-  next.incidence.entries.resize(next.size());
-  for (std::size_t k = 0; k < next.size(); ++k) next.incidence.entries[k] = Index(2 * k);
+  next.incidence = plateIncidence(particles.size(), next.a);
   contacts = std::move(next);
+}
+
+Incidence plateIncidence(std::size_t particles, const std::vector<Index>& spheres) {
+  Incidence incidence;
+  incidence.offsets.assign(particles + 1, 0);
+  for (Index i : spheres) ++incidence.offsets[i + 1];
+  for (std::size_t i = 0; i < particles; ++i) incidence.offsets[i + 1] += incidence.offsets[i];
+  incidence.entries.resize(spheres.size());
+  for (std::size_t k = 0; k < spheres.size(); ++k) incidence.entries[k] = Index(2 * k);
+  return incidence;
 }
 
 }  // namespace demcrete

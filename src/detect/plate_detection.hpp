@@ -8,6 +8,10 @@
 
 namespace demcrete {
 
+// the one-sided incidence of sphere-plate contacts: entry 2 k, the sphere is side a of
+// contact k (`spheres` sorted)
+Incidence plateIncidence(std::size_t particles, const std::vector<Index>& spheres);
+
 void rebuildPlateContacts(const Particles& particles, const std::vector<Plate>& plates, double skin,
                           PlateContacts& contacts);
 

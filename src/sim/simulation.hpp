@@ -4,6 +4,8 @@
 // sphere), motion. The spheres are stored in Morton order of their initial positions
 // (detect/spatial_order.hpp); particles.sampleIndex maps them back to the sample.
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "boundary/servo.hpp"
 #include "detect/contact_detection.hpp"
@@ -18,6 +20,9 @@
 #include "sim/time_step.hpp"
 
 namespace demcrete {
+
+class SectionWriter;
+class SectionReader;
 
 class Simulation {
  public:
@@ -58,6 +63,18 @@ class Simulation {
   std::size_t initialLinks() const { return initialLinks_; }
   // per sphere (storage order), its links broken so far
   std::vector<std::uint32_t> brokenLinksPerSphere() const;
+
+  // The whole state as the sections of a checkpoint, field by field in storage order
+  // (sim/simulation_state.cpp, docs/RELIABILITY.md): the time step, its reductions and the
+  // counters; the plates, their controls and the servo; every sphere at its half-step
+  // velocities; every link, contact and plate contact with its law state and last results;
+  // detection's positions at the last build. Restored, the simulation steps on with the
+  // same bits as one never saved.
+  static const std::vector<std::string>& stateSections();
+  void writeState(SectionWriter& out) const;
+  // onto a simulation built from the same sample, material and settings; a section that does
+  // not fit it (another sphere count, an index out of range) is a FormatError naming it
+  void readState(SectionReader& in);
 
  private:
   // the sample in storage order; order[k] = sample index of sphere k

@@ -1,15 +1,24 @@
 #pragma once
-// A 64-bit FNV-1a hash of the particles' positions and spins: equal hashes mean bitwise
-// equal states (used to show reproducibility across runs and thread counts).
+// State hashes, 64-bit FNV-1a: equal hashes mean bitwise equal states (used to show
+// reproducibility across runs, thread counts and checkpoints).
+//   stateHash(sim): the whole state of the time loop, every byte of its checkpoint sections
+//     (Simulation::writeState: spheres, links, contacts, plate contacts with their law states
+//     and results, plates, controls, servo, time step, counters, detection); what `demcrete
+//     run` and `demcrete bench` print as `state_hash`.
+//   stateHash(particles): the positions and spins only (what state_hash was before
+//     checkpoints; docs/PERFORMANCE.md quotes values of both).
 #include <cstdint>
 #include <cstring>
 
+#include "core/hash.hpp"
 #include "model/particles.hpp"
+#include "record/binary_sections.hpp"
+#include "sim/simulation.hpp"
 
 namespace demcrete {
 
 inline std::uint64_t stateHash(const Particles& p) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = fnvOffset;
   auto add = [&](double v) {
     std::uint64_t bits;
     std::memcpy(&bits, &v, sizeof bits);
@@ -21,6 +30,17 @@ inline std::uint64_t stateHash(const Particles& p) {
       add(v->y);
       add(v->z);
     }
+  }
+  return h;
+}
+
+inline std::uint64_t stateHash(const Simulation& sim) {
+  SectionWriter sections;
+  sim.writeState(sections);
+  std::uint64_t h = fnvOffset;
+  for (const auto& [name, payload] : sections.sections()) {
+    h = fnv1a(name, h);
+    h = fnv1a(payload.bytes(), h);
   }
   return h;
 }

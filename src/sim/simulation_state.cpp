@@ -1,0 +1,260 @@
+// Simulation::writeState and readState: the state of the time loop as checkpoint sections
+// (record/binary_sections.hpp), each field written on its own so that a change of layout
+// in memory (LinkState, say) changes nothing in the file.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "detect/cell_grid.hpp"
+#include "detect/incidence.hpp"
+#include "detect/plate_detection.hpp"
+#include "record/binary_sections.hpp"
+#include "sim/simulation.hpp"
+
+namespace demcrete {
+
+namespace {
+
+constexpr std::size_t vec3Bytes = 24;
+constexpr std::size_t tangentialBytes = 3 * vec3Bytes + 8;
+constexpr std::size_t linkStateBytes = 5 * 8 + tangentialBytes + 1;
+constexpr std::size_t resultBytes = 3 * vec3Bytes + 8 + 1;
+constexpr std::size_t sphereBytes = 5 * vec3Bytes + 4 * 8 + 4 + 1 + 4;
+constexpr std::size_t plateBytes = 2 + 5 * 8 + vec3Bytes + 1 + 1 + 8;
+
+void write(ByteWriter& w, const TangentialState& t) {
+  w.vec3(t.shear);
+  w.vec3(t.bending);
+  w.f64(t.twisting);
+  w.vec3(t.normal);
+}
+
+void read(ByteReader& r, TangentialState& t) {
+  t.shear = r.vec3();
+  t.bending = r.vec3();
+  t.twisting = r.f64();
+  t.normal = r.vec3();
+}
+
+void write(ByteWriter& w, const LinkState& s) {
+  w.f64(s.normal.dEq);
+  w.f64(s.normal.dMin);
+  w.f64(s.normal.dRef);
+  w.f64(s.normal.unloadRatio);
+  w.f64(s.normal.maxOpening);
+  write(w, s.tangential);
+  w.flag(s.broken);
+}
+
+void read(ByteReader& r, LinkState& s) {
+  s.normal.dEq = r.f64();
+  s.normal.dMin = r.f64();
+  s.normal.dRef = r.f64();
+  s.normal.unloadRatio = r.f64();
+  s.normal.maxOpening = r.f64();
+  read(r, s.tangential);
+  s.broken = r.flag();
+}
+
+// a pair list in its order: each pair, its law state and its last result
+template <class State>
+void writePairs(ByteWriter& w, const PairList<State>& list) {
+  const InteractionResults& out = list.results;
+  w.u64(list.size());
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    w.u32(list.a[k]);
+    w.u32(list.b[k]);
+    write(w, list.state[k]);
+    w.vec3(out.forceOnB[k]);
+    w.vec3(out.torqueOnA[k]);
+    w.vec3(out.torqueOnB[k]);
+    w.f64(out.normalForce[k]);
+    w.u8(std::uint8_t(out.state[k]));
+  }
+}
+
+// the pairs must be sorted by (a, b), a below `aLimit` and b below `bLimit` (and above a
+// for two spheres); the incidence is rebuilt from them
+template <class State>
+void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::size_t bLimit,
+               bool spherePairs, std::size_t stateBytes) {
+  const std::size_t n = r.count(8 + stateBytes + resultBytes);
+  PairList<State> next;
+  next.a.resize(n);
+  next.b.resize(n);
+  next.state.resize(n);
+  next.results.resize(n);
+  InteractionResults& out = next.results;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index a = r.u32(), b = r.u32();
+    if (a >= aLimit || b >= bLimit || (spherePairs && a >= b))
+      r.fail(fmt::format("pair {} is ({}, {}): out of range", k, a, b));
+    if (k > 0 && !(IndexPair{next.a[k - 1], next.b[k - 1]} < IndexPair{a, b}))
+      r.fail(fmt::format("pair {} is ({}, {}): not after the pair before it", k, a, b));
+    next.a[k] = a;
+    next.b[k] = b;
+    read(r, next.state[k]);
+    out.forceOnB[k] = r.vec3();
+    out.torqueOnA[k] = r.vec3();
+    out.torqueOnB[k] = r.vec3();
+    out.normalForce[k] = r.f64();
+    out.state[k] = InteractionState(r.below(std::uint8_t(allInteractionStates.size()), "state"));
+  }
+  r.finish();
+  next.incidence =
+      spherePairs ? buildIncidence(aLimit, next.a, next.b) : plateIncidence(aLimit, next.a);
+  list = std::move(next);
+}
+
+}  // namespace
+
+const std::vector<std::string>& Simulation::stateSections() {
+  static const std::vector<std::string> names = {
+      "time loop", "plates", "particles", "links", "contacts", "plate contacts", "detection"};
+  return names;
+}
+
+void Simulation::writeState(SectionWriter& out) const {
+  // the time step, its schedule and the counters
+  ByteWriter& t = out.add("time loop");
+  t.f64(dt_);
+  t.f64(criticalTimeStep_);
+  t.f64(time_);
+  t.i64(steps_);
+  t.u64(timeStepReductions_);
+  t.u64(removedLinks_);
+  t.u64(initialLinks_);
+  t.flag(anyHeld_);
+  t.u8(std::uint8_t(loadingAxis_));
+  t.f64(scaling_.maxFactor);
+  t.f64(scaling_.meanFactor);
+
+  // the plates, their controls and the servo
+  ByteWriter& w = out.add("plates");
+  w.u64(plates.size());
+  for (std::size_t n = 0; n < plates.size(); ++n) {
+    const Plate& p = plates[n];
+    w.u8(std::uint8_t(p.axis));
+    w.u8(p.side > 0 ? 1 : 0);
+    w.f64(p.position);
+    w.f64(p.velocity);
+    w.f64(p.friction);
+    w.f64(p.normalForce);
+    w.vec3(p.force);
+    w.f64(p.stiffness);
+    w.flag(p.active);
+    w.u8(std::uint8_t(plateControls[n].mode));
+    w.f64(plateControls[n].target);
+  }
+  w.f64(servo.gain);
+  w.f64(servo.maxSpeed);
+
+  // the spheres, velocities and spins at the last half step
+  ByteWriter& s = out.add("particles");
+  const Particles& p = particles;
+  s.u64(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.spin[i], &p.force[i], &p.torque[i]})
+      s.vec3(*v);
+    s.f64(p.radius[i]);
+    s.f64(p.mass[i]);
+    s.f64(p.inertia[i]);
+    s.f64(p.densityScale[i]);
+    s.u32(p.sampleIndex[i]);
+    s.u8(std::uint8_t(p.heldBy[i]));
+    s.u32(removedPerSphere_[i]);
+  }
+
+  writePairs(out.add("links"), links);
+  writePairs(out.add("contacts"), contacts);
+  writePairs(out.add("plate contacts"), plateContacts);
+
+  // what detection measures staleness from
+  ByteWriter& d = out.add("detection");
+  d.list(detection_.positionsAtBuild(), [&](const Vec3& x) { d.vec3(x); });
+  d.list(detection_.platePositionsAtBuild(), [&](double x) { d.f64(x); });
+  d.u64(detection_.rebuilds());
+}
+
+void Simulation::readState(SectionReader& in) {
+  ByteReader t = in.next("time loop");
+  dt_ = t.f64();
+  criticalTimeStep_ = t.f64();
+  time_ = t.f64();
+  steps_ = t.i64();
+  timeStepReductions_ = std::size_t(t.u64());
+  removedLinks_ = std::size_t(t.u64());
+  initialLinks_ = std::size_t(t.u64());
+  anyHeld_ = t.flag();
+  loadingAxis_ = t.below(3, "loading axis");
+  scaling_.maxFactor = t.f64();
+  scaling_.meanFactor = t.f64();
+  if (!(dt_ > 0) || !std::isfinite(dt_) || steps_ < 0)
+    t.fail(fmt::format("dt {} at step {}: not a time step", dt_, steps_));
+  t.finish();
+
+  ByteReader w = in.next("plates");
+  const std::size_t plateCount = w.count(plateBytes);
+  std::vector<Plate> readPlates(plateCount);
+  std::vector<PlateControl> controls(plateCount);
+  for (std::size_t n = 0; n < plateCount; ++n) {
+    Plate& p = readPlates[n];
+    p.axis = w.below(3, "plate axis");
+    p.side = w.flag() ? 1 : -1;
+    p.position = w.f64();
+    p.velocity = w.f64();
+    p.friction = w.f64();
+    p.normalForce = w.f64();
+    p.force = w.vec3();
+    p.stiffness = w.f64();
+    p.active = w.flag();
+    controls[n].mode = PlateControl::Mode(w.below(3, "plate control"));
+    controls[n].target = w.f64();
+  }
+  servo.gain = w.f64();
+  servo.maxSpeed = w.f64();
+  w.finish();
+  plates = std::move(readPlates);
+  plateControls = std::move(controls);
+
+  ByteReader s = in.next("particles");
+  const std::size_t n = s.count(sphereBytes);
+  if (n != particles.size())
+    s.fail(fmt::format("{} spheres; this sample has {}", n, particles.size()));
+  Particles& p = particles;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (Vec3* v : {&p.position[i], &p.velocity[i], &p.spin[i], &p.force[i], &p.torque[i]})
+      *v = s.vec3();
+    p.radius[i] = s.f64();
+    p.mass[i] = s.f64();
+    p.inertia[i] = s.f64();
+    p.densityScale[i] = s.f64();
+    p.sampleIndex[i] = s.u32();
+    const auto held = std::int8_t(s.u8());
+    if (held < -1 || held >= std::int8_t(plates.size()))
+      s.fail(fmt::format("sphere {} held by plate {}: no such plate", i, held));
+    p.heldBy[i] = held;
+    removedPerSphere_[i] = s.u32();
+  }
+  s.finish();
+
+  ByteReader l = in.next("links");
+  readPairs(l, links, n, n, true, linkStateBytes);
+  ByteReader c = in.next("contacts");
+  readPairs(c, contacts, n, n, true, tangentialBytes);
+  ByteReader pc = in.next("plate contacts");
+  readPairs(pc, plateContacts, n, plates.size(), false, tangentialBytes);
+
+  ByteReader d = in.next("detection");
+  std::vector<Vec3> positions = d.list<Vec3>(vec3Bytes, [&] { return d.vec3(); });
+  std::vector<double> platePositions = d.list<double>(8, [&] { return d.f64(); });
+  const std::size_t rebuilds = std::size_t(d.u64());
+  if (positions.size() != n || platePositions.size() != plates.size())
+    d.fail(
+        fmt::format("positions of {} spheres and {} plates at the last build; allowed: {} and {}",
+                    positions.size(), platePositions.size(), n, plates.size()));
+  d.finish();
+  detection_.restore(std::move(positions), std::move(platePositions), rebuilds);
+}
+
+}  // namespace demcrete
