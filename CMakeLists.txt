@@ -32,6 +32,8 @@ add_library(demcrete_lib
   src/sim/motion_check.cpp
   src/record/binary_sections.cpp
   src/record/durable_file.cpp
+  src/protocol/runner_state.cpp
+  src/protocol/stage_run.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # where the plot and report scripts are (launch/python_scripts.cpp; DEMCRETE_SCRIPTS overrides)

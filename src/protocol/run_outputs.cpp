@@ -65,25 +65,34 @@ std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor) {
   return v;
 }
 
-std::string curveCsv(const Protocol& protocol, const RunLog& log) {
+std::string curveHeader() {
   // the stage's name is the third column
   std::string out = "step,time,stage";
   const std::vector<CurveValue> names = curveValues(MacroState{}, 1);
   for (std::size_t i = 2; i < names.size(); ++i)
     fmt::format_to(std::back_inserter(out), ",{}", names[i].name);
   out += '\n';
-  for (std::size_t k = 0; k < log.rows.size(); ++k) {
-    const std::vector<CurveValue> v = curveValues(log.rows[k], log.rowRateFactor[k]);
-    append(out, v[0]);
+  return out;
+}
+
+std::string curveRow(const Protocol& protocol, const RunLog& log, std::size_t k) {
+  std::string out;
+  const std::vector<CurveValue> v = curveValues(log.rows[k], log.rowRateFactor[k]);
+  append(out, v[0]);
+  out += ',';
+  append(out, v[1]);
+  fmt::format_to(std::back_inserter(out), ",{}", protocol.stages[log.rowStage[k]].name);
+  for (std::size_t i = 2; i < v.size(); ++i) {
     out += ',';
-    append(out, v[1]);
-    fmt::format_to(std::back_inserter(out), ",{}", protocol.stages[log.rowStage[k]].name);
-    for (std::size_t i = 2; i < v.size(); ++i) {
-      out += ',';
-      append(out, v[i]);
-    }
-    out += '\n';
+    append(out, v[i]);
   }
+  out += '\n';
+  return out;
+}
+
+std::string curveCsv(const Protocol& protocol, const RunLog& log) {
+  std::string out = curveHeader();
+  for (std::size_t k = 0; k < log.rows.size(); ++k) out += curveRow(protocol, log, k);
   return out;
 }
 

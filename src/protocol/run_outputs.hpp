@@ -1,6 +1,7 @@
 #pragma once
 // The results of a lab test: curve.csv (one row per recorded step) and the summary JSON
-// (SPEC section 9). Both are built in memory and written atomically by the caller.
+// (SPEC section 9). The curve is streamed a row at a time (protocol/lab_test.hpp), the summary
+// built in memory and written atomically by the caller.
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ namespace demcrete {
 // eps3_in,ev_in, one n_<state> column per interaction state (n_broken: links broken so
 // far), unbalanced, rate_factor, and each plate's position and normal force
 std::string curveCsv(const Protocol& protocol, const RunLog& log);
+// its header line, and its line of row k: curve.csv is streamed a row at a time
+std::string curveHeader();
+std::string curveRow(const Protocol& protocol, const RunLog& log, std::size_t k);
 
 // one recorded row's columns (but the stage's name), in curve.csv's order: the name, the
 // value, and the significant digits curve.csv writes (0: an integer)

@@ -6,6 +6,7 @@
 // when the unbalanced-force ratio is over unbalanced_max, up by 5 % when under half of it.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,57 @@ struct RunLog {
   bool maxStepsReached = false;
 };
 
-// the six plates must be in place (Simulation::addBoxPlates)
+class ByteWriter;
+class SectionWriter;
+class SectionReader;
+class StageRun;
+
+// The runner, a step at a time: start() (or readState(), to resume), then advance() until
+// done(). Every motionCheckInterval steps it runs the blow-up guard (sim/motion_check.hpp),
+// which throws BlowUpError. The six plates must be in place (Simulation::addBoxPlates).
+class ProtocolRunner {
+ public:
+  ProtocolRunner(Simulation& sim, const Protocol& protocol, const RunSettings& settings,
+                 std::function<void(const Progress&)> progress = {});
+  ~ProtocolRunner();
+
+  // the first stage's controls (removed plates out of the way), the glued layers, the
+  // reference, the first snapshot, and the first stage started
+  void start();
+  bool done() const { return stage_ >= protocol_.stages.size() || log_.maxStepsReached; }
+  // one step, its stop tests, its row and snapshot where due; a stage that stops ends and
+  // the next one starts
+  void advance();
+
+  const RunLog& log() const { return log_; }
+  RunLog& log() { return log_; }
+  std::int64_t totalSteps() const { return totalSteps_; }
+  double rateFactor() const { return factor_; }
+  std::size_t stage() const { return stage_; }
+
+  // the runner's state as checkpoint sections: the stage under way with its ramps, stop-test
+  // memory and log, the rate factor, the steps so far, and the run's log (reference, rows,
+  // ended stages); readState instead of start(), on a simulation restored to the same step
+  static const std::vector<std::string>& stateSections();
+  void writeState(SectionWriter& out) const;
+  void readState(SectionReader& in);
+
+ private:
+  void startStage();
+  void record();
+  Simulation& sim_;
+  const Protocol& protocol_;
+  RunSettings settings_;
+  std::function<void(const Progress&)> progress_;
+  RunLog log_;
+  std::size_t stage_ = 0;
+  std::unique_ptr<StageRun> run_;
+  StageLog stageLog_;
+  double factor_ = 1;
+  std::int64_t totalSteps_ = 0;
+};
+
+// the whole protocol at once: start(), advance() until done()
 RunLog runProtocol(Simulation& sim, const Protocol& protocol, const RunSettings& settings,
                    const std::function<void(const Progress&)>& progress = {});
 

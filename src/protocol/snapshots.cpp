@@ -92,4 +92,12 @@ void Snapshots::take(const Simulation& sim, const MacroReference& ref) {
   writePvd(dir_ / "interactions.pvd", interactions_);
 }
 
+void Snapshots::restore(Entries spheres, Entries interactions) {
+  spheres_ = std::move(spheres);
+  interactions_ = std::move(interactions);
+  if (spheres_.empty()) return;
+  writePvd(dir_ / "spheres.pvd", spheres_);
+  writePvd(dir_ / "interactions.pvd", interactions_);
+}
+
 }  // namespace demcrete

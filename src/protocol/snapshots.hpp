@@ -34,6 +34,14 @@ class Snapshots {
   void take(const Simulation& sim, const MacroReference& ref);
   std::size_t taken() const { return spheres_.size(); }
 
+  // the collections' entries (time, file) so far, for checkpoints
+  using Entries = std::vector<std::pair<double, std::string>>;
+  const Entries& sphereEntries() const { return spheres_; }
+  const Entries& interactionEntries() const { return interactions_; }
+  // back to a checkpoint's entries, both collections rewritten with them (so that they list
+  // no snapshot taken after it)
+  void restore(Entries spheres, Entries interactions);
+
  private:
   std::filesystem::path dir_;
   SliceSettings slice_;

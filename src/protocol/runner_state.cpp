@@ -1,0 +1,170 @@
+// ProtocolRunner::writeState and readState: the runner's state as checkpoint sections
+// (record/binary_sections.hpp), field by field.
+#include <fmt/format.h>
+
+#include "protocol/runner.hpp"
+#include "protocol/stage_run.hpp"
+#include "record/binary_sections.hpp"
+
+namespace demcrete {
+
+namespace {
+
+// a row: step, 15 values, the counts, broken, unbalanced, 12 plate values; its stage and
+// rate factor
+constexpr std::size_t rowBytes =
+    8 + 15 * 8 + allInteractionStates.size() * 8 + 8 + 8 + 12 * 8 + 8 + 8;
+constexpr std::size_t stageLogBytes = 8 + 8 + 8 + 8 + 8 + 8;
+
+void write(ByteWriter& w, const MacroState& m) {
+  w.i64(m.step);
+  w.f64(m.time);
+  for (double v : m.strain) w.f64(v);
+  w.f64(m.ev);
+  w.f64(m.evSum);
+  for (double v : m.stress) w.f64(v);
+  w.f64(m.p);
+  w.f64(m.q);
+  for (double v : m.interiorStrain) w.f64(v);
+  w.f64(m.evInterior);
+  for (std::size_t v : m.counts) w.u64(v);
+  w.u64(m.broken);
+  w.f64(m.unbalanced);
+  for (double v : m.platePosition) w.f64(v);
+  for (double v : m.plateForce) w.f64(v);
+}
+
+MacroState readRow(ByteReader& r) {
+  MacroState m;
+  m.step = r.i64();
+  m.time = r.f64();
+  for (double& v : m.strain) v = r.f64();
+  m.ev = r.f64();
+  m.evSum = r.f64();
+  for (double& v : m.stress) v = r.f64();
+  m.p = r.f64();
+  m.q = r.f64();
+  for (double& v : m.interiorStrain) v = r.f64();
+  m.evInterior = r.f64();
+  for (std::size_t& v : m.counts) v = std::size_t(r.u64());
+  m.broken = std::size_t(r.u64());
+  m.unbalanced = r.f64();
+  for (double& v : m.platePosition) v = r.f64();
+  for (double& v : m.plateForce) v = r.f64();
+  return m;
+}
+
+void write(ByteWriter& w, const StageLog& s) {
+  w.text(s.name);
+  w.i64(s.firstStep);
+  w.i64(s.steps);
+  w.text(s.stoppedBy);
+  w.u64(s.firstRow);
+  w.u64(s.rows);
+}
+
+StageLog readStageLog(ByteReader& r) {
+  StageLog s;
+  s.name = r.text();
+  s.firstStep = r.i64();
+  s.steps = r.i64();
+  s.stoppedBy = r.text();
+  s.firstRow = std::size_t(r.u64());
+  s.rows = std::size_t(r.u64());
+  return s;
+}
+
+}  // namespace
+
+const std::vector<std::string>& ProtocolRunner::stateSections() {
+  static const std::vector<std::string> names = {"run log", "runner"};
+  return names;
+}
+
+void ProtocolRunner::writeState(SectionWriter& out) const {
+  // the log: what strains are measured from, the rows, the stages that ended
+  ByteWriter& w = out.add("run log");
+  const MacroReference& ref = log_.reference;
+  for (int a : ref.axes) w.u8(std::uint8_t(a));
+  for (double l : ref.length0) w.f64(l);
+  w.list(ref.position0, [&](const Vec3& x) { w.vec3(x); });
+  w.list(ref.interior, [&](Index i) { w.u32(i); });
+  for (bool f : ref.fromPlates) w.flag(f);
+  w.u64(log_.rows.size());
+  for (std::size_t k = 0; k < log_.rows.size(); ++k) {
+    write(w, log_.rows[k]);
+    w.u64(log_.rowStage[k]);
+    w.f64(log_.rowRateFactor[k]);
+  }
+  w.list(log_.stages, [&](const StageLog& s) { write(w, s); });
+  w.u64(log_.heldSpheres);
+  w.f64(log_.rateFactorLowest);
+  w.flag(log_.maxStepsReached);
+
+  // the stage under way
+  ByteWriter& r = out.add("runner");
+  r.u64(stage_);
+  r.f64(factor_);
+  r.i64(totalSteps_);
+  r.flag(run_ != nullptr);
+  if (run_) {
+    write(r, stageLog_);
+    run_->write(r);
+  }
+}
+
+void ProtocolRunner::readState(SectionReader& in) {
+  const std::size_t spheres = sim_.particles.size(), stages = protocol_.stages.size();
+  ByteReader w = in.next("run log");
+  RunLog log;
+  MacroReference& ref = log.reference;
+  for (int& a : ref.axes) a = w.below(3, "axis");
+  for (double& l : ref.length0) l = w.f64();
+  ref.position0 = w.list<Vec3>(24, [&] { return w.vec3(); });
+  ref.interior = w.list<Index>(4, [&] { return Index(w.u32()); });
+  for (bool& f : ref.fromPlates) f = w.flag();
+  if (ref.position0.size() != spheres)
+    w.fail(fmt::format("reference positions of {} spheres; this sample has {}",
+                       ref.position0.size(), spheres));
+  for (Index i : ref.interior)
+    if (i >= spheres) w.fail(fmt::format("interior sphere {}: no such sphere", i));
+  const std::size_t rows = w.count(rowBytes);
+  for (std::size_t k = 0; k < rows; ++k) {
+    log.rows.push_back(readRow(w));
+    log.rowStage.push_back(std::size_t(w.u64()));
+    log.rowRateFactor.push_back(w.f64());
+    if (log.rowStage.back() >= stages)
+      w.fail(
+          fmt::format("row {} of stage {}; the protocol has {}", k, log.rowStage.back(), stages));
+  }
+  log.stages = w.list<StageLog>(stageLogBytes, [&] { return readStageLog(w); });
+  for (const StageLog& s : log.stages)
+    if (s.firstRow + s.rows > rows || s.rows > rows)
+      w.fail(fmt::format("stage \"{}\" with rows {} .. {} of {}", s.name, s.firstRow,
+                         s.firstRow + s.rows, rows));
+  log.heldSpheres = std::size_t(w.u64());
+  log.rateFactorLowest = w.f64();
+  log.maxStepsReached = w.flag();
+  w.finish();
+
+  ByteReader r = in.next("runner");
+  const std::size_t stage = std::size_t(r.u64());
+  factor_ = r.f64();
+  totalSteps_ = r.i64();
+  const bool running = r.flag();
+  if (stage > stages || log.stages.size() != stage ||
+      running != (stage < stages && !log.maxStepsReached))
+    r.fail(fmt::format("stage {} of {} with {} ended, {}", stage, stages, log.stages.size(),
+                       running ? "under way" : "none under way"));
+  stage_ = stage;
+  log_ = std::move(log);
+  run_.reset();
+  if (running) {
+    stageLog_ = readStageLog(r);
+    run_ = std::make_unique<StageRun>(protocol_.stages[stage_], PlateReading{}, 0);
+    run_->read(r);
+  }
+  r.finish();
+}
+
+}  // namespace demcrete

@@ -1,0 +1,183 @@
+#include "protocol/stage_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "record/binary_sections.hpp"
+
+namespace demcrete {
+
+namespace {
+
+using Drive = AxisGoal::Drive;
+
+double lateralStress(const PlateReading& r) { return 0.5 * (r.stress[1] + r.stress[2]); }
+
+// 1 - V / V0 of the plates' box
+double volumetricStrain(const PlateReading& r) {
+  return 1.0 - (1.0 - r.strain[0]) * (1.0 - r.strain[1]) * (1.0 - r.strain[2]);
+}
+
+void write(ByteWriter& w, const PlateReading& r) {
+  for (double v : r.strain) w.f64(v);
+  for (double v : r.stress) w.f64(v);
+  w.f64(r.p);
+  w.f64(r.q);
+}
+
+void read(ByteReader& in, PlateReading& r) {
+  for (double& v : r.strain) v = in.f64();
+  for (double& v : r.stress) v = in.f64();
+  r.p = in.f64();
+  r.q = in.f64();
+}
+
+}  // namespace
+
+void Ramp::start(const AxisGoal& g, double now) {
+  target = now;
+  final = g.drive == Drive::hold ? now : g.stress;
+  amplitude = std::abs(final - now);
+}
+
+void Ramp::advance(const AxisGoal& g, double factor, double dt) {
+  const double step = g.stressRate * factor * dt;
+  target = final > target ? std::min(final, target + step) : std::max(final, target - step);
+}
+
+bool Ramp::reached(double measured, double tolerance) const {
+  return done() && std::abs(measured - final) <= tolerance * std::max(std::abs(final), amplitude);
+}
+
+void controlPlates(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
+                   double length0, double factor) {
+  for (int n : {2 * axis, 2 * axis + 1}) {
+    PlateControl& c = sim.plateControls[n];
+    sim.plates[n].active = goal.drive != Drive::removed;
+    switch (goal.drive) {
+      case Drive::fixed:
+      case Drive::removed: c = {PlateControl::Mode::fixed, 0}; break;
+      case Drive::strainRate:
+        c = {PlateControl::Mode::velocity, 0.5 * goal.strainRate * factor * length0};
+        break;
+      case Drive::stress:
+      case Drive::hold:
+      case Drive::ratio: c = {PlateControl::Mode::stress, servoTarget}; break;
+    }
+  }
+}
+
+StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep)
+    : stage_(stage), start_(start), last_(start), firstStep_(firstStep) {
+  ramps_[0].start(stage.axial, start.stress[0]);
+  if (stage.lateralShared) {
+    ramps_[1].start(stage.lateral[0], lateralStress(start));
+  } else {
+    for (int d = 1; d < 3; ++d) ramps_[d].start(stage.lateral[d - 1], start.stress[d]);
+  }
+  // the axial load whose peak ends a loading stage: q, signed along the loading
+  const AxisGoal& a = stage.axial;
+  sense_ = (a.drive == Drive::strainRate && a.strainRate < 0) ||
+                   (a.drive == Drive::stress && a.stress < start.stress[0])
+               ? -1.0
+               : 1.0;
+  pUp_ = stage.stop.p && start.p < *stage.stop.p;
+  qUp_ = stage.stop.q && start.q < *stage.stop.q;
+}
+
+void StageRun::control(Simulation& sim, const MacroReference& ref, double factor) {
+  const double dt = sim.timeStep();
+  for (int d = 0; d < 3; ++d)
+    if (goal(d).drive == Drive::stress && !(stage_.lateralShared && d == 2))
+      ramps_[d].advance(goal(d), factor, dt);
+  for (int d = 0; d < 3; ++d) {
+    const AxisGoal& g = goal(d);
+    // a ratio follows the axial stress measured at the last step
+    const double target = g.drive == Drive::ratio ? g.ratio * last_.stress[0] : ramp(d).target;
+    controlPlates(sim, g, target, ref.axes[d], ref.length0[d], factor);
+  }
+}
+
+std::string StageRun::stop(const PlateReading& now, std::int64_t step, double tolerance) {
+  last_ = now;
+  const StopTest& t = stage_.stop;
+  // the load from the stage's start; its peak counts once the stage has strained past the
+  // start-up transient
+  const double strained = std::abs(now.strain[0] - start_.strain[0]);
+  const double load = sense_ * (now.q - start_.q);
+  if (strained >= t.peakMinStrain) peak_ = std::max(peak_, load);
+  std::string stop;
+  if (t.stressReached) {
+    bool reached = true;
+    for (int d = 0; d < 3; ++d)
+      if (goal(d).drive == Drive::stress)
+        reached = reached && ramp(d).reached(now.stress[d], tolerance);
+    if (reached) stop = "stress reached";
+  }
+  if (strained >= t.axialStrain) stop = "axial strain limit";
+  if (std::abs(volumetricStrain(now) - volumetricStrain(start_)) >= t.volumetricStrain)
+    stop = "volumetric strain limit";
+  if (t.p && (pUp_ ? now.p >= *t.p : now.p <= *t.p)) stop = "p reached";
+  if (t.q && (qUp_ ? now.q >= *t.q : now.q <= *t.q)) stop = "q reached";
+  if (t.steps > 0 && step - firstStep_ >= t.steps) stop = "steps";
+  if (t.peakFraction > 0 && peak_ > 0 && load < t.peakFraction * peak_) stop = "past the peak";
+  return stop;
+}
+
+double StageRun::fraction(const PlateReading& now, std::int64_t step) const {
+  const StopTest& t = stage_.stop;
+  double f = 0;
+  auto toward = [&](double from, double to, double at) {
+    if (to != from) f = std::max(f, (at - from) / (to - from));
+  };
+  // a ramp measures progress only where reaching it ends the stage (not a held confinement)
+  if (t.stressReached)
+    for (int d = 0; d < 3; ++d) {
+      const Ramp& r = ramp(d);
+      if (goal(d).drive == Drive::stress && r.amplitude > 0 &&
+          goal(d).stress < std::numeric_limits<double>::max())
+        f = std::max(f, 1.0 - std::abs(r.final - r.target) / r.amplitude);
+    }
+  if (std::isfinite(t.axialStrain))
+    f = std::max(f, std::abs(now.strain[0] - start_.strain[0]) / t.axialStrain);
+  if (std::isfinite(t.volumetricStrain))
+    f = std::max(f,
+                 std::abs(volumetricStrain(now) - volumetricStrain(start_)) / t.volumetricStrain);
+  if (t.p) toward(start_.p, *t.p, now.p);
+  if (t.q) toward(start_.q, *t.q, now.q);
+  if (t.steps > 0) f = std::max(f, double(step - firstStep_) / double(t.steps));
+  return std::clamp(f, 0.0, 1.0);
+}
+
+void StageRun::write(ByteWriter& out) const {
+  demcrete::write(out, start_);
+  demcrete::write(out, last_);
+  out.i64(firstStep_);
+  for (const Ramp& r : ramps_) {
+    out.f64(r.target);
+    out.f64(r.final);
+    out.f64(r.amplitude);
+  }
+  out.f64(sense_);
+  out.f64(peak_);
+  out.flag(pUp_);
+  out.flag(qUp_);
+}
+
+void StageRun::read(ByteReader& in) {
+  demcrete::read(in, start_);
+  demcrete::read(in, last_);
+  firstStep_ = in.i64();
+  for (Ramp& r : ramps_) {
+    r.target = in.f64();
+    r.final = in.f64();
+    r.amplitude = in.f64();
+  }
+  sense_ = in.f64();
+  peak_ = in.f64();
+  pUp_ = in.flag();
+  qUp_ = in.flag();
+}
+
+}  // namespace demcrete

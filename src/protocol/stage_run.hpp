@@ -1,0 +1,62 @@
+#pragma once
+// One stage under way (protocol/runner.hpp): its goals' ramps, the plates' controls it sets
+// before each step, and its stop tests with their memory (the stage's start reading, the last
+// reading, the peak of the axial load). Saved and restored with a checkpoint (write, read).
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "model/stage.hpp"
+#include "protocol/macro_state.hpp"
+#include "sim/simulation.hpp"
+
+namespace demcrete {
+
+class ByteWriter;
+class ByteReader;
+
+// a stress goal's target, ramped at its rate from the stage's start value to its final one
+// (a held stress: the start value throughout)
+struct Ramp {
+  double target = 0, final = 0, amplitude = 0;
+
+  void start(const AxisGoal& g, double now);
+  void advance(const AxisGoal& g, double factor, double dt);
+  bool done() const { return target == final; }
+  bool reached(double measured, double tolerance) const;
+};
+
+// the controls of the two plates normal to `axis`; `servoTarget` is the stress a servo goal
+// aims at now
+void controlPlates(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
+                   double length0, double factor);
+
+// direction 0 axial, 1 and 2 lateral; a shared lateral goal keeps one ramp, in slot 1
+class StageRun {
+ public:
+  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep);
+
+  const AxisGoal& goal(int d) const { return d == 0 ? stage_.axial : stage_.lateral[d - 1]; }
+  const Ramp& ramp(int d) const { return ramps_[stage_.lateralShared && d == 2 ? 1 : d]; }
+
+  // the plates' controls for the next step
+  void control(Simulation& sim, const MacroReference& ref, double factor);
+  // after a step: what stops the stage now ("" while none does)
+  std::string stop(const PlateReading& now, std::int64_t step, double tolerance);
+  // how far the stage has come, as far as its stop tests tell (0 .. 1)
+  double fraction(const PlateReading& now, std::int64_t step) const;
+
+  // everything but the stage itself
+  void write(ByteWriter& out) const;
+  void read(ByteReader& in);
+
+ private:
+  const Stage& stage_;
+  PlateReading start_, last_;
+  std::int64_t firstStep_;
+  std::array<Ramp, 3> ramps_;
+  double sense_ = 1, peak_ = 0;
+  bool pUp_ = false, qUp_ = false;
+};
+
+}  // namespace demcrete
