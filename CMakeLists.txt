@@ -28,12 +28,66 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -Wno-psabi)
 
 add_library(demcrete_lib
+  src/detect/cell_grid.cpp
+  src/detect/contact_detection.cpp
+  src/detect/incidence.cpp
+  src/detect/plate_detection.cpp
+  src/sim/simulation.cpp
   src/sim/simulation_state.cpp
   src/sim/motion_check.cpp
+  src/sim/link_loop.cpp
+  src/sim/time_step.cpp
+  src/detect/link_detection.cpp
+  src/detect/spatial_order.cpp
+  src/laws/material_laws.cpp
+  src/record/atomic_file.cpp
   src/record/binary_sections.cpp
   src/record/durable_file.cpp
+  src/record/pair_csv.cpp
+  src/record/sample_report.cpp
+  src/setup/config_reader.cpp
+  src/setup/law_config.cpp
+  src/setup/material_config.cpp
+  src/setup/overlap_relaxation.cpp
+  src/setup/pack_config.cpp
+  src/setup/packing.cpp
+  src/setup/sample_file.cpp
+  src/setup/sample_measures.cpp
+  src/setup/sample_making.cpp
+  src/setup/units.cpp
+  src/sim/pair_driver.cpp
+  src/setup/protocol_config.cpp
+  src/setup/run_config.cpp
+  src/protocol/interior_strain.cpp
+  src/protocol/macro_state.cpp
+  src/protocol/protocol.cpp
+  src/setup/protocol_presets.cpp
+  src/setup/stage_table.cpp
+  src/protocol/runner.cpp
   src/protocol/runner_state.cpp
   src/protocol/stage_run.cpp
+  src/protocol/run_checkpoint.cpp
+  src/protocol/stop_request.cpp
+  src/protocol/analysis.cpp
+  src/protocol/run_outputs.cpp
+  src/protocol/snapshots.cpp
+  src/record/vtk_polydata.cpp
+  src/calibrate/parameters.cpp
+  src/calibrate/target_curves.cpp
+  src/calibrate/calibration_config.cpp
+  src/calibrate/calibration_stages.cpp
+  src/calibrate/optimiser.cpp
+  src/calibrate/evaluator.cpp
+  src/calibrate/stage_search.cpp
+  src/calibrate/calibration.cpp
+  src/campaign/campaign.cpp
+  src/launch/captured_command.cpp
+  src/launch/child_runs.cpp
+  src/launch/launcher.cpp
+  src/launch/python_scripts.cpp
+  src/launch/slurm_jobs.cpp
+  src/setup/launcher_config.cpp
+  src/protocol/lab_test.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # where the plot and report scripts are (launch/python_scripts.cpp; DEMCRETE_SCRIPTS overrides)

@@ -18,8 +18,11 @@ int lawCommand(const std::string& config, const std::string& out);
 int packCommand(const std::string& config, const std::string& out, const std::string& exportText,
                 const std::string& importText);
 
-// out "" for out/run; threads 0 for OpenMP's default; plot: make the plots at the end
-int runCommand(const std::string& config, const std::string& out, int threads, bool plot);
+// out "" for out/run; threads 0 for OpenMP's default; plot: make the plots at the end;
+// resume: from DIR/checkpoint; stopAtStep: a checkpoint at the end of that step, then stop
+// (0: never)
+int runCommand(const std::string& config, const std::string& out, int threads, bool plot,
+               bool resume, std::int64_t stopAtStep);
 
 // the plots of a run folder (DIR/plots/)
 int plotCommand(const std::string& dir);

@@ -40,8 +40,12 @@ int main(int argc, char** argv) {
       ->required();
   run->add_option("--out", runOut, "output folder (default out/run)");
   run->add_option("--threads", runThreads, "OpenMP threads");
-  bool noPlot = false;
+  bool noPlot = false, resume = false;
+  std::int64_t stopAtStep = 0;
   run->add_flag("--no-plot", noPlot, "do not make the plots (DIR/plots/) at the end");
+  run->add_flag("--resume", resume, "continue from DIR/checkpoint (docs/RELIABILITY.md)");
+  // a checkpoint at the end of step N, then stop as on SIGTERM: the split-run tests
+  run->add_option("--stop-at-step", stopAtStep)->group("");
 
   std::string plotDir;
   CLI::App* plot = app.add_subcommand("plot", "plot a run folder into DIR/plots/ (PNG and SVG)");
@@ -84,7 +88,8 @@ int main(int argc, char** argv) {
   try {
     if (law->parsed()) return demcrete::lawCommand(lawConfig, lawOut);
     if (pack->parsed()) return demcrete::packCommand(packConfig, packOut, packExport, packImport);
-    if (run->parsed()) return demcrete::runCommand(runConfig, runOut, runThreads, !noPlot);
+    if (run->parsed())
+      return demcrete::runCommand(runConfig, runOut, runThreads, !noPlot, resume, stopAtStep);
     if (plot->parsed()) return demcrete::plotCommand(plotDir);
     if (campaignApp->parsed()) return demcrete::campaignCommand(campaign);
     if (calibrateApp->parsed()) return demcrete::calibrateCommand(calibrate);

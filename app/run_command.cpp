@@ -1,5 +1,6 @@
-// demcrete run CONFIG.toml [--out DIR] [--threads N] [--no-plot]: one lab test
-// (protocol/lab_test.hpp) with a progress line; prints the summary JSON on stdout.
+// demcrete run CONFIG.toml [--out DIR] [--threads N] [--no-plot] [--resume]: one lab test
+// (protocol/lab_test.hpp) with a progress line; prints the summary JSON on stdout, or, when
+// a signal stopped it, where its checkpoint is (exit status 4).
 #include <unistd.h>
 
 #include <chrono>
@@ -60,14 +61,24 @@ class ProgressPrinter {
 
 }  // namespace
 
-int runCommand(const std::string& config, const std::string& out, int threads, bool plot) {
+int runCommand(const std::string& config, const std::string& out, int threads, bool plot,
+               bool resume, std::int64_t stopAtStep) {
   LabTestOptions options;
   if (!out.empty()) options.out = out;
   options.threads = threads;
   options.plot = plot;
+  options.resume = resume;
+  options.stopAtStep = stopAtStep;
   ProgressPrinter printer;
   options.progress = std::ref(printer);
+  options.log = [](const std::string& line) {
+    std::fprintf(stderr, "demcrete: %s\n", line.c_str());
+  };
   const LabTest test = runLabTest(readRunConfig(config), options);
+  if (test.interrupted) {
+    std::fprintf(stderr, "\ndemcrete: %s\n", interruptedMessage(test).c_str());
+    return exitInterrupted;
+  }
   fmt::print("{}\n", test.summary.dump(2));
   std::fflush(stdout);
   for (const std::string& w : test.warnings)

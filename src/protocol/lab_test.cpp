@@ -4,16 +4,20 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "core/hash.hpp"
 #include "detect/link_detection.hpp"
 #include "launch/python_scripts.hpp"
 #include "protocol/run_outputs.hpp"
 #include "protocol/snapshots.hpp"
+#include "protocol/stop_request.hpp"
 #include "record/atomic_file.hpp"
+#include "record/durable_file.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
@@ -50,7 +54,38 @@ SliceSettings sliceOf(const RunConfig& c, const Sample& sample, double rMax) {
   return slice;
 }
 
+double largestRadius(const Sample& s) {
+  return *std::max_element(s.radius.begin(), s.radius.end());
+}
+
+// gamma for the requested mean link count unless the material gives it
+double interactionRangeOf(const RunConfig& c, const Sample& sample) {
+  return c.interactionRangeGiven ? c.material.interaction_range
+                                 : interactionRangeFor(sample, c.meanLinks);
+}
+
+// the resolved config but where the sample lies and how often checkpoints are written
+std::uint64_t configHash(const RunConfig& c, double gamma, const SliceSettings& slice) {
+  toml::table t = resolvedRunTable(c, gamma, "", slice.position, slice.thickness);
+  if (toml::table* sample = t["sample"].as_table()) sample->erase("file");
+  if (toml::table* output = t["output"].as_table()) output->erase("checkpoint_interval");
+  std::ostringstream text;
+  text << t;
+  return fnv1a(text.str());
+}
+
+std::string signalName(int signal) {
+  return signal == SIGINT    ? "SIGINT"
+         : signal == SIGTERM ? "SIGTERM"
+                             : fmt::format("signal {}", signal);
+}
+
 }  // namespace
+
+RunIdentity labTestIdentity(const RunConfig& c, const Sample& sample, std::uint64_t build) {
+  const SliceSettings slice = sliceOf(c, sample, largestRadius(sample));
+  return {configHash(c, interactionRangeOf(c, sample), slice), sampleHash(sample), build};
+}
 
 LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   if (options.threads < 0)
@@ -58,24 +93,32 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const std::filesystem::path& dir = options.out;
   const auto start = Clock::now();
+  const StopRequest stopRequest(options.handleSignals);
+  auto say = [&](const std::string& line) {
+    if (options.log) options.log(line);
+  };
+  // an output folder that cannot be written is refused before anything is made
+  try {
+    checkWritableFolder(dir);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(fmt::format("run --out: {}", e.what()));
+  }
 
   // the sample, and gamma for the requested mean link count unless the material gives it
   const Sample sample = c.pack ? generatePacking(c.pack->settings) : readSample(c.sampleFile);
   Material material = c.material;
-  if (!c.interactionRangeGiven)
-    material.interaction_range = interactionRangeFor(sample, c.meanLinks);
+  material.interaction_range = interactionRangeOf(c, sample);
 
   Simulation sim(sample, material, c.simulation);
   sim.servo = c.servo;
   sim.addBoxPlates(sample.box, 0.0, material.platen_friction, 1);
   LabTest test;
   test.protocol = buildProtocol(c.protocol);
-  const double rMax = *std::max_element(sample.radius.begin(), sample.radius.end());
+  const double rMax = largestRadius(sample);
   RunSettings settings;
   settings.recordInterval = c.recordInterval;
   settings.interiorMargin = c.interiorMargin * rMax;
   settings.heldLayer = c.protocol.held_layer > 0 ? c.protocol.held_layer : 2 * meanRadius(sample);
-  const double dt0 = sim.timeStep();
 
   // snapshots go straight to DIR as the test runs (each file atomically)
   const SliceSettings slice = sliceOf(c, sample, rMax);
@@ -85,10 +128,98 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     settings.snapshots = &*snapshots;
     settings.snapshotInterval = c.snapshotInterval;
   }
+  const RunIdentity identity = {configHash(c, material.interaction_range, slice),
+                                sampleHash(sample), buildHash()};
 
-  test.log = runProtocol(sim, test.protocol, settings, options.progress);
+  // a fresh start, or the state of the checkpoint and the outputs cut back to it
+  ProtocolRunner runner(sim, test.protocol, settings, options.progress);
+  CheckpointOutputs saved;
+  AppendFile curve;
+  const std::filesystem::path curvePath = dir / "curve.csv";
+  removeStaleTemporaries(dir);
+  std::error_code ignored;
+  if (options.resume) {
+    const Resumed resumed = resumeCheckpoint(dir, identity, sim, runner, saved);
+    for (const std::string& w : resumed.warnings) {
+      test.warnings.push_back(w);
+      say("warning: " + w);
+    }
+    // a damaged checkpoint goes, so that the next one does not push the good previous out
+    if (resumed.file != checkpointFile(dir)) std::filesystem::remove(checkpointFile(dir), ignored);
+    curve = AppendFile::resume(curvePath, saved.curveLength, saved.curveHash);
+    if (snapshots) snapshots->restore(saved.spheres, saved.interactions);
+    test.checkpoint = resumed.file;
+    test.checkpointStep = resumed.step;
+    say(fmt::format("resumed from {} at step {}", resumed.file.string(), resumed.step));
+  } else {
+    // no result of an earlier run in this folder stays beside the new curve
+    std::filesystem::remove(dir / "summary.json", ignored);
+    removeCheckpoints(dir);
+    saved.initialTimeStep = sim.timeStep();
+    curve = AppendFile::create(curvePath);
+    curve.append(curveHeader());
+    runner.start();
+  }
+  std::size_t rowsWritten = options.resume ? runner.log().rows.size() : 0;
+  auto writeRows = [&] {
+    const RunLog& log = runner.log();
+    for (; rowsWritten < log.rows.size(); ++rowsWritten)
+      curve.append(curveRow(test.protocol, log, rowsWritten));
+  };
+  auto elapsed = [&] {
+    return saved.wallSeconds + std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  auto lastCheckpoint = [&] {
+    return test.checkpoint.empty()
+               ? std::string("no checkpoint was written")
+               : fmt::format("the last checkpoint is {} (step {}): resume from it with --resume",
+                             test.checkpoint.string(), test.checkpointStep);
+  };
+  auto writeCheckpoint = [&] {
+    curve.sync();
+    CheckpointOutputs now{curve.length(), curve.hash(), {}, {}, elapsed(), saved.initialTimeStep};
+    if (snapshots) {
+      now.spheres = snapshots->sphereEntries();
+      now.interactions = snapshots->interactionEntries();
+    }
+    try {
+      replaceKeepingPrevious(checkpointFile(dir), checkpointBytes(identity, sim, runner, now));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(
+          fmt::format("the checkpoint at step {} was not written ({})", sim.steps(), e.what()));
+    }
+    test.checkpoint = checkpointFile(dir);
+    test.checkpointStep = sim.steps();
+    say(fmt::format("checkpoint at step {}: {}", sim.steps(), test.checkpoint.string()));
+  };
+
+  // the steps: rows appended as they are recorded, checkpoints when due
+  try {
+    writeRows();
+    auto due = Clock::now() + std::chrono::duration<double>(c.checkpointInterval);
+    while (!runner.done()) {
+      runner.advance();
+      writeRows();
+      if (runner.done()) break;
+      const bool stop =
+          stopRequest.requested() || (options.stopAtStep > 0 && sim.steps() == options.stopAtStep);
+      if (stop || (c.checkpointInterval > 0 && Clock::now() >= due)) {
+        writeCheckpoint();
+        due = Clock::now() + std::chrono::duration<double>(c.checkpointInterval);
+      }
+      if (stop) {
+        test.interrupted = true;
+        test.signal = stopRequest.signal();
+        test.log = runner.log();
+        return test;
+      }
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}; {}", e.what(), lastCheckpoint()));
+  }
+  test.log = std::move(runner.log());
   test.results = analyse(test.protocol, test.log);
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  const double wall = elapsed();
 
   nlohmann::ordered_json& summary = test.summary;
   summary = resultsJson(test.protocol, test.log, test.results);
@@ -96,7 +227,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["n_links"] = sim.initialLinks();
   summary["interaction_range"] = material.interaction_range;
   summary["mean_links"] = 2.0 * double(sim.initialLinks()) / double(sample.size());
-  summary["dt"] = dt0;
+  summary["dt"] = saved.initialTimeStep;
   summary["dt_final"] = sim.timeStep();
   summary["critical_dt"] = sim.criticalTimeStep();
   summary["time_step_reductions"] = sim.timeStepReductions();
@@ -107,11 +238,12 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["threads"] = omp_get_max_threads();
   summary["broken_links"] = sim.brokenLinks();
   summary["snapshots"] = snapshots ? snapshots->taken() : 0;
-  summary["state_hash"] = fmt::format("{:016x}", stateHash(sim.particles));
+  summary["state_hash"] = fmt::format("{:016x}", stateHash(sim));
 
-  // everything is in memory: every file goes to a temporary first, and the set is renamed
+  // the curve is whole; the other files go to temporaries first, and the set is renamed
   // only once all are written (the sample file is the same bits for the same config)
-  std::filesystem::create_directories(dir);
+  curve.sync();
+  curve.close();
   std::string sampleFile = c.sampleFile.string();
   if (c.pack) {
     sampleFile = (dir / "sample.sample").string();
@@ -123,13 +255,14 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
                                std::filesystem::absolute(sampleFile).string(), slice.position,
                                slice.thickness)
            << "\n";
-  AtomicFile resolvedFile(dir / "config.resolved.toml"), curveFile(dir / "curve.csv"),
-      summaryFile(dir / "summary.json");
+  AtomicFile resolvedFile(dir / "config.resolved.toml"), summaryFile(dir / "summary.json");
   resolvedFile.stream() << resolved.str();
-  curveFile.stream() << curveCsv(test.protocol, test.log);
   summaryFile.stream() << summary.dump(2) << "\n";
-  for (AtomicFile* f : {&curveFile, &summaryFile, &resolvedFile}) f->close();
-  for (AtomicFile* f : {&curveFile, &summaryFile, &resolvedFile}) f->commit();
+  for (AtomicFile* f : {&summaryFile, &resolvedFile}) f->close();
+  for (AtomicFile* f : {&summaryFile, &resolvedFile}) f->commit();
+  // the test is done: its checkpoints have nothing more to give
+  removeCheckpoints(dir);
+  test.checkpoint.clear();
   // the results stand without their plots: a plotting failure is a warning
   if (options.plot) try {
       plotRun(dir.string());
@@ -146,6 +279,14 @@ std::string maxStepsMessage(const LabTest& test) {
       "stage {}/{} \"{}\" reached protocol.max_steps = {} before its stop test; the results so "
       "far are written",
       k + 1, test.protocol.stages.size(), name, test.protocol.config.max_steps);
+}
+
+std::string interruptedMessage(const LabTest& test) {
+  const std::string by = test.signal ? signalName(test.signal) : std::string("a planned stop");
+  return fmt::format(
+      "stopped by {} at step {}, checkpoint {} written; continue with demcrete run CONFIG --out "
+      "DIR --resume",
+      by, test.checkpointStep, test.checkpoint.string());
 }
 
 }  // namespace demcrete

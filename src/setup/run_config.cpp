@@ -75,6 +75,8 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
       c.slicePosition = r.quantity("slice_position", Dimension::length, 0, anyFinite());
     if (r.has("slice_thickness"))
       c.sliceThickness = r.quantity("slice_thickness", Dimension::length, 0, positive());
+    c.checkpointInterval =
+        r.quantity("checkpoint_interval", Dimension::time, c.checkpointInterval, nonNegative());
     r.finish();
   }
   top.finish();
@@ -99,7 +101,8 @@ toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string
   toml::table output{{"snapshots", c.snapshots},
                      {"snapshot_interval", c.snapshotInterval},
                      {"slice_axis", c.sliceAxis < 0 ? std::string("none")
-                                                    : std::string(1, char('x' + c.sliceAxis))}};
+                                                    : std::string(1, char('x' + c.sliceAxis))},
+                     {"checkpoint_interval", c.checkpointInterval}};
   if (c.sliceAxis >= 0) {
     output.insert("slice_position", slicePosition);
     output.insert("slice_thickness", sliceThickness);

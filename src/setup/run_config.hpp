@@ -14,7 +14,9 @@
 //                R_max: the interior strain's spheres lie farther from every plate)
 //   [output]     snapshots (true: ParaView files at the start and at each stage's end),
 //                snapshot_interval (0 steps: no others), slice_axis ("none" | "x" | "y" |
-//                "z"), slice_position (the box's centre), slice_thickness (2 R_max)
+//                "z"), slice_position (the box's centre), slice_thickness (2 R_max),
+//                checkpoint_interval ("300 s" of wall time between checkpoints; 0: only on
+//                SIGINT, SIGTERM and a planned stop; docs/RELIABILITY.md)
 // Unknown tables and keys are ConfigErrors naming the key, the value and what is allowed.
 #include <cstdint>
 #include <filesystem>
@@ -63,6 +65,7 @@ struct RunConfig {
   std::int64_t snapshotInterval = 0;
   int sliceAxis = -1;                                   // -1: none
   std::optional<double> slicePosition, sliceThickness;  // [m]; absent: from the sample
+  double checkpointInterval = 300;                      // wall time [s]; 0: none but on stops
 };
 
 RunConfig readRunConfig(const std::filesystem::path& file);

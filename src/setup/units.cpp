@@ -39,6 +39,8 @@ constexpr std::array units{
     Unit{"s", Dimension::time, 1.0},
     Unit{"ms", Dimension::time, 1e-3},
     Unit{"us", Dimension::time, 1e-6},
+    Unit{"min", Dimension::time, 60.0},
+    Unit{"h", Dimension::time, 3600.0},
     Unit{"1/s", Dimension::rate, 1.0},
     Unit{"Pa/s", Dimension::stressRate, 1.0},
     Unit{"MPa/s", Dimension::stressRate, 1e6},

@@ -1,0 +1,251 @@
+#include "protocol/run_checkpoint.hpp"
+
+#include <link.h>
+
+#include <cstdint>
+#include <cstring>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "core/hash.hpp"
+#include "record/durable_file.hpp"
+
+namespace demcrete {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> sectionNames() {
+  std::vector<std::string> names = {"identity"};
+  for (const std::string& s : Simulation::stateSections()) names.push_back(s);
+  for (const std::string& s : ProtocolRunner::stateSections()) names.push_back(s);
+  names.push_back("outputs");
+  return names;
+}
+
+template <class T>
+std::uint64_t hashBits(T v, std::uint64_t h) {
+  char bytes[sizeof v];
+  std::memcpy(bytes, &v, sizeof v);
+  return fnv1a(std::string_view(bytes, sizeof v), h);
+}
+
+// the file of the loaded object (the executable or a shared module) whose code holds `address`
+struct CodeSearch {
+  std::uintptr_t address = 0;
+  std::string file;
+  bool found = false;
+};
+
+int findCode(dl_phdr_info* info, std::size_t, void* data) {
+  auto* search = static_cast<CodeSearch*>(data);
+  for (int k = 0; k < info->dlpi_phnum; ++k) {
+    const ElfW(Phdr)& segment = info->dlpi_phdr[k];
+    if (segment.p_type != PT_LOAD) continue;
+    const std::uintptr_t lo = info->dlpi_addr + segment.p_vaddr;
+    if (search->address >= lo && search->address < lo + segment.p_memsz) {
+      search->file = info->dlpi_name ? info->dlpi_name : "";
+      search->found = true;
+      return 1;
+    }
+  }
+  return 0;
+}
+
+fs::path codeFile() {
+  CodeSearch search;
+  search.address = reinterpret_cast<std::uintptr_t>(&findCode);
+  dl_iterate_phdr(findCode, &search);
+  // the executable itself has no name in the list
+  if (!search.found || search.file.empty()) return "/proc/self/exe";
+  return search.file;
+}
+
+std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
+
+// "" when it fits, else what differs
+std::string mismatch(const RunIdentity& found, const RunIdentity& expected) {
+  auto differs = [](const char* what, std::uint64_t a, std::uint64_t b) {
+    return fmt::format("written for another {} (its hash {}, this run's {})", what, hex(a), hex(b));
+  };
+  if (found.config != expected.config) return differs("config", found.config, expected.config);
+  if (found.sample != expected.sample) return differs("sample", found.sample, expected.sample);
+  if (found.build != expected.build)
+    return differs("build of demcrete", found.build, expected.build);
+  return "";
+}
+
+void writeEntries(ByteWriter& w, const Snapshots::Entries& entries) {
+  w.list(entries, [&](const std::pair<double, std::string>& e) {
+    w.f64(e.first);
+    w.text(e.second);
+  });
+}
+
+Snapshots::Entries readEntries(ByteReader& r) {
+  return r.list<std::pair<double, std::string>>(16, [&] {
+    const double time = r.f64();
+    std::string file = r.text();
+    // a snapshot file of the run's own folder, as Snapshots names them
+    if (file.find("..") != std::string::npos || file.empty() || file.front() == '/')
+      r.fail(fmt::format("snapshot file \"{}\": not in the run's folder", file));
+    return std::pair{time, file};
+  });
+}
+
+}  // namespace
+
+std::uint64_t sampleHash(const Sample& s) {
+  std::uint64_t h = fnvOffset;
+  for (const Vec3* v : {&s.box.lo, &s.box.hi})
+    for (double x : {v->x, v->y, v->z}) h = hashBits(x, h);
+  h = hashBits(s.seed, h);
+  h = hashBits(std::uint64_t(s.size()), h);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (double x : {s.position[i].x, s.position[i].y, s.position[i].z}) h = hashBits(x, h);
+    h = hashBits(s.radius[i], h);
+  }
+  return h;
+}
+
+std::uint64_t programHash(const fs::path& program) { return fnv1a(readWholeFile(program)); }
+
+std::uint64_t buildHash() {
+  static const std::uint64_t hash = programHash(codeFile());
+  return hash;
+}
+
+fs::path checkpointFile(const fs::path& dir) { return dir / "checkpoint"; }
+
+std::string checkpointBytes(const RunIdentity& identity, const Simulation& sim,
+                            const ProtocolRunner& runner, const CheckpointOutputs& outputs) {
+  SectionWriter sections;
+  ByteWriter& id = sections.add("identity");
+  id.u64(identity.config);
+  id.u64(identity.sample);
+  id.u64(identity.build);
+  id.i64(sim.steps());
+  id.f64(sim.time());
+  sim.writeState(sections);
+  runner.writeState(sections);
+  ByteWriter& out = sections.add("outputs");
+  out.u64(outputs.curveLength);
+  out.u64(outputs.curveHash);
+  writeEntries(out, outputs.spheres);
+  writeEntries(out, outputs.interactions);
+  out.f64(outputs.wallSeconds);
+  out.f64(outputs.initialTimeStep);
+  return sections.file(checkpointMagic, checkpointVersion);
+}
+
+CheckpointReader::CheckpointReader(std::string_view bytes, bool checksums)
+    : sections_(bytes, checkpointMagic, checkpointVersion, sectionNames(), checksums) {
+  ByteReader id = sections_.next("identity");
+  identity_.config = id.u64();
+  identity_.sample = id.u64();
+  identity_.build = id.u64();
+  step_ = id.i64();
+  time_ = id.f64();
+  id.finish();
+}
+
+void CheckpointReader::restore(Simulation& sim, ProtocolRunner& runner,
+                               CheckpointOutputs& outputs) {
+  sim.readState(sections_);
+  if (sim.steps() != step_)
+    throw FormatError(
+        fmt::format("section 2 \"time loop\": step {}; the identity says {}", sim.steps(), step_));
+  runner.readState(sections_);
+  ByteReader out = sections_.next("outputs");
+  outputs.curveLength = out.u64();
+  outputs.curveHash = out.u64();
+  outputs.spheres = readEntries(out);
+  outputs.interactions = readEntries(out);
+  outputs.wallSeconds = out.f64();
+  outputs.initialTimeStep = out.f64();
+  out.finish();
+}
+
+Resumed resumeCheckpoint(const fs::path& dir, const RunIdentity& identity, Simulation& sim,
+                         ProtocolRunner& runner, CheckpointOutputs& outputs) {
+  const fs::path main = checkpointFile(dir), previous = previousOf(main);
+  std::vector<std::string> problems;
+  for (const fs::path& file : {main, previous}) {
+    std::error_code error;
+    if (!fs::exists(file, error)) {
+      if (file == main) problems.push_back(fmt::format("{}: missing", file.string()));
+      continue;
+    }
+    try {
+      const std::string bytes = readWholeFile(file);
+      CheckpointReader reader(bytes);
+      // another config, sample or build: refused, whatever the previous one holds
+      if (const std::string why = mismatch(reader.identity(), identity); !why.empty())
+        throw CheckpointError(fmt::format(
+            "{}: section 1 \"identity\": {}; resume with the config, sample and build it was "
+            "written with, or run without --resume",
+            file.string(), why));
+      reader.restore(sim, runner, outputs);
+      Resumed r{file, reader.step(), {}};
+      if (file == previous)
+        r.warnings.push_back(fmt::format("{}; resumed from {} (step {}) instead", problems.front(),
+                                         previous.string(), reader.step()));
+      return r;
+    } catch (const FormatError& e) {
+      problems.push_back(fmt::format("{}: {}", file.string(), e.what()));
+    } catch (const CheckpointError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // unreadable
+      problems.push_back(e.what());
+    }
+  }
+  if (problems.size() == 1 && problems.front() == fmt::format("{}: missing", main.string()))
+    throw CheckpointError(fmt::format(
+        "{}: no checkpoint to resume from; run without --resume to start the test", dir.string()));
+  std::string all;
+  for (const std::string& p : problems) all += (all.empty() ? "" : "; ") + p;
+  throw CheckpointError(all + "; nothing run");
+}
+
+CheckpointInfo inspectCheckpoint(const fs::path& dir, const RunIdentity& identity) {
+  CheckpointInfo info;
+  const fs::path main = checkpointFile(dir);
+  for (const fs::path& file : {main, previousOf(main)}) {
+    std::error_code error;
+    if (!fs::exists(file, error)) continue;
+    info.found = true;
+    try {
+      const std::string bytes = readWholeFile(file);
+      const CheckpointReader reader(bytes);
+      info.problem = mismatch(reader.identity(), identity);
+      info.usable = info.problem.empty();
+      info.step = reader.step();
+      return info;  // whole: the run would resume from it, or refuse it
+    } catch (const std::runtime_error& e) {
+      info.problem = e.what();
+    }
+  }
+  return info;
+}
+
+void removeCheckpoints(const fs::path& dir) {
+  std::error_code ignored;
+  fs::remove(checkpointFile(dir), ignored);
+  fs::remove(previousOf(checkpointFile(dir)), ignored);
+}
+
+void removeStaleTemporaries(const fs::path& dir) {
+  static const std::regex temporary(R"(.*\.tmp[0-9]+)");
+  for (const fs::path& folder : {dir, dir / "snapshots"}) {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(folder, error)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.is_regular_file(error) && std::regex_match(name, temporary))
+        fs::remove(entry.path(), error);
+    }
+  }
+}
+
+}  // namespace demcrete

@@ -1,0 +1,28 @@
+#pragma once
+// StopRequest: while one lives, the first SIGINT or SIGTERM does not kill the process but
+// asks the lab test to stop at the end of its current step (it writes a checkpoint and
+// returns; `demcrete run` exits with status 4); the signal's default action comes back at
+// once, so a second one kills. SIGXFSZ is ignored meanwhile, so that a file size limit
+// (ulimit -f) makes a write fail with an error rather than kill the process. The old
+// dispositions come back when it goes.
+#include <csignal>
+
+namespace demcrete {
+
+class StopRequest {
+ public:
+  explicit StopRequest(bool handleSignals = true);
+  ~StopRequest();
+  StopRequest(const StopRequest&) = delete;
+  StopRequest& operator=(const StopRequest&) = delete;
+
+  bool requested() const;
+  int signal() const;  // SIGINT or SIGTERM; 0 before any
+
+ private:
+  bool handling_;
+  struct sigaction oldInt_ {
+  }, oldTerm_{}, oldFileSize_{};
+};
+
+}  // namespace demcrete
