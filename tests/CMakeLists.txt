@@ -42,9 +42,12 @@ demcrete_test(calibrate_tests unit
   unit/calibrate/calibration_stages_test.cpp
 )
 
+demcrete_test(checkpoint_tests unit protocol/checkpoint_file_test.cpp)
+
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp)
+  demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp
+                protocol/checkpoint_test.cpp)
 endif()
 
 # the command-line scripts: each gets the binary and the source folder

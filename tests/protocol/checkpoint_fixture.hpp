@@ -1,0 +1,90 @@
+#pragma once
+// A lab test in memory, set up as runLabTest sets one up (protocol/lab_test.cpp) but with
+// no files: a simulation in its six plates and a runner, which can be stepped to any step,
+// checkpointed to bytes and restored from them in a fresh object, as a new process would.
+#include <memory>
+#include <string>
+
+#include "lab_test_fixture.hpp"
+#include "protocol/run_checkpoint.hpp"
+#include "protocol/run_outputs.hpp"
+#include "setup/protocol_config.hpp"
+#include "setup/run_config.hpp"
+#include "sim/state_hash.hpp"
+
+namespace demcrete::test {
+
+inline Material withRange(Material m, const Sample& sample) {
+  m.interaction_range = interactionRangeFor(sample, 12);
+  return m;
+}
+
+class LabInMemory {
+ public:
+  LabInMemory(const ProtocolConfig& config, const Material& m, const Sample& sample,
+              std::int64_t recordInterval = 20)
+      : protocol_(buildProtocol(config)), sim_(sample, withRange(m, sample), labTestSimulation()) {
+    sim_.addBoxPlates(sample.box, 0.0, m.platen_friction, 1);
+    const double rMax = *std::max_element(sample.radius.begin(), sample.radius.end());
+    settings_.recordInterval = recordInterval;
+    settings_.interiorMargin = 2 * rMax;
+    settings_.heldLayer = 2 * rMax;
+    runner_ = std::make_unique<ProtocolRunner>(sim_, protocol_, settings_);
+  }
+
+  Simulation& sim() { return sim_; }
+  ProtocolRunner& runner() { return *runner_; }
+  const Protocol& protocol() const { return protocol_; }
+
+  void start() { runner_->start(); }
+  // steps until `step` (or the end)
+  void runTo(std::int64_t step) {
+    while (!runner_->done() && sim_.steps() < step) runner_->advance();
+  }
+  void runToEnd() {
+    while (!runner_->done()) runner_->advance();
+  }
+
+  std::string checkpoint() const { return checkpointBytes(identity_, sim_, *runner_, outputs_); }
+  void resume(const std::string& bytes) {
+    CheckpointReader reader(bytes);
+    reader.restore(sim_, *runner_, outputs_);
+  }
+
+  std::uint64_t hash() const { return stateHash(sim_); }
+  std::string curve() const { return curveCsv(protocol_, runner_->log()); }
+
+ private:
+  Protocol protocol_;
+  Simulation sim_;
+  RunSettings settings_;
+  std::unique_ptr<ProtocolRunner> runner_;
+  RunIdentity identity_{1, 2, 3};
+  CheckpointOutputs outputs_;
+};
+
+inline ProtocolConfig protocolFromToml(const std::string& text) {
+  const toml::table t = toml::parse(text);
+  return readProtocolTable(t["protocol"].as_table());
+}
+
+// the four tests of the split-run checks, on the 300-sphere pack, each about a second
+inline ProtocolConfig hydrostaticTest() {
+  return protocolFromToml(
+      "[protocol]\ntype = \"hydrostatic\"\np_max = \"50 MPa\"\npressure_rate = \"200 GPa/s\"\n");
+}
+inline ProtocolConfig triaxialTest() {
+  return protocolFromToml(
+      "[protocol]\ntype = \"triaxial\"\nconfinement = \"10 MPa\"\naxial_strain_limit = "
+      "0.002\nstrain_rate = \"8 1/s\"\nunbalanced_max = 0.01\n");
+}
+inline ProtocolConfig tensionTest() {
+  return protocolFromToml("[protocol]\ntype = \"uniaxial-tension\"\nstrain_rate = \"2 1/s\"\n");
+}
+inline ProtocolConfig compactionTest() {
+  return protocolFromToml(
+      "[protocol]\ntype = \"hydrostatic\"\np_max = \"150 MPa\"\npressure_rate = \"400 "
+      "GPa/s\"\nunload = true\n");
+}
+
+}  // namespace demcrete::test
