@@ -60,7 +60,7 @@ endfunction()
 add_test(NAME architecture.floors COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/floors_check.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(architecture.floors PROPERTIES LABELS unit)
-foreach(name law pack bench run paths campaign)
+foreach(name law pack bench run paths campaign checkpoint)
   demcrete_cli_test(${name})
 endforeach()
 

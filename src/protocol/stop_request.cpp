@@ -1,5 +1,7 @@
 #include "protocol/stop_request.hpp"
 
+#include <utility>
+
 namespace demcrete {
 
 namespace {
@@ -17,13 +19,16 @@ StopRequest::StopRequest(bool handleSignals) : handling_(handleSignals) {
   sigemptyset(&ignore.sa_mask);
   sigaction(SIGXFSZ, &ignore, &oldFileSize_);
   if (!handling_) return;
-  // SA_RESETHAND: the default action is back for the next one
+  // SA_RESETHAND: the default action is back for the next one; a signal ignored when the
+  // process started (a background job of a script) stays ignored
   struct sigaction note {};
   note.sa_handler = noteStop;
   note.sa_flags = SA_RESETHAND;
   sigemptyset(&note.sa_mask);
-  sigaction(SIGINT, &note, &oldInt_);
-  sigaction(SIGTERM, &note, &oldTerm_);
+  for (auto [signal, old] : {std::pair{SIGINT, &oldInt_}, std::pair{SIGTERM, &oldTerm_}}) {
+    sigaction(signal, nullptr, old);
+    if (old->sa_handler != SIG_IGN) sigaction(signal, &note, nullptr);
+  }
 }
 
 StopRequest::~StopRequest() {
