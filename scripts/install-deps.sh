@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config clang-format clang libomp-dev
+  libclang-rt-14-dev  # libFuzzer and the sanitizers' runtimes for clang 14 (tests/fuzz)
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libnlopt-cxx-dev
   python3-numpy python3-matplotlib

@@ -43,6 +43,7 @@ demcrete_test(calibrate_tests unit
 )
 
 demcrete_test(checkpoint_tests unit protocol/checkpoint_file_test.cpp)
+add_subdirectory(fuzz)
 
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
