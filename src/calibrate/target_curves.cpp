@@ -157,6 +157,11 @@ Transition triaxialTransition(const CurveTable& t) {
                             conf = t.column("confinement");
   Transition r;
   r.confinement = *std::max_element(conf.begin(), conf.end());
+  // with no confinement >= 0 no row would start the deviatoric phase (found by fuzzing)
+  if (!(r.confinement >= 0))
+    throw ConfigError(fmt::format(
+        "triaxial curve: its highest confinement is {} Pa; allowed: >= 0 (compression positive)",
+        r.confinement));
   std::size_t first = 0;
   while (first < conf.size() && conf[first] < 0.99 * r.confinement) ++first;
   std::size_t most = first;

@@ -24,6 +24,7 @@ constexpr std::string_view endMarker = "end";
 constexpr int yadeColumns = 5;           // x y z r clumpId
 constexpr long yadeUnclumped = -1;       // YADE's clumpId of a sphere in no clump
 constexpr std::size_t quoteLength = 60;  // longest piece of a bad line quoted in a message
+constexpr std::size_t minRowBytes = 8;   // the shortest sphere row: "0 0 0 1\n"
 
 std::vector<std::string_view> words(std::string_view line) {
   std::vector<std::string_view> out;
@@ -151,10 +152,17 @@ Sample readSample(const std::filesystem::path& file) {
   w = header(in, line, "count", 1, "N");
   const auto count = number<std::size_t>(w[0]);
   if (!count) in.failHere(fmt::format("count {} is not an integer >= 0", w[0]));
+  // checked against the file's size before anything is allocated
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+  if (!error && *count > bytes / minRowBytes)
+    in.failHere(fmt::format(
+        "count {}: more spheres than the file's {} bytes can hold (truncated, or a wrong count)",
+        *count, bytes));
 
   // the spheres, then the end marker
-  sample.position.reserve(*count);
-  sample.radius.reserve(*count);
+  sample.position.reserve(error ? 0 : *count);
+  sample.radius.reserve(error ? 0 : *count);
   while (sample.size() < *count) {
     if (!in.next(line))
       in.fail(fmt::format("truncated: {} of the {} spheres of 'count', then the end of the file",

@@ -1,5 +1,6 @@
 #include "setup/stage_table.hpp"
 
+#include <cstdint>
 #include <string>
 
 #include <fmt/format.h>
@@ -195,6 +196,8 @@ auto located(const std::string& where, F&& read) {
 }  // namespace
 
 std::vector<Stage> readStages(const toml::array& entries, double modulusStrain) {
+  // a path of more stages than this is a mistake, not a test [stages]
+  constexpr std::uint64_t maxStages = 100000;
   std::vector<Stage> stages;
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const toml::table* t = entries.get(k)->as_table();
@@ -222,6 +225,11 @@ std::vector<Stage> readStages(const toml::array& entries, double modulusStrain) 
       throw ConfigError(fmt::format(
           "{}: repeat = {} without stages; allowed: its stages as [[protocol.stage.stages]]", entry,
           repeat));
+    // bounded before anything is expanded (found by fuzzing: a billion repetitions)
+    if (std::uint64_t(repeat) * group->size() + stages.size() > maxStages)
+      throw ConfigError(
+          fmt::format("{}: repeat = {} of {} stages: more than {} stages in all; allowed: fewer",
+                      entry, repeat, group->size(), maxStages));
     for (std::int64_t i = 0; i < repeat; ++i)
       for (std::size_t j = 0; j < group->size(); ++j) {
         const std::string inner =

@@ -6,6 +6,7 @@
 
 #include "../setup/config_errors.hpp"
 #include "calibrate/target_curves.hpp"
+#include "setup/config_reader.hpp"
 
 namespace demcrete {
 namespace {
@@ -75,6 +76,9 @@ TEST(TargetCurves, TransitionIsTheHighestEvOfTheDeviatoricPhase) {
   // still contracting at the end: not found
   t.rows.pop_back();
   EXPECT_FALSE(triaxialTransition(t).found);
+  // no confinement >= 0: refused, not read past the end (found by fuzzing)
+  const CurveTable pulled{{"eps1", "eps2", "s1", "confinement"}, {{0, 0, 1, -5}, {0.1, 0, 2, -6}}};
+  EXPECT_THROW(triaxialTransition(pulled), ConfigError);
 }
 
 }  // namespace

@@ -191,6 +191,12 @@ const std::string head = "[protocol]\ntype = \"path\"\n[[protocol.stage]]\nname 
 
 TEST(PathConfig, BadInput) {
   expectError("[protocol]\ntype = \"path\"\n", {"protocol.stage is missing"});
+  // a billion repetitions are refused before they are expanded (found by fuzzing)
+  expectError(
+      "[protocol]\ntype = \"path\"\n[[protocol.stage]]\nrepeat = 1000000000\n"
+      "[[protocol.stage.stages]]\naxial = { fixed = true }\nlateral = { fixed = true }\n"
+      "until = { steps = 1 }\n",
+      {"protocol stage 1", "repeat = 1000000000 of 1 stages", "more than 100000 stages"});
   // a stage without a stop test
   expectError(head + "axial = { fixed = true }\nlateral = { fixed = true }\n",
               {"protocol stage 1 \"squeeze\"", "until is missing"});

@@ -129,6 +129,9 @@ TEST(SampleFile, RefusesTruncatedFiles) {
   expectRefused(header + "count 3\n" + rows.substr(0, 24), {"truncated", "inside sphere 2 of 3"});
   expectRefused(header, {"truncated", "'count'"});
   expectRefused("", {"empty file"});
+  // a count the file cannot hold is refused before anything is allocated (found by fuzzing)
+  expectRefused(header + "count 400752821041379330\n" + rows,
+                {"count 400752821041379330", "more spheres than the file's", "bytes can hold"});
 }
 
 TEST(SampleFile, RefusesOtherVersionsAndFormats) {
