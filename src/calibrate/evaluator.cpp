@@ -7,8 +7,13 @@
 #include <fmt/format.h>
 
 #include "launch/child_runs.hpp"
+#include "protocol/lab_test.hpp"
+#include "protocol/run_checkpoint.hpp"
 #include "record/atomic_file.hpp"
+#include "record/durable_file.hpp"
 #include "setup/material_config.hpp"
+#include "setup/run_config.hpp"
+#include "setup/sample_file.hpp"
 
 namespace demcrete {
 
@@ -47,6 +52,7 @@ Evaluator::Evaluator(const CalibrationConfig& c, fs::path dir, int jobs, Launche
 void Evaluator::useSample(const fs::path& file, double meanLinks) {
   sampleFile_ = fs::absolute(file);
   sampleHash_ = fnv1a(fileText(sampleFile_));
+  sample_ = readSample(sampleFile_);
   meanLinks_ = meanLinks;
 }
 
@@ -54,6 +60,7 @@ std::vector<TestOutcome> Evaluator::run(const std::vector<Job>& jobs, std::vecto
                                         std::vector<std::string>& folders, double& wall) {
   std::vector<ChildRun> children;
   std::vector<std::size_t> childJob;
+  std::vector<bool> resume;
   cached.assign(jobs.size(), false);
   folders.assign(jobs.size(), "");
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -76,6 +83,8 @@ std::vector<TestOutcome> Evaluator::run(const std::vector<Job>& jobs, std::vecto
     child.stderrFile = folder / "run.log";
     children.push_back(child);
     childJob.push_back(i);
+    resume.push_back(resumable(folder, text));
+    if (resume.back() && log_) log_(fmt::format("{} resumes from its checkpoint", name));
   }
   const bool slurm = launcher_.kind == LauncherKind::slurm;
   const LaunchPlan plan = planRuns(launcher_, children.size(), slurm ? jobs_ : cores_, cores_);
@@ -84,6 +93,7 @@ std::vector<TestOutcome> Evaluator::run(const std::vector<Job>& jobs, std::vecto
     children[k].args = {
         program_,        "run",       (folder / "config.toml").string(), "--out",
         folder.string(), "--threads", std::to_string(plan.threads),      "--no-plot"};
+    if (resume[k]) children[k].args.push_back("--resume");
   }
   wall = 0;
   ChildEvents events;
@@ -136,6 +146,17 @@ std::string Evaluator::configText(const Job& job) const {
   std::ostringstream s;
   s << "# a simulation of demcrete calibrate " << c_.file.string() << "\n" << root << "\n";
   return s.str();
+}
+
+bool Evaluator::resumable(const fs::path& folder, const std::string& config) const {
+  if (!fs::exists(checkpointFile(folder)) && !fs::exists(previousOf(checkpointFile(folder))))
+    return false;
+  try {
+    const RunConfig c = readRunTable(toml::parse(config), folder);
+    return inspectCheckpoint(folder, labTestIdentity(c, sample_, programHash_)).usable;
+  } catch (const std::exception&) {  // the run itself will say what is wrong
+    return false;
+  }
 }
 
 bool Evaluator::interactionRangeGiven() const {

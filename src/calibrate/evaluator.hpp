@@ -2,7 +2,9 @@
 // The calibration's simulations (calibrate/calibration.hpp): each a `demcrete run` process
 // in DIR/evaluations/TEST-HASH/, HASH of its config, its sample's bytes and the program's
 // bytes; a folder with a summary.json is done, so a calibration run again (after an
-// interruption) takes those from disk and goes on from where it stopped. The runs of one
+// interruption) takes those from disk and goes on from where it stopped; a folder with a
+// checkpoint and no summary.json is a run killed on the way: it resumes from the checkpoint
+// (`demcrete run --resume`) when that belongs to the same config, sample and build. The runs of one
 // batch go in parallel, the cores shared among them, or through Slurm as one job array
 // (launch/launcher.hpp; its script and logs in DIR/slurm/), each on its own CPUs.
 #include <cstdint>
@@ -19,6 +21,7 @@
 #include "core/message_log.hpp"
 #include "launch/launcher.hpp"
 #include "model/material.hpp"
+#include "model/sample.hpp"
 
 namespace demcrete {
 
@@ -53,6 +56,8 @@ class Evaluator {
   toml::table runTable(const Job& job) const;
   std::uint64_t key(const Job& job) const;
   std::string configText(const Job& job) const;
+  // a killed run's folder whose checkpoint the run can resume from
+  bool resumable(const std::filesystem::path& folder, const std::string& config) const;
   bool interactionRangeGiven() const;
 
   const CalibrationConfig& c_;
@@ -63,6 +68,7 @@ class Evaluator {
   std::string program_;
   std::uint64_t programHash_ = 0;
   std::filesystem::path sampleFile_;
+  Sample sample_;
   std::uint64_t sampleHash_ = 0;
   double meanLinks_ = defaultMeanLinks;
 };

@@ -14,7 +14,10 @@
 #include "launch/child_runs.hpp"
 #include "launch/launcher.hpp"
 #include "launch/python_scripts.hpp"
+#include "protocol/lab_test.hpp"
+#include "protocol/run_checkpoint.hpp"
 #include "record/atomic_file.hpp"
+#include "record/durable_file.hpp"
 #include "record/sample_report.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/launcher_config.hpp"
@@ -182,13 +185,14 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
     throw ConfigError("sample is missing; allowed: a [sample] table with file, or a [pack] table");
   }
   // every test's config, checked as `run` will read it, before anything is made or run
+  std::vector<RunConfig> runConfigs;
   for (std::size_t i = 0; i < list.size(); ++i) {
     configs[i].insert("sample", sampleEntry);
     std::ostringstream text;
     text << "# written by demcrete campaign " << file << "\n" << configs[i] << "\n";
     writeFileAtomically(list[i].folder / "config.toml", text.str());
     try {
-      readRunConfig(list[i].folder / "config.toml");
+      runConfigs.push_back(readRunConfig(list[i].folder / "config.toml"));
     } catch (const ConfigError& e) {
       throw ConfigError(fmt::format("test[{}] \"{}\": {}", i, list[i].name, e.what()));
     }
@@ -217,6 +221,24 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
     run.stdoutFile = t.folder / "run.json";
     run.stderrFile = t.folder / "run.log";
     runs.push_back(run);
+  }
+  // a run killed before goes on from its checkpoint, where that belongs to the same config,
+  // sample and build (docs/RELIABILITY.md); another one starts again
+  const std::uint64_t build = programHash(self);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::filesystem::path folder = list[i].folder;
+    if (!fs::exists(checkpointFile(folder)) && !fs::exists(previousOf(checkpointFile(folder))))
+      continue;
+    const CheckpointInfo info =
+        inspectCheckpoint(folder, labTestIdentity(runConfigs[i], sample, build));
+    if (info.usable) {
+      runs[i].args.push_back("--resume");
+      options.log(fmt::format("campaign: {} resumes from its checkpoint at step {}", list[i].name,
+                              info.step));
+    } else {
+      options.log(fmt::format("campaign: {} starts again: its checkpoint is of no use ({})",
+                              list[i].name, info.problem));
+    }
   }
   ChildEvents events;
   events.log = [&](const std::string& line) { options.log("campaign: " + line); };

@@ -10,7 +10,9 @@
 // run config (the examples' paths, without a copy of their stages). Every test's
 // config is checked before the sample is made or anything runs. The runs go through the
 // launcher of the file's [launcher] table and the command line (setup/launcher_config.hpp):
-// local processes, or Slurm jobs (one job array; their files go to DIR/slurm/).
+// local processes, or Slurm jobs (one job array; their files go to DIR/slurm/). Run again
+// after an interruption, a test whose run was killed resumes from its checkpoint when that
+// belongs to the same config, sample and build (docs/RELIABILITY.md); the others run again.
 #include <cstddef>
 #include <filesystem>
 

@@ -4,7 +4,8 @@
 # examples/calibration/; `demcrete calibrate` starts elsewhere (every parameter 20-50 %
 # off) and must reproduce them: E, nu, sigma_c, sigma_t within 2 %, the curve within 3 %
 # RMS of pressure. Then: run again, it resumes from its cache (no simulation) with the same
-# bits; calibrated.toml loads in `demcrete run`; the report loads; bad input is refused.
+# bits, and a simulation killed on the way resumes from its checkpoint; calibrated.toml
+# loads in `demcrete run`; the report loads; bad input is refused.
 # (The lambda stage needs 3 % triaxial tests: the slower example scripts/identifiability.sh.)
 set -u
 bin=$1
@@ -68,6 +69,18 @@ cp "$work/cal/calibration.json" "$work/first.json"
   fail "second calibrate failed: $(tail -3 "$work/again.log")"
 grep -E '\[[0-9.]+ s\]' "$work/again.log" && fail "the second calibration ran simulations"
 grep -q '\[cached\]' "$work/again.log" || fail "no cached evaluations reported"
+cmp -s "$work/first.toml" "$work/cal/calibrated.toml" || fail "calibrated.toml changed on resume"
+
+# a simulation killed on the way resumes from its checkpoint: the same result
+folder=$(dirname "$(ls "$work"/cal/evaluations/*/summary.json | head -1)")
+rm "$folder/summary.json"
+"$bin" run "$folder/config.toml" --out "$folder" --no-plot --stop-at-step 300 > /dev/null 2>&1
+[ $? -eq 4 ] && [ -e "$folder/checkpoint" ] || fail "no checkpoint for the resume"
+"$bin" calibrate "$work/cal.toml" --out "$work/cal" > /dev/null 2> "$work/resume.log" ||
+  fail "third calibrate failed: $(tail -3 "$work/resume.log")"
+grep -q "calibrate: $(basename "$folder") resumes from its checkpoint" "$work/resume.log" ||
+  fail "the killed simulation did not resume: $(grep "$(basename "$folder")" "$work/resume.log")"
+grep -q 'resumed from .*checkpoint at step 300' "$folder/run.log" || fail "no resume in its run.log"
 cmp -s "$work/first.toml" "$work/cal/calibrated.toml" || fail "calibrated.toml changed on resume"
 
 # calibrated.toml as the [material] of a run

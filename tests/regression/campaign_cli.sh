@@ -3,7 +3,8 @@
 # reference curve) and a loading path run from one saved sample as parallel processes;
 # report.html holds every test's plots and stages, the limit states with the loading paths
 # and the reference beside the simulation, and every image loads in headless Chromium (and
-# decodes without it); bad campaigns are refused before anything runs.
+# decodes without it); run again, a killed run resumes from its checkpoint; bad campaigns
+# are refused before anything runs.
 set -u
 bin=$1
 root=$2
@@ -80,6 +81,24 @@ for group in "Results: calibration" "Results: prediction" "Results: tests" "cali
 done
 images=$(report_images "$report") || fail "$images"
 [ "$images" -eq 23 ] || fail "report has $images images, 23 expected (sample, limit states, 4 x 5, reference)"
+
+# run again after an interruption: a killed run resumes from its checkpoint, to the same
+# curve; one whose checkpoint belongs to another config starts again
+cp "$work/out/tension/curve.csv" "$work/tension.curve"
+cp "$work/out/hydrostatic/curve.csv" "$work/hydrostatic.curve"
+"$bin" run "$work/out/tension/config.toml" --out "$work/out/tension" --no-plot \
+  --stop-at-step 700 > /dev/null 2>&1
+[ $? -eq 4 ] || fail "no planned stop in tension"
+"$bin" run "$work/out/triaxial_10/config.toml" --out "$work/out/hydrostatic" --no-plot \
+  --stop-at-step 100 > /dev/null 2>&1
+"$bin" campaign "$work/c.toml" --out "$work/out" > /dev/null 2> "$work/again.log" ||
+  fail "campaign again: $(tail -3 "$work/again.log")"
+grep -q 'campaign: tension resumes from its checkpoint at step 700' "$work/again.log" ||
+  fail "tension did not resume: $(grep tension "$work/again.log")"
+grep -q 'campaign: hydrostatic starts again: its checkpoint is of no use (.*written for another config' \
+  "$work/again.log" || fail "hydrostatic: $(grep hydrostatic "$work/again.log")"
+cmp -s "$work/tension.curve" "$work/out/tension/curve.csv" || fail "resumed tension: another curve"
+cmp -s "$work/hydrostatic.curve" "$work/out/hydrostatic/curve.csv" || fail "hydrostatic: another curve"
 
 # refused before anything runs: a bad protocol key names the test
 sed 's/^confinement = .*/confinement = "10 mm"/' "$work/c.toml" > "$work/bad.toml"
