@@ -98,7 +98,9 @@ int benchCommand(const BenchOptions& o) {
       {"broken_links", sim.brokenLinks()},
       {"contact_rebuilds", sim.detection().rebuilds()},
       {"sample_s", sampleSeconds},
-      {"state_hash", fmt::format("{:016x}", stateHash(sim.particles))},
+      {"state_hash", fmt::format("{:016x}", stateHash(sim))},
+      // positions and spins only: what state_hash was before checkpoints (docs/PERFORMANCE.md)
+      {"particle_hash", fmt::format("{:016x}", stateHash(sim.particles))},
   };
   std::printf("%s\n", report.dump(2).c_str());
   return 0;

@@ -182,15 +182,19 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
       now.spheres = snapshots->sphereEntries();
       now.interactions = snapshots->interactionEntries();
     }
+    const auto begin = Clock::now();
+    const std::string bytes = checkpointBytes(identity, sim, runner, now);
     try {
-      replaceKeepingPrevious(checkpointFile(dir), checkpointBytes(identity, sim, runner, now));
+      replaceKeepingPrevious(checkpointFile(dir), bytes);
     } catch (const std::runtime_error& e) {
       throw std::runtime_error(
           fmt::format("the checkpoint at step {} was not written ({})", sim.steps(), e.what()));
     }
     test.checkpoint = checkpointFile(dir);
     test.checkpointStep = sim.steps();
-    say(fmt::format("checkpoint at step {}: {}", sim.steps(), test.checkpoint.string()));
+    say(fmt::format("checkpoint at step {}: {} ({:.1f} MB in {:.2f} s)", sim.steps(),
+                    test.checkpoint.string(), double(bytes.size()) / 1e6,
+                    std::chrono::duration<double>(Clock::now() - begin).count()));
   };
 
   // the steps: rows appended as they are recorded, checkpoints when due

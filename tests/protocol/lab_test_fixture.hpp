@@ -67,7 +67,7 @@ inline LabRun runLab(const ProtocolConfig& config, Material m, std::int64_t reco
   run.log = runProtocol(sim, protocol, settings);
   run.results = analyse(protocol, run.log);
   run.initialLinks = sim.initialLinks();
-  run.hash = stateHash(sim.particles);
+  run.hash = stateHash(sim);
   return run;
 }
 

@@ -320,7 +320,7 @@ std::uint64_t runHash(int threads) {
   randomMotion(sim, 10.0, 500.0);
   for (int i = 0; i < 400; ++i) sim.step();
   EXPECT_GT(sim.brokenLinks(), 0u);
-  return stateHash(sim.particles);
+  return stateHash(sim);
 }
 
 TEST(Reproducibility, SameRunSameBitsAcrossThreadCounts) {
