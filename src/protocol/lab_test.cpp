@@ -139,7 +139,9 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   removeStaleTemporaries(dir);
   std::error_code ignored;
   if (options.resume) {
+    const auto begin = Clock::now();
     const Resumed resumed = resumeCheckpoint(dir, identity, sim, runner, saved);
+    const double restoring = std::chrono::duration<double>(Clock::now() - begin).count();
     for (const std::string& w : resumed.warnings) {
       test.warnings.push_back(w);
       say("warning: " + w);
@@ -150,7 +152,8 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     if (snapshots) snapshots->restore(saved.spheres, saved.interactions);
     test.checkpoint = resumed.file;
     test.checkpointStep = resumed.step;
-    say(fmt::format("resumed from {} at step {}", resumed.file.string(), resumed.step));
+    say(fmt::format("resumed from {} at step {} (read and restored in {:.2f} s)",
+                    resumed.file.string(), resumed.step, restoring));
   } else {
     // no result of an earlier run in this folder stays beside the new curve
     std::filesystem::remove(dir / "summary.json", ignored);
