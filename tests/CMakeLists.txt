@@ -61,9 +61,14 @@ endfunction()
 add_test(NAME architecture.floors COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/floors_check.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(architecture.floors PROPERTIES LABELS unit)
-foreach(name law pack bench run paths campaign checkpoint)
+foreach(name law pack bench run paths campaign)
   demcrete_cli_test(${name})
 endforeach()
+# checkpoints end to end: dozens of runs, too slow under ASan (the Debug build runs the
+# checkpoint file's tests and the fuzz regression inputs instead)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  demcrete_cli_test(checkpoint)
+endif()
 
 # the identifiability calibration runs about a hundred lab tests (a few minutes): once, in
 # the optimized gcc build (the clang preset turns it off: the same code)
