@@ -33,12 +33,16 @@ add_library(demcrete_lib
   src/detect/incidence.cpp
   src/detect/plate_detection.cpp
   src/sim/simulation.cpp
+  src/sim/simulation_state.cpp
+  src/sim/motion_check.cpp
   src/sim/link_loop.cpp
   src/sim/time_step.cpp
   src/detect/link_detection.cpp
   src/detect/spatial_order.cpp
   src/laws/material_laws.cpp
   src/record/atomic_file.cpp
+  src/record/binary_sections.cpp
+  src/record/durable_file.cpp
   src/record/pair_csv.cpp
   src/record/sample_report.cpp
   src/setup/config_reader.cpp
@@ -60,6 +64,10 @@ add_library(demcrete_lib
   src/setup/protocol_presets.cpp
   src/setup/stage_table.cpp
   src/protocol/runner.cpp
+  src/protocol/runner_state.cpp
+  src/protocol/stage_run.cpp
+  src/protocol/run_checkpoint.cpp
+  src/protocol/stop_request.cpp
   src/protocol/analysis.cpp
   src/protocol/run_outputs.cpp
   src/protocol/snapshots.cpp

@@ -45,10 +45,13 @@ demcrete_test(calibrate_tests unit
 # every config in examples/ reads
 demcrete_test(examples_tests unit unit/examples_test.cpp)
 target_compile_definitions(examples_tests PRIVATE DEMCRETE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+demcrete_test(checkpoint_tests unit protocol/checkpoint_file_test.cpp)
+add_subdirectory(fuzz)
 
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp)
+  demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp
+                protocol/checkpoint_test.cpp)
 endif()
 
 # the command-line scripts: each gets the binary and the source folder
@@ -64,6 +67,11 @@ set_tests_properties(architecture.floors PROPERTIES LABELS unit)
 foreach(name law pack bench run paths golden campaign)
   demcrete_cli_test(${name})
 endforeach()
+# checkpoints end to end: dozens of runs, too slow under ASan (the Debug build runs the
+# checkpoint file's tests and the fuzz regression inputs instead)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  demcrete_cli_test(checkpoint)
+endif()
 
 # the identifiability calibration runs about a hundred lab tests (a few minutes): once, in
 # the optimized gcc build (the clang preset turns it off: the same code)
