@@ -28,6 +28,7 @@ demcrete_test(sample_tests unit
 )
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
+  unit/boundary/axis_control_test.cpp
   unit/setup/config_test.cpp
   unit/setup/run_config_test.cpp
   unit/setup/path_config_test.cpp

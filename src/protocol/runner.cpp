@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "boundary/axis_control.hpp"
+
 namespace demcrete {
 
 namespace {
@@ -32,24 +34,10 @@ struct Ramp {
   }
 };
 
-// the controls of the two plates normal to `axis`; `servoTarget` is the stress a servo
-// goal aims at now
+// the controls of the two plates normal to `axis` (boundary/axis_control.hpp)
 void control(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis, double length0,
              double factor) {
-  for (int n : {2 * axis, 2 * axis + 1}) {
-    PlateControl& c = sim.plateControls[n];
-    sim.plates[n].active = goal.drive != Drive::removed;
-    switch (goal.drive) {
-      case Drive::fixed:
-      case Drive::removed: c = {PlateControl::Mode::fixed, 0}; break;
-      case Drive::strainRate:
-        c = {PlateControl::Mode::velocity, 0.5 * goal.strainRate * factor * length0};
-        break;
-      case Drive::stress:
-      case Drive::hold:
-      case Drive::ratio: c = {PlateControl::Mode::stress, servoTarget}; break;
-    }
-  }
+  controlAxis(sim.plates, sim.plateControls, goal, servoTarget, axis, length0, factor);
 }
 
 double lateralStress(const PlateReading& r) { return 0.5 * (r.stress[1] + r.stress[2]); }
