@@ -183,12 +183,9 @@ std::string whereText(const LauncherSettings& l, int jobs) {
                      l.slurm.partition.empty() ? "" : " in partition " + l.slurm.partition);
 }
 
-}  // namespace
-
-fs::path runCalibration(const fs::path& configFile, const CalibrationOptions& options) {
+fs::path calibrate(const CalibrationConfig& c, const CalibrationOptions& options) {
   const MessageLog& log = options.log;
-  const std::string file = configFile.string();
-  const CalibrationConfig c = readCalibrationConfig(file);
+  const std::string file = c.file.string();
   checkTestProtocols(c);
   checkJobs(options.jobs);
   const int jobs = options.jobs > 0 ? options.jobs : c.jobs;
@@ -316,9 +313,8 @@ fs::path runCalibration(const fs::path& configFile, const CalibrationOptions& op
   return dir / "calibrated.toml";
 }
 
-fs::path makeModelTargets(const fs::path& configFile, const CalibrationOptions& options) {
+fs::path modelTargets(CalibrationConfig c, const CalibrationOptions& options) {
   const MessageLog& log = options.log;
-  CalibrationConfig c = readCalibrationConfig(configFile.string());
   c.targets = Targets{};  // the tests' defaults, not a target's extent
   checkTestProtocols(c);
   checkJobs(options.jobs);
@@ -376,6 +372,26 @@ fs::path makeModelTargets(const fs::path& configFile, const CalibrationOptions& 
   writeFileAtomically(dir / "material.toml", m.str());
   writeFileAtomically(dir / "targets.toml", t.str());
   return dir / "targets.toml";
+}
+
+}  // namespace
+
+fs::path runCalibration(const fs::path& configFile, const CalibrationOptions& options) {
+  return calibrate(readCalibrationConfig(configFile), options);
+}
+
+fs::path runCalibrationTable(const toml::table& root, const fs::path& configDir,
+                             const std::string& source, const CalibrationOptions& options) {
+  return calibrate(readCalibrationTable(root, configDir, source), options);
+}
+
+fs::path makeModelTargets(const fs::path& configFile, const CalibrationOptions& options) {
+  return modelTargets(readCalibrationConfig(configFile), options);
+}
+
+fs::path makeModelTargetsTable(const toml::table& root, const fs::path& configDir,
+                               const std::string& source, const CalibrationOptions& options) {
+  return modelTargets(readCalibrationTable(root, configDir, source), options);
 }
 
 }  // namespace demcrete

@@ -13,6 +13,7 @@
 // [material] as the truth; writes DIR/targets.toml, DIR/hydrostatic.csv,
 // DIR/triaxial.csv and DIR/material.toml, the targets a calibration must then recover.
 #include <filesystem>
+#include <string>
 
 #include <toml++/toml.h>
 
@@ -35,5 +36,16 @@ std::filesystem::path runCalibration(const std::filesystem::path& config,
 // returns DIR/targets.toml
 std::filesystem::path makeModelTargets(const std::filesystem::path& config,
                                        const CalibrationOptions& options);
+
+// the same from a parsed table (a front end's own, e.g. a Python dict): relative paths are
+// taken from `configDir`; `source` names the config in the files written
+std::filesystem::path runCalibrationTable(const toml::table& root,
+                                          const std::filesystem::path& configDir,
+                                          const std::string& source,
+                                          const CalibrationOptions& options);
+std::filesystem::path makeModelTargetsTable(const toml::table& root,
+                                            const std::filesystem::path& configDir,
+                                            const std::string& source,
+                                            const CalibrationOptions& options);
 
 }  // namespace demcrete

@@ -235,11 +235,16 @@ std::vector<std::string> defaultFreeParameters(StageKind k, const Targets& t) {
 }
 
 CalibrationConfig readCalibrationConfig(const fs::path& file) {
-  const toml::table root = parseConfigFile(file.string());
+  const fs::path absolute = fs::absolute(file);
+  return readCalibrationTable(parseConfigFile(file.string()), absolute.parent_path(),
+                              absolute.string());
+}
+
+CalibrationConfig readCalibrationTable(const toml::table& root, const fs::path& dir,
+                                       const std::string& name) {
   TableReader top(root, "");
   CalibrationConfig c;
-  c.file = fs::absolute(file);
-  const fs::path dir = c.file.parent_path();
+  c.file = name;
 
   const SampleSource source = readSampleSource(top.subtable("sample"), top.subtable("pack"), dir);
   if (!source.file.empty()) c.sampleFile = fs::absolute(source.file).lexically_normal();

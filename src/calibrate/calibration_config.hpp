@@ -70,7 +70,7 @@ inline constexpr std::array<const char*, 5> calibrationTestNames{
     "elastic", "compression", "tension", "hydrostatic", "triaxial"};
 
 struct CalibrationConfig {
-  std::filesystem::path file;
+  std::filesystem::path file;  // the config file, absolute (or what names a parsed table)
   std::optional<PackConfig> pack;
   std::filesystem::path sampleFile;  // [sample] file, absolute; empty with [pack]
   double meanLinks = defaultMeanLinks;
@@ -91,6 +91,12 @@ struct CalibrationConfig {
 };
 
 CalibrationConfig readCalibrationConfig(const std::filesystem::path& file);
+
+// the same from a parsed table (a front end's own, e.g. a Python dict): relative paths are
+// taken from `configDir`; `source` names the config in the files written (its `file`)
+CalibrationConfig readCalibrationTable(const toml::table& root,
+                                       const std::filesystem::path& configDir,
+                                       const std::string& source);
 
 // the parameters a stage sets free when the config does not say
 std::vector<std::string> defaultFreeParameters(StageKind k, const Targets& t);

@@ -73,17 +73,20 @@ void checkReference(const fs::path& file, std::size_t i) {
 }  // namespace
 
 CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions& options) {
+  return runCampaignTable(parseConfigFile(campaignFile.string()), campaignFile.parent_path(),
+                          fs::absolute(campaignFile).string(), options);
+}
+
+CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& configDir,
+                                 const std::string& source, const CampaignOptions& options) {
   const int jobs = options.jobs;
   if (jobs < 0)
     throw ConfigError(fmt::format("campaign --jobs = {}: allowed: an integer > 0", jobs));
   const fs::path& dir = options.out;
-  const std::string file = campaignFile.string();
-  const toml::table root = parseConfigFile(file);
   TableReader top(root, "");
   const toml::table* sampleTable = top.subtable("sample");
   const toml::table* pack = top.subtable("pack");
-  const toml::table material =
-      expandMaterialTable(top.subtable("material"), campaignFile.parent_path());
+  const toml::table material = expandMaterialTable(top.subtable("material"), configDir);
   const toml::table* simulation = top.subtable("simulation");
   const toml::table* output = top.subtable("output");
   const toml::array* tests = top.array("test");
@@ -114,7 +117,7 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
                       i, test.name));
     names.insert(test.name);
     if (r.has("reference")) {
-      test.reference = campaignFile.parent_path() / r.text("reference", "");
+      test.reference = configDir / r.text("reference", "");
       if (!fs::exists(test.reference))
         throw ConfigError(
             fmt::format("test[{}].reference = \"{}\": no such file", i, test.reference.string()));
@@ -125,7 +128,7 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
     const toml::table* protocol = r.subtable("protocol");
     toml::table borrowed;  // the [protocol] of another config (protocol_from)
     if (r.has("protocol_from")) {
-      const fs::path from = campaignFile.parent_path() / r.text("protocol_from", "");
+      const fs::path from = configDir / r.text("protocol_from", "");
       if (protocol)
         throw ConfigError(fmt::format(
             "test[{}].protocol_from = \"{}\": given beside [test.protocol]; allowed: one of "
@@ -175,7 +178,7 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
     if (!f || !f->is_string())
       throw ConfigError("sample.file is missing; allowed: the path of a demcrete sample file");
     sampleFile = f->as_string()->get();
-    if (sampleFile.is_relative()) sampleFile = campaignFile.parent_path() / sampleFile;
+    if (sampleFile.is_relative()) sampleFile = configDir / sampleFile;
     sampleFile = fs::absolute(sampleFile);
     sampleEntry.insert_or_assign("file", sampleFile.string());
   } else {
@@ -185,7 +188,7 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
   for (std::size_t i = 0; i < list.size(); ++i) {
     configs[i].insert("sample", sampleEntry);
     std::ostringstream text;
-    text << "# written by demcrete campaign " << file << "\n" << configs[i] << "\n";
+    text << "# written by demcrete campaign " << source << "\n" << configs[i] << "\n";
     writeFileAtomically(list[i].folder / "config.toml", text.str());
     try {
       readRunConfig(list[i].folder / "config.toml");
@@ -243,13 +246,12 @@ CampaignOutcome runCampaign(const fs::path& campaignFile, const CampaignOptions&
 
   // what the report reads
   nlohmann::ordered_json j;
-  j["campaign"] = fs::absolute(campaignFile).string();
+  j["campaign"] = source;
   j["sample"] = sampleEntry["file"].value_or(std::string());
   if (const toml::table* m = root["material"].as_table(); m && m->contains("file"))
-    j["material_file"] =
-        fs::absolute(campaignFile.parent_path() / m->get("file")->value_or(std::string()))
-            .lexically_normal()
-            .string();
+    j["material_file"] = fs::absolute(configDir / m->get("file")->value_or(std::string()))
+                             .lexically_normal()
+                             .string();
   j["launcher"] = launcherName(launcher.kind);
   j["jobs"] = plan.parallel > 0 ? std::min<int>(plan.parallel, int(list.size())) : int(list.size());
   j["threads_per_run"] = threads;

@@ -13,6 +13,7 @@
 // local processes, or Slurm jobs (one job array; their files go to DIR/slurm/).
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 #include <toml++/toml.h>
 
@@ -33,5 +34,11 @@ struct CampaignOutcome {
 };
 
 CampaignOutcome runCampaign(const std::filesystem::path& file, const CampaignOptions& options);
+
+// the same from a parsed table (a front end's own, e.g. a Python dict): relative paths are
+// taken from `configDir`; `source` names the config in the files written (campaign.json,
+// each test's config.toml)
+CampaignOutcome runCampaignTable(const toml::table& root, const std::filesystem::path& configDir,
+                                 const std::string& source, const CampaignOptions& options);
 
 }  // namespace demcrete

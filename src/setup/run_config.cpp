@@ -31,6 +31,21 @@ SampleSource readSampleSource(const toml::table* sample, const toml::table* pack
   return s;
 }
 
+void readSimulationTable(const toml::table& table, RunConfig& c) {
+  TableReader r(table, "simulation");
+  c.simulation.timeStepSafety =
+      r.quantity("time_step_safety", Dimension::none, c.simulation.timeStepSafety,
+                 halfOpen(1e-3, 1.0 + 1e-12));
+  c.simulation.densityScaling = r.flag("density_scaling", c.simulation.densityScaling);
+  c.recordInterval = r.positiveInteger("record_interval", c.recordInterval);
+  c.servo.gain =
+      r.quantity("servo_gain", Dimension::none, c.servo.gain, halfOpen(1e-6, 1.0 + 1e-12));
+  c.servo.maxSpeed = r.quantity("servo_max_speed", Dimension::speed, c.servo.maxSpeed, positive());
+  c.interiorMargin =
+      r.quantity("interior_margin", Dimension::none, c.interiorMargin, nonNegative());
+  r.finish();
+}
+
 RunConfig readRunConfig(const std::filesystem::path& file) {
   return readRunTable(parseConfigFile(file.string()), file.parent_path());
 }
@@ -50,21 +65,7 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
   c.interactionRangeGiven = material.contains("interaction_range");
   c.protocol = readProtocolTable(top.subtable("protocol"));
 
-  if (const toml::table* sim = top.subtable("simulation")) {
-    TableReader r(*sim, "simulation");
-    c.simulation.timeStepSafety =
-        r.quantity("time_step_safety", Dimension::none, c.simulation.timeStepSafety,
-                   halfOpen(1e-3, 1.0 + 1e-12));
-    c.simulation.densityScaling = r.flag("density_scaling", c.simulation.densityScaling);
-    c.recordInterval = r.positiveInteger("record_interval", c.recordInterval);
-    c.servo.gain =
-        r.quantity("servo_gain", Dimension::none, c.servo.gain, halfOpen(1e-6, 1.0 + 1e-12));
-    c.servo.maxSpeed =
-        r.quantity("servo_max_speed", Dimension::speed, c.servo.maxSpeed, positive());
-    c.interiorMargin =
-        r.quantity("interior_margin", Dimension::none, c.interiorMargin, nonNegative());
-    r.finish();
-  }
+  if (const toml::table* sim = top.subtable("simulation")) readSimulationTable(*sim, c);
   if (const toml::table* out = top.subtable("output")) {
     TableReader r(*out, "output");
     c.snapshots = r.flag("snapshots", c.snapshots);

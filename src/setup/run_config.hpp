@@ -71,6 +71,10 @@ RunConfig readRunConfig(const std::filesystem::path& file);
 // (the sample file, a material file) are taken from `configDir`
 RunConfig readRunTable(const toml::table& root, const std::filesystem::path& configDir);
 
+// the [simulation] table into c.simulation, c.servo, c.recordInterval and c.interiorMargin
+// (what a front end that builds its own Simulation reads, the Python module)
+void readSimulationTable(const toml::table& table, RunConfig& c);
+
 // the config with every default filled in; `gamma` is the interaction range used,
 // `sampleFile` where the sample is (read, or saved), and the slice as used
 toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile,
