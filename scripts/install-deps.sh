@@ -7,6 +7,7 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libnlopt-cxx-dev
   python3-numpy python3-matplotlib
+  pybind11-dev python3-pytest   # the Python module (python/) and its tests
   chromium          # the campaign report test loads report.html headless
   slurm-wlm munge   # the Slurm launcher's test runs a one-node cluster (tests/regression/slurm_cli.sh)
 )

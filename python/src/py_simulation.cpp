@@ -1,0 +1,330 @@
+#include "py_simulation.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "arrays.hpp"
+#include "boundary/axis_control.hpp"
+#include "boundary/servo.hpp"
+#include "config_table.hpp"
+#include "detect/link_detection.hpp"
+#include "errors.hpp"
+#include "protocol/run_outputs.hpp"
+#include "setup/config_reader.hpp"
+#include "setup/run_config.hpp"
+
+namespace demcrete::python {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* plateNames[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+
+// a control's kind and its value (SI), read from the keywords of set_axis / set_plate
+struct Goal {
+  enum class Kind { fixed, removed, strainRate, velocity, stress };
+  Kind kind = Kind::fixed;
+  double value = 0;
+};
+
+Goal readGoal(const py::kwargs& keys, const std::string& where, bool axis) {
+  const toml::table table = tableOf(keys, where);
+  TableReader r(table, where);
+  std::vector<Goal> goals;
+  for (const char* flag : {"fixed", "removed"}) {
+    if (!r.has(flag)) continue;
+    if (!r.flag(flag, false))
+      throw ConfigError(fmt::format("{}.{} = false: allowed: true (or another goal)", where, flag));
+    goals.push_back({flag[0] == 'f' ? Goal::Kind::fixed : Goal::Kind::removed, 0});
+  }
+  if (axis && r.has("strain_rate"))
+    goals.push_back(
+        {Goal::Kind::strainRate, r.requiredQuantity("strain_rate", Dimension::rate, anyFinite())});
+  if (r.has("velocity"))
+    goals.push_back(
+        {Goal::Kind::velocity, r.requiredQuantity("velocity", Dimension::speed, anyFinite())});
+  if (r.has("stress"))
+    goals.push_back(
+        {Goal::Kind::stress, r.requiredQuantity("stress", Dimension::stress, anyFinite())});
+  if (axis)
+    r.allow({"fixed", "removed", "strain_rate", "velocity", "stress"});
+  else
+    r.allow({"fixed", "removed", "velocity", "stress"});
+  r.finish();
+  if (goals.size() != 1)
+    throw ConfigError(fmt::format("{}: {} goals given; allowed: exactly one of fixed, removed, {}",
+                                  where, goals.size(),
+                                  axis ? "strain_rate, velocity, stress" : "velocity, stress"));
+  return goals.front();
+}
+
+// a plate control for a goal other than a strain rate
+PlateControl plateControl(const Goal& g) {
+  switch (g.kind) {
+    case Goal::Kind::velocity: return {PlateControl::Mode::velocity, g.value};
+    case Goal::Kind::stress: return {PlateControl::Mode::stress, g.value};
+    default: return {PlateControl::Mode::fixed, 0};
+  }
+}
+
+const char* modeName(PlateControl::Mode m) {
+  switch (m) {
+    case PlateControl::Mode::fixed: return "fixed";
+    case PlateControl::Mode::velocity: return "velocity";
+    case PlateControl::Mode::stress: return "stress";
+  }
+  return "?";
+}
+
+// set while C++ steps with the GIL released
+class Busy {
+ public:
+  explicit Busy(bool& flag) : flag_(flag) { flag_ = true; }
+  ~Busy() { flag_ = false; }
+  Busy(const Busy&) = delete;
+  Busy& operator=(const Busy&) = delete;
+
+ private:
+  bool& flag_;
+};
+
+// curve.csv's value as Python: an int for the counts and the step
+py::object valueOf(const CurveValue& v) {
+  if (v.digits == 0) return py::int_(std::int64_t(v.value));
+  return py::float_(v.value);
+}
+
+}  // namespace
+
+PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, py::handle settings,
+                           double meanLinks, bool plates) {
+  const Sample& s = sample.sample;
+  if (s.size() == 0) throw ConfigError("Simulation: the sample has no sphere");
+  if (!(meanLinks > 0))
+    throw ConfigError(fmt::format("Simulation mean_links = {}: allowed: a number > 0", meanLinks));
+  // the settings of a lab test, as [simulation] gives them
+  RunConfig c;
+  if (!settings.is_none()) readSimulationTable(tableOf(settings, "simulation"), c);
+  recordInterval_ = c.recordInterval;
+  interiorMargin_ = c.interiorMargin * *std::max_element(s.radius.begin(), s.radius.end());
+  Material m = material.material;
+  {
+    py::gil_scoped_release release;
+    if (!material.interactionRangeGiven()) m.interaction_range = interactionRangeFor(s, meanLinks);
+    sim_ = std::make_unique<Simulation>(s, m, c.simulation);
+    sim_->servo = c.servo;
+    if (plates) sim_->addBoxPlates(s.box, 0.0, m.platen_friction, 1);
+  }
+  gamma_ = m.interaction_range;
+  box_ = s.box;
+  radii_ = py::array_t<double>(py::ssize_t(s.size()), s.radius.data());
+  readOnly(radii_);
+  if (plates) {
+    ref_ = referenceOf(*sim_, interiorMargin_);
+  } else {
+    ref_.emplace();  // the displacements of snapshots only
+    ref_->position0 = sim_->particles.position;
+  }
+}
+
+Simulation& PySimulation::sim() {
+  if (busy_) throw std::runtime_error("the simulation is stepping in another thread");
+  return *sim_;
+}
+
+const Simulation& PySimulation::sim() const {
+  if (busy_) throw std::runtime_error("the simulation is stepping in another thread");
+  return *sim_;
+}
+
+void PySimulation::step(std::int64_t n) {
+  if (n < 0) throw ConfigError(fmt::format("step n = {}: allowed: an integer >= 0", n));
+  Simulation& s = sim();
+  std::int64_t done = 0;
+  while (done < n) {
+    {
+      Busy busy(busy_);
+      py::gil_scoped_release release;
+      const auto start = Clock::now();
+      do {
+        s.step();
+        ++done;
+      } while (done < n && Clock::now() - start < chunk_);
+    }
+    checkSignals();
+  }
+}
+
+std::int64_t PySimulation::run(py::object self, std::int64_t steps,
+                               std::optional<std::int64_t> every, py::object callback) {
+  const std::int64_t interval = every.value_or(recordInterval_);
+  if (steps < 0) throw ConfigError(fmt::format("run steps = {}: allowed: an integer >= 0", steps));
+  if (interval <= 0)
+    throw ConfigError(fmt::format("run every = {}: allowed: an integer > 0", interval));
+  std::int64_t done = 0;
+  while (done < steps) {
+    const std::int64_t chunk = std::min(interval, steps - done);
+    step(chunk);
+    done += chunk;
+    if (!callback.is_none() && chunk == interval) {
+      const py::object stop = callback(self);
+      if (py::isinstance<py::bool_>(stop) && stop.cast<bool>()) break;
+    }
+  }
+  return done;
+}
+
+void PySimulation::requirePlates(const char* what) const {
+  if (sim_->plates.size() != 6)
+    throw std::runtime_error(
+        fmt::format("{}: this Simulation has no plates (made with plates=False)", what));
+}
+
+const MacroReference& PySimulation::reference() { return *ref_; }
+
+void PySimulation::controlsChanged() {
+  if (sim_->steps() == 0 && sim_->plates.size() == 6) ref_ = referenceOf(*sim_, interiorMargin_);
+}
+
+int PySimulation::axisLength0Index(int axis) const {
+  for (int d = 0; d < 3; ++d)
+    if (ref_->axes[d] == axis) return d;
+  return 0;
+}
+
+void PySimulation::setAxis(const std::string& axis, const py::kwargs& keys) {
+  Simulation& s = sim();
+  requirePlates("set_axis");
+  const std::string where = fmt::format("set_axis(\"{}\")", axis);
+  std::vector<int> axes;
+  if (axis == "x" || axis == "y" || axis == "z")
+    axes = {axis[0] - 'x'};
+  else if (axis == "axial")
+    axes = {s.loadingAxis()};
+  else if (axis == "lateral")
+    for (int a = 0; a < 3; ++a)
+      if (a != s.loadingAxis()) axes.push_back(a);
+  if (axes.empty())
+    throw ConfigError(fmt::format(
+        "set_axis axis = \"{}\": allowed: x, y, z, axial (y), lateral (x and z)", axis));
+  const Goal g = readGoal(keys, where, true);
+  for (int a : axes) {
+    // a goal of a loading path, through the runner's own helper: the same doubles
+    AxisGoal goal;
+    switch (g.kind) {
+      case Goal::Kind::fixed: goal.drive = AxisGoal::Drive::fixed; break;
+      case Goal::Kind::removed: goal.drive = AxisGoal::Drive::removed; break;
+      case Goal::Kind::strainRate:
+        goal.drive = AxisGoal::Drive::strainRate;
+        goal.strainRate = g.value;
+        break;
+      case Goal::Kind::stress:
+        goal.drive = AxisGoal::Drive::stress;
+        goal.stress = g.value;
+        break;
+      case Goal::Kind::velocity:
+        for (int n : {2 * a, 2 * a + 1}) {
+          s.plates[n].active = true;
+          s.plateControls[n] = plateControl(g);
+        }
+        continue;
+    }
+    controlAxis(s.plates, s.plateControls, goal, g.value, a, ref_->length0[axisLength0Index(a)],
+                1.0);
+  }
+  controlsChanged();
+}
+
+void PySimulation::setPlate(py::handle plate, const py::kwargs& keys) {
+  Simulation& s = sim();
+  requirePlates("set_plate");
+  int n = -1;
+  if (py::isinstance<py::str>(plate)) {
+    const std::string name = plate.cast<std::string>();
+    for (int k = 0; k < 6; ++k)
+      if (name == plateNames[k]) n = k;
+  } else if (py::isinstance<py::int_>(plate)) {
+    n = plate.cast<int>();
+  }
+  if (n < 0 || n > 5)
+    throw ConfigError(fmt::format("set_plate plate = {}: allowed: x-, x+, y-, y+, z-, z+ or 0 .. 5",
+                                  py::repr(plate).cast<std::string>()));
+  const Goal g = readGoal(keys, fmt::format("set_plate(\"{}\")", plateNames[n]), false);
+  s.plates[n].active = g.kind != Goal::Kind::removed;
+  s.plateControls[n] = plateControl(g);
+  controlsChanged();
+}
+
+py::dict PySimulation::measure() {
+  const Simulation& s = sim();
+  requirePlates("measure");
+  const MacroState m = demcrete::measure(s, reference());
+  py::dict d;
+  for (const CurveValue& v : curveValues(m, 1.0))
+    if (v.name != "rate_factor") d[py::str(v.name)] = valueOf(v);
+  return d;
+}
+
+py::list PySimulation::plates() {
+  const Simulation& s = sim();
+  py::list list;
+  for (std::size_t n = 0; n < s.plates.size(); ++n) {
+    const Plate& p = s.plates[n];
+    py::dict d;
+    d["plate"] = plateNames[n];
+    d["position"] = p.position;
+    d["velocity"] = p.velocity;
+    d["normal_force"] = p.normalForce;
+    d["stress"] = plateStress(s.plates, int(n));
+    d["area"] = plateArea(s.plates, int(n));
+    d["stiffness"] = p.stiffness;
+    d["active"] = p.active;
+    d["mode"] = modeName(s.plateControls[n].mode);
+    d["target"] = s.plateControls[n].target;
+    list.append(d);
+  }
+  return list;
+}
+
+void PySimulation::snapshot(py::handle out, py::object sliceAxis, py::object slicePosition,
+                            py::object sliceThickness) {
+  const Simulation& s = sim();
+  const MacroReference& ref = reference();
+  // the slice as a run's [output] table gives it, read by the same keys
+  py::dict keys;
+  keys["slice_axis"] = sliceAxis;
+  keys["slice_position"] = slicePosition;
+  keys["slice_thickness"] = sliceThickness;
+  const toml::table table = tableOf(keys, "snapshot");
+  TableReader r(table, "snapshot");
+  SliceSettings slice;
+  const std::string axis = r.choice("slice_axis", "none", {"none", "x", "y", "z"});
+  slice.axis = axis == "none" ? -1 : axis[0] - 'x';
+  if (slice.axis >= 0) {
+    // the defaults of a run: the sample box's centre, 2 R_max
+    const Vec3& lo3 = box_.lo;
+    const Vec3& hi3 = box_.hi;
+    const double lo = slice.axis == 0 ? lo3.x : (slice.axis == 1 ? lo3.y : lo3.z);
+    const double hi = slice.axis == 0 ? hi3.x : (slice.axis == 1 ? hi3.y : hi3.z);
+    const double rMax = *std::max_element(s.particles.radius.begin(), s.particles.radius.end());
+    slice.position = r.quantity("slice_position", Dimension::length, 0.5 * (lo + hi), anyFinite());
+    slice.thickness = r.quantity("slice_thickness", Dimension::length, 2 * rMax, positive());
+  }
+  r.allow({"slice_position", "slice_thickness"});
+  r.finish();
+  const std::string dir = std::filesystem::absolute(pathOf(out)).lexically_normal().string();
+  auto [it, made] = snapshots_.try_emplace(dir, SnapshotSeries{slice, Snapshots(dir, slice)});
+  const SliceSettings& was = it->second.slice;
+  if (!made && (was.axis != slice.axis || was.position != slice.position ||
+                was.thickness != slice.thickness))
+    throw ConfigError(fmt::format(
+        "snapshot {}: another slice than this Simulation's earlier snapshots there; allowed: "
+        "the same slice, or another folder",
+        dir));
+  it->second.snapshots.take(s, ref);
+}
+
+}  // namespace demcrete::python
