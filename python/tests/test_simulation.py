@@ -1,0 +1,152 @@
+"""A Simulation driven from Python gives the bits of the same path run from a config (and
+of `demcrete bench`), and its controls, measures, plates, interactions and snapshots say
+what the library holds."""
+import numpy as np
+import pytest
+
+import demcrete
+from conftest import TINY_PACK, cli
+
+STEPS = 1500  # past a time-step check (every 1,000 steps)
+
+
+def path(stage, record_interval=50):
+    return {"pack": TINY_PACK, "simulation": {"record_interval": record_interval},
+            "output": {"snapshots": False}, "protocol": {"type": "path", "stage": [stage]}}
+
+
+def test_a_strain_path_step_by_step_gives_the_configs_bits(tiny_sample):
+    result = demcrete.run_test(path({"name": "oedometric", "axial": {"strain_rate": "10 1/s"},
+                                     "lateral": {"fixed": True}, "until": {"steps": STEPS}}))
+    sim = demcrete.Simulation(tiny_sample)
+    sim.set_axis("lateral", fixed=True)
+    sim.set_axis("axial", strain_rate="10 1/s")
+    for _ in range(STEPS):
+        sim.step()
+    assert sim.steps == STEPS
+    assert sim.state_hash() == result.summary["state_hash"]
+    # the macroscopic state of the last row, to the bit
+    measured = sim.measure()
+    assert set(measured) == set(result.curve) - {"stage", "rate_factor"}
+    for name, value in measured.items():
+        assert value == result.curve[name][-1], name
+    assert measured["s1"] > 0 and measured["s2"] > 0  # oedometric: the fixed plates push
+
+
+def test_a_stress_ramp_from_python_gives_the_configs_bits(tiny_sample):
+    final, rate = 10e6, 400e9
+    goal = {"stress": final, "stress_rate": rate}
+    result = demcrete.run_test(path({"name": "ramp", "axial": goal, "lateral": goal,
+                                     "until": {"steps": 300}}))
+    sim = demcrete.Simulation(tiny_sample)
+    target = sim.measure()["s1"]  # the ramp starts from the stress measured at the start
+    for _ in range(300):
+        target = min(final, target + rate * 1.0 * sim.dt)  # the runner's ramp, rate factor 1
+        sim.set_axis("axial", stress=target)
+        sim.set_axis("lateral", stress=target)
+        sim.step()
+    assert sim.state_hash() == result.summary["state_hash"]
+    assert sim.measure()["p"] == result.curve["p"][-1] > 1e6
+
+
+def test_the_bench_setup_gives_the_bench_bits(tiny_sample, tmp_path):
+    tiny_sample.save(tmp_path / "s.sample")
+    bench = cli("bench", "--sample", tmp_path / "s.sample", "--steps", 50, "--threads", 1)
+    sim = demcrete.Simulation(tiny_sample, settings={"time_step_safety": 0.5}, plates=False)
+    velocities = np.zeros((len(tiny_sample), 3))
+    (lo, hi) = tiny_sample.box
+    velocities[:, 1] = -10.0 * (tiny_sample.positions[:, 1] - 0.5 * (lo[1] + hi[1]))
+    sim.set_velocities(velocities)
+    assert np.array_equal(sim.velocities, velocities)
+    sim.step(50)
+    assert f'"state_hash": "{sim.state_hash()}"' in bench.stdout
+    with pytest.raises(RuntimeError, match="no plates"):
+        sim.measure()
+    with pytest.raises(RuntimeError, match="no plates"):
+        sim.set_axis("y", fixed=True)
+
+
+def test_controls_per_axis_and_per_plate(tiny_sim):
+    tiny_sim.set_plate("x-", velocity="1 mm/s")
+    tiny_sim.set_plate(5, stress="2 MPa")
+    tiny_sim.set_axis("y", strain_rate=1.0)
+    tiny_sim.set_axis("x", removed=True)
+    plates = {p["plate"]: p for p in tiny_sim.plates()}
+    assert [p["plate"] for p in tiny_sim.plates()] == list(demcrete.PLATES)
+    assert not plates["x-"]["active"] and not plates["x+"]["active"]
+    assert plates["z+"]["mode"] == "stress" and plates["z+"]["target"] == 2e6
+    assert plates["z-"]["mode"] == "fixed" and plates["z-"]["active"]
+    # a strain rate moves each platen at half the rate times the sample's length
+    assert plates["y-"]["mode"] == "velocity" and plates["y-"]["target"] == 0.5 * 1.0 * 0.04
+    tiny_sim.step(20)
+    plates = {p["plate"]: p for p in tiny_sim.plates()}
+    assert plates["y+"]["position"] < 0.04 and plates["y-"]["position"] > 0
+    assert plates["x-"]["normal_force"] == 0  # removed
+    # removed lateral plates: the lateral strains are the interior's (as in uniaxial tests)
+    m = tiny_sim.measure()
+    assert m["eps2"] == m["eps2_in"] and m["s2"] == 0
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda s: s.set_axis("w", fixed=True), 'set_axis axis = "w": allowed: x, y, z'),
+    (lambda s: s.set_axis("y"), r'set_axis\("y"\): 0 goals given'),
+    (lambda s: s.set_axis("y", fixed=True, stress=1), r'set_axis\("y"\): 2 goals given'),
+    (lambda s: s.set_axis("y", fixed=False), r'set_axis\("y"\).fixed = false'),
+    (lambda s: s.set_axis("y", strain_rate="1 MPa"),
+     r'set_axis\("y"\).strain_rate = "1 MPa": wrong type or unit; allowed: .*1/s'),
+    (lambda s: s.set_axis("y", speed=1), r'set_axis\("y"\).speed = 1: unknown key'),
+    (lambda s: s.set_plate("y+", strain_rate=1), r'set_plate\("y\+"\).strain_rate = 1: unknown'),
+    (lambda s: s.set_plate(6, fixed=True), "set_plate plate = 6: allowed"),
+    (lambda s: s.step(-1), "step n = -1"),
+    (lambda s: s.run(10, every=0), "run every = 0"),
+    (lambda s: s.set_velocities(np.zeros((3, 3))), r"set_velocities: an array of shape \(300, 3\)"),
+    (lambda s: s.snapshot("out", slice_axis="w"), 'snapshot.slice_axis = "w"'),
+])
+def test_bad_controls_are_config_errors(tiny_sim, call, message):
+    with pytest.raises(demcrete.ConfigError, match=message):
+        call(tiny_sim)
+
+
+def test_interactions_agree_with_the_measure(tiny_sim):
+    links = tiny_sim.links()
+    assert len(links["a"]) == tiny_sim.n_links == tiny_sim.initial_links
+    assert np.allclose(links["strain"], 0, atol=1e-15)  # D = D_eq at the start
+    tiny_sim.set_axis("lateral", removed=True)
+    tiny_sim.set_axis("axial", strain_rate=20.0)  # past the peak: links break
+    tiny_sim.run(20000, every=500, callback=lambda s: s.broken_links > 20)
+    links, contacts = tiny_sim.links(), tiny_sim.contacts()
+    m = tiny_sim.measure()
+    assert m["n_broken"] == tiny_sim.broken_links > 0
+    counts = np.bincount(links["state"], minlength=7) + np.bincount(contacts["state"],
+                                                                    minlength=7)
+    for code, state in enumerate(demcrete.STATES):
+        if state != "broken":
+            assert counts[code] == m["n_" + state.replace("-", "_")], state
+    # a broken link is listed (as a contact) while its spheres touch, then as broken
+    assert np.all(links["broken"][links["state"] == demcrete.STATES.index("broken")])
+    assert np.allclose(np.linalg.norm(links["normal"], axis=1), 1)
+    assert links["a"].max() < 300 and contacts["b"].max() < 300 and not contacts["broken"].any()
+    assert np.all(links["strain"][links["state"] == demcrete.STATES.index("tension")] < 0)
+    assert len(contacts["a"]) == tiny_sim.n_contacts
+
+
+def test_snapshots_as_a_run_writes_them(tiny_sim, tmp_path):
+    tiny_sim.snapshot(tmp_path)
+    tiny_sim.step(10)
+    tiny_sim.snapshot(tmp_path)
+    files = sorted(p.name for p in (tmp_path / "snapshots").iterdir())
+    assert files == ["interactions_000000000.vtp", "interactions_000000010.vtp",
+                     "spheres_000000000.vtp", "spheres_000000010.vtp"]
+    assert (tmp_path / "spheres.pvd").read_text().count("<DataSet") == 2
+    tiny_sim.snapshot(tmp_path / "slice", slice_axis="z", slice_thickness="5 mm")
+    with pytest.raises(demcrete.ConfigError, match="another slice"):
+        tiny_sim.snapshot(tmp_path / "slice", slice_axis="x")
+
+
+def test_properties(tiny_sim, tiny_sample):
+    assert len(tiny_sim) == 300 and tiny_sim.steps == 0 and tiny_sim.time == 0
+    assert tiny_sim.dt > 0 and tiny_sim.critical_dt > tiny_sim.dt
+    assert tiny_sim.interaction_range == tiny_sample.measure()["interaction_range"]
+    gamma = demcrete.Simulation(tiny_sample, demcrete.Material(interaction_range=1.7))
+    assert gamma.interaction_range == 1.7 and gamma.n_links > tiny_sim.n_links
+    assert "300 spheres" in repr(tiny_sim)
