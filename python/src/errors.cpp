@@ -29,11 +29,11 @@ void addErrors(py::module_& m) {
   m.add_object("ConfigError", py::handle(configError));
   m.add_object("SimulationError", py::handle(simulationError));
 
+  // (a Python exception crossing C++, py::error_already_set, is restored by pybind11 before
+  // any translator is asked)
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const py::error_already_set&) {
-      throw;  // a Python exception: restored as it was
     } catch (const py::builtin_exception&) {
       throw;  // pybind11's own (argument casts)
     } catch (const std::bad_alloc&) {

@@ -46,8 +46,8 @@ def interrupt_soon(delay=0.5):
 
 
 @pytest.mark.parametrize("long_call", [
-    lambda sim: sim.run(10**9, every=1000, callback=lambda s: None),
-    lambda sim: sim.step(10**9),
+    lambda sim: sim.run(10**6, every=1000, callback=lambda s: None),
+    lambda sim: sim.step(10**6),
 ])
 def test_ctrl_c_interrupts_a_long_run_and_leaves_it_usable(tiny_sim, long_call):
     tiny_sim.set_axis("axial", strain_rate=1.0)
@@ -56,7 +56,7 @@ def test_ctrl_c_interrupts_a_long_run_and_leaves_it_usable(tiny_sim, long_call):
         long_call(tiny_sim)
     timer.join()
     done = tiny_sim.steps
-    assert 0 < done < 10**9
+    assert 0 < done < 10**6
     state = tiny_sim.state_hash()
     tiny_sim.step(3)
     assert tiny_sim.steps == done + 3 and tiny_sim.state_hash() != state
