@@ -4,7 +4,9 @@ Simulation.step(1000) from Python, run(1000, every=100, callback=f) with a trivi
 and reading the positions of every sphere (a storage-order view, and a sample-order copy).
 Each round times the three from the same start state, in a rotating order; the medians of
 the rounds and of the per-round ratios are reported (the ratios pair runs made seconds
-apart, which a loaded machine's drift spoils less). The state hashes show that Python and
+apart, which a loaded machine's drift spoils less), in wall time and in CPU time (which
+other work on the machine moves less: the bench's is its process's CPU time for STEPS
+steps less that for one step, the sample and the links made alike in both). The state hashes show that Python and
 the binary did the same steps. The cost of one callback is also measured where it shows:
 every step of a 50-sphere sample.
 
@@ -14,6 +16,7 @@ every step of a 50-sphere sample.
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -61,21 +64,30 @@ def main():
         sample = demcrete.Sample.load(sample_file)
         hashes = set()
 
-        def bench():
+        def child_cpu():
+            r = resource.getrusage(resource.RUSAGE_CHILDREN)
+            return r.ru_utime + r.ru_stime
+
+        def bench_process(steps):
+            start = child_cpu()
             out = subprocess.run([demcrete.program, "bench", "--sample", sample_file, "--steps",
-                                  str(a.steps), "--threads", str(a.threads)],
+                                  str(steps), "--threads", str(a.threads)],
                                  capture_output=True, text=True, check=True).stdout
-            report = json.loads(out)
+            return json.loads(out), child_cpu() - start
+
+        def bench():
+            report, cpu = bench_process(a.steps)
+            _, cpu_one = bench_process(1)
             hashes.add(report["state_hash"])
-            return report["wall_s"]
+            return report["wall_s"], cpu - cpu_one
 
         def timed(go):
             sim = fresh(sample)
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             go(sim)
-            wall = time.perf_counter() - start
+            wall, cpu = time.perf_counter() - start, time.process_time() - start_cpu
             hashes.add(sim.state_hash())
-            return wall
+            return wall, cpu
 
         def step():
             return timed(lambda sim: sim.step(a.steps))
@@ -103,8 +115,10 @@ def main():
             start = time.perf_counter()
             small.run(20_000, every=1, callback=lambda s: None)
             called.append(time.perf_counter() - start)
-    bench, step, run = times["bench"], times["step"], times["run"]
+    bench, step, run = ([w for w, _ in times[k]] for k in ("bench", "step", "run"))
+    bench_cpu, step_cpu, run_cpu = ([c for _, c in times[k]] for k in ("bench", "step", "run"))
     b, s, r = (statistics.median(x) for x in (bench, step, run))
+    bc, sc, rc = (statistics.median(x) for x in (bench_cpu, step_cpu, run_cpu))
     ratio = lambda x, y: statistics.median(u / v for u, v in zip(x, y)) - 1  # noqa: E731
     print(json.dumps({
         "n_particles": len(sample), "n_links": n_links, "steps": a.steps,
@@ -112,10 +126,16 @@ def main():
         "bench_wall_s": b, "step_wall_s": s, "run_callback_wall_s": r,
         "step_over_bench": s / b - 1, "run_over_step": r / s - 1,
         "step_over_bench_paired": ratio(step, bench), "run_over_step_paired": ratio(run, step),
+        "bench_cpu_s": bc, "step_cpu_s": sc, "run_callback_cpu_s": rc,
+        "cpu_step_over_bench": sc / bc - 1, "cpu_run_over_step": rc / sc - 1,
+        "cpu_step_over_bench_paired": ratio(step_cpu, bench_cpu),
+        "cpu_run_over_step_paired": ratio(run_cpu, step_cpu),
         "callback_us": (statistics.median(called) - statistics.median(plain)) / 20_000 * 1e6,
         "step_us_50_spheres": statistics.median(plain) / 20_000 * 1e6,
         "positions_view_us": view * 1e6, "positions_copy_us": copy * 1e6,
         "bench_rounds_s": bench, "step_rounds_s": step, "run_rounds_s": run,
+        "bench_rounds_cpu_s": bench_cpu, "step_rounds_cpu_s": step_cpu,
+        "run_rounds_cpu_s": run_cpu,
         "load_average": os.getloadavg(),
     }, indent=2))
     return 0 if len(hashes) == 1 else 1
