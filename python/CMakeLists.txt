@@ -21,6 +21,9 @@ pybind11_add_module(demcrete_python MODULE NO_EXTRAS
   src/command_binding.cpp
   src/py_simulation.cpp
   src/simulation_binding.cpp
+  # the command line's CPU check: on a CPU older than the build's target it says so at
+  # import, before anything can die on an illegal instruction
+  ${CMAKE_SOURCE_DIR}/app/cpu_check.cpp
 )
 set_target_properties(demcrete_python PROPERTIES OUTPUT_NAME _demcrete
                       LIBRARY_OUTPUT_DIRECTORY ${package})
