@@ -1,9 +1,6 @@
 """run_test is `demcrete run`: on a quick example it gives the command line's state_hash and
 curve.csv to the last written digit, and a dict gives the same bits as its TOML file."""
-import glob
 import json
-import os
-import tempfile
 
 import numpy as np
 import pytest
@@ -66,15 +63,20 @@ def test_the_same_curve_values_as_the_command_line(runs):
 
 def test_files_only_when_asked(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    before = set(glob.glob(os.path.join(tempfile.gettempdir(), "demcrete-run-*")))
+    scratch = tmp_path.parent / (tmp_path.name + "-tmp")  # where the scratch folder goes
+    scratch.mkdir()
+    monkeypatch.setenv("TMPDIR", str(scratch))
     seen = []
     config = {"pack": TINY_PACK, "simulation": {"record_interval": 50},
               "protocol": {"type": "hydrostatic", "p_max": "20 MPa",
                            "pressure_rate": "400 GPa/s"}}
-    result = demcrete.run_test(config, progress=seen.append)
+    result = demcrete.run_test(config,
+                               progress=lambda p: seen.append((p, list(scratch.iterdir()))))
     assert result.out is None and list(tmp_path.iterdir()) == []
-    assert set(glob.glob(os.path.join(tempfile.gettempdir(), "demcrete-run-*"))) == before
-    assert seen and seen[-1]["stage_done"] and seen[-1]["name"] == "hydrostatic"
+    made = seen[0][1]
+    assert len(made) == 1 and made[0].name.startswith("demcrete-run-")
+    assert list(scratch.iterdir()) == []  # made, and removed
+    assert seen[-1][0]["stage_done"] and seen[-1][0]["name"] == "hydrostatic"
     assert result.summary["snapshots"] == 0
     # a dict gives the bits of the same config as a file
     (tmp_path / "hydro.toml").write_text(
