@@ -1,7 +1,8 @@
 """A stress path the config cannot express, controlled from Python: a hydrostatic stage to
 p0, then axial compression at constant mean stress p = p0, the lateral servo target set
-every 100 steps to sigma3 = (3 p0 - sigma1) / 2. (A constant q/p through the origin is the
-config's `ratio` goal; a constant p is not.)
+every 100 steps to sigma3 = (3 p0 - sigma1) / 2, up to an axial strain or to q = 3 p0,
+where sigma3 would have to pull. (A constant q/p through the origin is the config's
+`ratio` goal; a constant p is not.)
 
     PYTHONPATH=build/release/python /usr/bin/python3 examples/python/constant_p.py [SPHERES] [EPS1] [OUT.png]
 """
@@ -34,8 +35,9 @@ rows = []
 def constant_p(s):
     m = s.measure()
     rows.append(m)
-    s.set_axis("lateral", stress=(3 * p0 - m["s1"]) / 2)
-    return m["eps1"] - rows[0]["eps1"] >= float(eps1 or 0.004)
+    lateral = (3 * p0 - m["s1"]) / 2
+    s.set_axis("lateral", stress=max(lateral, 0.0))
+    return lateral <= 0 or m["eps1"] - rows[0]["eps1"] >= float(eps1 or 0.004)
 
 
 sim.set_axis("axial", strain_rate="1 1/s")
