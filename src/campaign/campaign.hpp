@@ -15,6 +15,7 @@
 // belongs to the same config, sample and build (docs/RELIABILITY.md); the others run again.
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 #include <toml++/toml.h>
 
@@ -35,5 +36,11 @@ struct CampaignOutcome {
 };
 
 CampaignOutcome runCampaign(const std::filesystem::path& file, const CampaignOptions& options);
+
+// the same from a parsed table (a front end's own, e.g. a Python dict): relative paths are
+// taken from `configDir`; `source` names the config in the files written (campaign.json,
+// each test's config.toml)
+CampaignOutcome runCampaignTable(const toml::table& root, const std::filesystem::path& configDir,
+                                 const std::string& source, const CampaignOptions& options);
 
 }  // namespace demcrete

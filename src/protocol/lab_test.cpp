@@ -221,7 +221,8 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
         return test;
       }
     }
-  } catch (const std::exception& e) {
+  } catch (const std::runtime_error& e) {
+    // a failure of the run; anything else (a front end's callback raising) passes unchanged
     throw std::runtime_error(fmt::format("{}; {}", e.what(), lastCheckpoint()));
   }
   test.log = std::move(runner.log());

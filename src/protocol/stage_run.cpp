@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "boundary/axis_control.hpp"
 #include "record/binary_sections.hpp"
 
 namespace demcrete {
@@ -54,20 +55,7 @@ bool Ramp::reached(double measured, double tolerance) const {
 
 void controlPlates(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
                    double length0, double factor) {
-  for (int n : {2 * axis, 2 * axis + 1}) {
-    PlateControl& c = sim.plateControls[n];
-    sim.plates[n].active = goal.drive != Drive::removed;
-    switch (goal.drive) {
-      case Drive::fixed:
-      case Drive::removed: c = {PlateControl::Mode::fixed, 0}; break;
-      case Drive::strainRate:
-        c = {PlateControl::Mode::velocity, 0.5 * goal.strainRate * factor * length0};
-        break;
-      case Drive::stress:
-      case Drive::hold:
-      case Drive::ratio: c = {PlateControl::Mode::stress, servoTarget}; break;
-    }
-  }
+  controlAxis(sim.plates, sim.plateControls, goal, servoTarget, axis, length0, factor);
 }
 
 StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep)

@@ -26,8 +26,8 @@ struct Ramp {
   bool reached(double measured, double tolerance) const;
 };
 
-// the controls of the two plates normal to `axis`; `servoTarget` is the stress a servo goal
-// aims at now
+// the controls of the two plates normal to `axis` (boundary/axis_control.hpp); `servoTarget`
+// is the stress a servo goal aims at now
 void controlPlates(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
                    double length0, double factor);
 
