@@ -34,6 +34,9 @@ add_library(demcrete_lib
   src/detect/plate_detection.cpp
   src/sim/simulation.cpp
   src/sim/link_loop.cpp
+  src/sim/link_loop_avx2.cpp
+  src/sim/link_loop_avx512.cpp
+  src/sim/simd_path.cpp
   src/sim/time_step.cpp
   src/setup/link_detection.cpp
   src/setup/spatial_order.cpp
@@ -76,7 +79,7 @@ endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
   app/run_command.cpp app/python_scripts.cpp
-  app/campaign_command.cpp app/child_runs.cpp app/calibrate_command.cpp app/cpu_check.cpp)
+  app/campaign_command.cpp app/child_runs.cpp app/calibrate_command.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}"
                                    DEMCRETE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")

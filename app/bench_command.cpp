@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -66,9 +67,9 @@ int runBench(const BenchOptions& o) {
   SimulationSettings settings;
   settings.densityScaling = o.densityScaling;
   Simulation sim(sample, material, settings);
-
   // affine axial compression about the centre: v_y = -rate (y - y_centre)
   const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
+  sample = Sample{};  // the simulation holds its own copy of the spheres
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
     sim.particles.velocity[i].y = -o.strainRate * (sim.particles.position[i].y - yCentre);
 
@@ -84,6 +85,7 @@ int runBench(const BenchOptions& o) {
       {"n_contacts", sim.contacts.size()},
       {"steps", o.steps},
       {"threads", omp_get_max_threads()},
+      {"simd_path", std::string(name(settings.simdPath))},
       {"wall_s", wall},
       {"steps_per_s", steps / wall},
       {"link_updates_per_s", double(links) * steps / wall},

@@ -1,73 +1,124 @@
 #pragma once
-// LaneVec3: laneCount 3-vectors, one per lane, with the operations of Vec3 in the same
-// evaluation order (so each lane has the bits of the Vec3 computation).
+// LaneVec3<V>: widthOf<V> 3-vectors, one per lane, with the operations of Vec3 in the same
+// evaluation order (so each lane has the bits of the Vec3 computation); loads of scattered
+// Vec3s into lanes. Compiled per instruction set, like core/lanes.hpp.
 #include <cstdint>
-#include <cstring>
 
 #include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
-namespace demcrete {
+namespace demcrete::DEMCRETE_SIMD_NS {
 
+template <class V>
 struct LaneVec3 {
-  Lanes x, y, z;
+  V x, y, z;
 };
 
 #define DEMCRETE_LANE_INLINE [[gnu::always_inline]] inline
 
-// loads v[index[0..3]] (four scattered vectors): x and y of each in one 16-byte load
-DEMCRETE_LANE_INLINE LaneVec3 gatherLanes(const Vec3* v, const std::uint32_t* index) {
-  static_assert(laneCount == 4 && sizeof(Vec3) == 3 * sizeof(double));
+// v[index[0 .. W)]: x and y of each in one 16-byte load, then put in lanes
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> gatherLanes(const Vec3* v, const std::uint32_t* index) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  constexpr int W = widthOf<V>;
   using Pair = double __attribute__((vector_size(2 * sizeof(double))));
-  Pair xy[laneCount];
-  for (int l = 0; l < laneCount; ++l) std::memcpy(&xy[l], &v[index[l]], sizeof(Pair));
-  const Lanes even = __builtin_shufflevector(xy[0], xy[2], 0, 1, 2, 3);  // x0 y0 x2 y2
-  const Lanes odd = __builtin_shufflevector(xy[1], xy[3], 0, 1, 2, 3);   // x1 y1 x3 y3
-  return {__builtin_shufflevector(even, odd, 0, 4, 2, 6),
-          __builtin_shufflevector(even, odd, 1, 5, 3, 7),
-          lanesOf([&](int l) { return v[index[l]].z; })};
+  using Four = Lanes<4>;
+  Pair xy[W];
+  for (int l = 0; l < W; ++l) __builtin_memcpy(&xy[l], &v[index[l]], sizeof(Pair));
+  const V z = lanesOf<W>([&](int l) { return v[index[l]].z; });
+  // quads of two pairs: x0 y0 x1 y1 | x2 y2 x3 y3 | ...
+  auto quad = [&](int q) {
+    return Four(__builtin_shufflevector(xy[2 * q], xy[2 * q + 1], 0, 1, 2, 3));
+  };
+  if constexpr (W == 4) {
+    const Four q0 = quad(0), q1 = quad(1);
+    return {__builtin_shufflevector(q0, q1, 0, 2, 4, 6),
+            __builtin_shufflevector(q0, q1, 1, 3, 5, 7), z};
+  } else {
+    static_assert(W == 8);
+    const V lo = __builtin_shufflevector(quad(0), quad(1), 0, 1, 2, 3, 4, 5, 6, 7);
+    const V hi = __builtin_shufflevector(quad(2), quad(3), 0, 1, 2, 3, 4, 5, 6, 7);
+    return {__builtin_shufflevector(lo, hi, 0, 2, 4, 6, 8, 10, 12, 14),
+            __builtin_shufflevector(lo, hi, 1, 3, 5, 7, 9, 11, 13, 15), z};
+  }
 }
 
-// stores the four vectors of v at out[0..3] (twelve consecutive doubles)
-DEMCRETE_LANE_INLINE void storeLanes(const LaneVec3& v, Vec3* out) {
-  static_assert(laneCount == 4 && sizeof(Vec3) == 3 * sizeof(double));
-  const Lanes xy = __builtin_shufflevector(v.x, v.y, 0, 4, 1, 5);   // x0 y0 x1 y1
-  const Lanes yz = __builtin_shufflevector(v.y, v.z, 1, 5, 2, 6);   // y1 z1 y2 z2
-  const Lanes xy3 = __builtin_shufflevector(v.x, v.y, 3, 7, 3, 7);  // x3 y3 x3 y3
-  const Lanes w0 = __builtin_shufflevector(xy, v.z, 0, 1, 4, 2);    // x0 y0 z0 x1
-  const Lanes w1 = __builtin_shufflevector(yz, v.x, 0, 1, 6, 2);    // y1 z1 x2 y2
-  const Lanes w2 = __builtin_shufflevector(xy3, v.z, 6, 0, 1, 7);   // z2 x3 y3 z3
-  char* bytes = reinterpret_cast<char*>(out);
-  std::memcpy(bytes, &w0, sizeof w0);
-  std::memcpy(bytes + sizeof w0, &w1, sizeof w1);
-  std::memcpy(bytes + 2 * sizeof w0, &w2, sizeof w2);
-}
-
-DEMCRETE_LANE_INLINE LaneVec3 operator+(const LaneVec3& a, const LaneVec3& b) {
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> operator+(const LaneVec3<V>& a, const LaneVec3<V>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-DEMCRETE_LANE_INLINE LaneVec3 operator-(const LaneVec3& a, const LaneVec3& b) {
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> operator-(const LaneVec3<V>& a, const LaneVec3<V>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-DEMCRETE_LANE_INLINE LaneVec3 operator*(Lanes s, const LaneVec3& a) {
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> operator*(V s, const LaneVec3<V>& a) {
   return {a.x * s, a.y * s, a.z * s};
 }
-DEMCRETE_LANE_INLINE LaneVec3 operator*(const LaneVec3& a, Lanes s) {
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> operator*(const LaneVec3<V>& a, V s) {
   return {a.x * s, a.y * s, a.z * s};
 }
-DEMCRETE_LANE_INLINE LaneVec3 operator*(const LaneVec3& a, double s) {
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> operator*(const LaneVec3<V>& a, double s) {
   return {a.x * s, a.y * s, a.z * s};
 }
-DEMCRETE_LANE_INLINE Lanes dot(const LaneVec3& a, const LaneVec3& b) {
+template <class V>
+DEMCRETE_LANE_INLINE V dot(const LaneVec3<V>& a, const LaneVec3<V>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-DEMCRETE_LANE_INLINE LaneVec3 cross(const LaneVec3& a, const LaneVec3& b) {
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> cross(const LaneVec3<V>& a, const LaneVec3<V>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-DEMCRETE_LANE_INLINE LaneVec3 select(LaneMask m, const LaneVec3& a, const LaneVec3& b) {
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> select(MaskOf<V> m, const LaneVec3<V>& a, const LaneVec3<V>& b) {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+
+// Quad: one 3-vector as (x, y, z, 0) in four lanes, to move one lane of a LaneVec3 to or
+// from a Vec3 in memory
+using Quad = Lanes<4>;
+
+// q[l] = lane l of v
+template <class V>
+DEMCRETE_LANE_INLINE void toQuads(const LaneVec3<V>& v, Quad* q) {
+  constexpr int W = widthOf<V>;
+  const Quad zero{};
+  for (int h = 0; h < W / 4; ++h) {
+    auto half = [&](V w) {
+      if constexpr (W == 4)
+        return w;
+      else
+        return h == 0 ? Quad(__builtin_shufflevector(w, w, 0, 1, 2, 3))
+                      : Quad(__builtin_shufflevector(w, w, 4, 5, 6, 7));
+    };
+    const Quad x = half(v.x), y = half(v.y), z = half(v.z);
+    const Quad xy02 = __builtin_shufflevector(x, y, 0, 4, 2, 6);  // x0 y0 x2 y2
+    const Quad xy13 = __builtin_shufflevector(x, y, 1, 5, 3, 7);  // x1 y1 x3 y3
+    const Quad z02 = __builtin_shufflevector(z, zero, 0, 4, 2, 6);
+    const Quad z13 = __builtin_shufflevector(z, zero, 1, 5, 3, 7);
+    q[4 * h + 0] = __builtin_shufflevector(xy02, z02, 0, 1, 4, 5);
+    q[4 * h + 1] = __builtin_shufflevector(xy13, z13, 0, 1, 4, 5);
+    q[4 * h + 2] = __builtin_shufflevector(xy02, z02, 2, 3, 6, 7);
+    q[4 * h + 3] = __builtin_shufflevector(xy13, z13, 2, 3, 6, 7);
+  }
+}
+
+DEMCRETE_LANE_INLINE Quad loadQuad(const Vec3& v) {
+  using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+  Pair xy;
+  __builtin_memcpy(&xy, &v.x, sizeof xy);
+  return __builtin_shufflevector(xy, Pair{v.z, 0.0}, 0, 1, 2, 3);
+}
+
+DEMCRETE_LANE_INLINE void storeQuad(Vec3& v, Quad q) {
+  using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+  const Pair xy = __builtin_shufflevector(q, q, 0, 1);
+  __builtin_memcpy(&v.x, &xy, sizeof xy);
+  v.z = q[2];
 }
 
 #undef DEMCRETE_LANE_INLINE
 
-}  // namespace demcrete
+}  // namespace demcrete::DEMCRETE_SIMD_NS

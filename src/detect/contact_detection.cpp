@@ -59,7 +59,7 @@ std::size_t compactBrokenLinks(Links& links, const Particles& particles,
     const double touching = particles.radius[a] + particles.radius[b];
     const bool apart =
         squaredNorm(particles.position[b] - particles.position[a]) > touching * touching;
-    if (links.state[k].broken && apart) {  // nothing left to carry
+    if (links.state.broken(k) && apart) {  // nothing left to carry
       if (removedPerSphere) {
         ++(*removedPerSphere)[a];
         ++(*removedPerSphere)[b];
@@ -68,7 +68,7 @@ std::size_t compactBrokenLinks(Links& links, const Particles& particles,
     }
     links.a[kept] = links.a[k];
     links.b[kept] = links.b[k];
-    links.state[kept] = links.state[k];
+    links.state.set(kept, links.state.get(k));
     ++kept;
   }
   if (kept == n) return 0;

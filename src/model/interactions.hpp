@@ -1,12 +1,15 @@
 #pragma once
 // Links and Contacts: flat, persistent lists of pairs (a < b, sorted by (a, b)) with their
 // law state, the per-interaction result of the last step, and a per-sphere incidence
-// (CSR) through which the results are gathered in a fixed order. Data only.
+// (CSR) that fixes the order in which a sphere sums its interactions. Contacts keep their
+// forces in result slots that a gather sums; links add theirs to the spheres as they are
+// evaluated (sim/link_loop.hpp) and keep only Fn and the state of the step. Data only.
 #include <cstdint>
 #include <vector>
 
 #include "core/vec3.hpp"
 #include "model/interaction_state.hpp"
+#include "model/link_states.hpp"
 #include "model/pair_state.hpp"
 
 namespace demcrete {
@@ -45,7 +48,50 @@ struct PairList {
   std::size_t size() const { return a.size(); }
 };
 
-using Links = PairList<LinkState>;
 using Contacts = PairList<TangentialState>;
+
+// what a link's evaluation keeps of its step (its forces go straight to the spheres)
+struct LinkResults {
+  std::vector<double> normalForce;  // Fn [N], compression positive
+  std::vector<InteractionState> state;
+
+  void resize(std::size_t n) {
+    normalForce.assign(n, 0.0);
+    state.assign(n, InteractionState::none);
+  }
+};
+
+// a link's contribution to a sphere: side b adds `force`, side a subtracts it; both add
+// `torque`
+struct QueuedForce {
+  Index sphere;
+  bool sideB;
+  Vec3 force, torque;
+};
+
+// how the link loop splits the links among T threads (sim/link_loop.cpp): thread t takes
+// links [begin[t], begin[t + 1]), and a sphere whose links fall to more than one thread is
+// `shared` (its forces are summed after the loop, in link order). Derived from a, b and
+// the incidence for one thread count; rebuilt when either changes.
+struct LinkPartition {
+  int threads = 0;
+  std::size_t links = 0;
+  const Index* entries = nullptr;  // incidence.entries.data() it was built from
+  std::vector<std::size_t> begin;
+  std::vector<std::uint8_t> shared;       // per sphere
+  std::vector<std::uint8_t> blockShared;  // per block of linkBlockSize links: any shared sphere
+  // per thread, the contributions to shared spheres of its last loop, in link order
+  std::vector<std::vector<QueuedForce>> queues;
+};
+
+struct Links {
+  std::vector<Index> a, b;
+  LinkStates state;
+  LinkResults results;
+  Incidence incidence;
+  LinkPartition partition;
+
+  std::size_t size() const { return a.size(); }
+};
 
 }  // namespace demcrete

@@ -5,6 +5,7 @@
 
 #include "boundary/servo.hpp"
 #include "protocol/interior_strain.hpp"
+#include "sim/interaction_forces.hpp"
 
 namespace demcrete {
 
@@ -14,10 +15,10 @@ double plateLength(const std::vector<Plate>& plates, int axis) {
   return plates[2 * axis + 1].position - plates[2 * axis].position;
 }
 
-template <class Results>
-void addForces(const Results& r, double& sum, std::size_t& count) {
-  for (const Vec3& f : r.forceOnB) {
-    const double n = norm(f);
+template <class List>
+void addForces(const List& list, double& sum, std::size_t& count) {
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const double n = norm(forceOnB(list, k));
     if (n > 0) {
       sum += n;
       ++count;
@@ -71,9 +72,9 @@ double unbalancedForceRatio(const Simulation& sim) {
   }
   double pairSum = 0;
   std::size_t pairs = 0;
-  addForces(sim.links.results, pairSum, pairs);
-  addForces(sim.contacts.results, pairSum, pairs);
-  addForces(sim.plateContacts.results, pairSum, pairs);
+  addForces(sim.links, pairSum, pairs);
+  addForces(sim.contacts, pairSum, pairs);
+  addForces(sim.plateContacts, pairSum, pairs);
   if (pairs == 0 || spheres == 0) return 0;
   return (sphereSum / double(spheres)) / (pairSum / double(pairs));
 }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "record/vtk_polydata.hpp"
+#include "sim/interaction_forces.hpp"
 
 namespace demcrete {
 
@@ -25,7 +26,7 @@ void addLines(const List& list, bool isLink, const std::vector<std::int64_t>& sh
     if (a < 0 || b < 0) continue;
     const Vec3 d = p.position[list.b[k]] - p.position[list.a[k]];
     const Vec3 n = (1.0 / norm(d)) * d;
-    const Vec3& f = list.results.forceOnB[k];
+    const Vec3 f = forceOnB(list, k);
     from.push_back(a);
     to.push_back(b);
     fn.push_back(list.results.normalForce[k]);

@@ -1,7 +1,7 @@
 #pragma once
-// Sums each sphere's interaction results into its force and torque, in the fixed order of
-// the incidence lists (links, contacts, plate contacts): bitwise the same for any thread
-// count.
+// Adds each sphere's contact and plate-contact results to its force and torque, in the
+// fixed order of the incidence lists, after the links' sums (which the link loop already
+// put there, in the same order: sim/link_loop.hpp): bitwise the same for any thread count.
 #include "core/parallel.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
@@ -23,13 +23,13 @@ inline void addResults(const InteractionResults& r, const Incidence& inc, Index 
   }
 }
 
-inline void gatherForces(Particles& p, const Links& links, const Contacts& contacts,
+inline void gatherForces(Particles& p, const Contacts& contacts,
                          const PlateContacts& plateContacts) {
+  if (contacts.size() == 0 && plateContacts.size() == 0) return;
   const long n = long(p.size());
 #pragma omp parallel for schedule(static) if (n >= minParallelItems)
   for (long i = 0; i < n; ++i) {
-    Vec3 force, torque;
-    addResults(links.results, links.incidence, Index(i), force, torque);
+    Vec3 force = p.force[i], torque = p.torque[i];
     addResults(contacts.results, contacts.incidence, Index(i), force, torque);
     addResults(plateContacts.results, plateContacts.incidence, Index(i), force, torque);
     p.force[i] = force;

@@ -1,118 +1,122 @@
 #include "sim/link_loop.hpp"
 
-#include <cstddef>
-#include <cstring>
+#include <algorithm>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#else
+inline int omp_get_max_threads() { return 1; }
+inline int omp_get_num_threads() { return 1; }
+inline int omp_get_thread_num() { return 0; }
+#endif
 
 #include "core/parallel.hpp"
-#include "laws/link_law_lanes.hpp"
-#include "sim/interaction_loop.hpp"
+#include "sim/link_chunk.hpp"
 
 namespace demcrete {
 
+void evaluateLinkChunkScalar(LinkChunk& c) {
+  for (std::size_t k = c.begin; k < c.end; ++k) evaluateLinkScalar(c, k);
+  c.counts.scalarLinks += c.end - c.begin;
+}
+
 namespace {
 
-// a LinkState is sixteen 8-byte words in this order (the last one holds `broken`)
-static_assert(sizeof(LinkState) == 16 * sizeof(double));
-static_assert(offsetof(LinkState, tangential) == 5 * sizeof(double) &&
-              offsetof(LinkState, broken) == 15 * sizeof(double));
-static_assert(offsetof(LinkNormalState, dEq) == 0 && offsetof(LinkNormalState, dMin) == 8 &&
-              offsetof(LinkNormalState, dRef) == 16 &&
-              offsetof(LinkNormalState, unloadRatio) == 24 &&
-              offsetof(LinkNormalState, maxOpening) == 32);
-static_assert(offsetof(TangentialState, shear) == 0 && offsetof(TangentialState, bending) == 24 &&
-              offsetof(TangentialState, twisting) == 48 && offsetof(TangentialState, normal) == 56);
+using ChunkFunction = void (*)(LinkChunk&);
 
-// the group at k0 in lanes; false (nothing written) when a lane is not in the common case
-[[gnu::always_inline]] inline bool evaluateGroup(Links& links, const LinkLaw& law,
-                                                 const Particles& p, double dt, std::size_t k0) {
-  LinkState* state = &links.state[k0];
-  for (int l = 0; l < laneCount; ++l)
-    if (state[l].broken) return false;
+ChunkFunction chunkFunction(SimdPath path, const LinkLaw& law) {
+  // the lanes follow plastic unloading only
+  if (law.normalLaw.unloading != CompactionUnloading::plastic) return evaluateLinkChunkScalar;
+#if defined(__x86_64__)
+  if (path == SimdPath::avx512) return evaluateLinkChunkAvx512;
+  if (path == SimdPath::avx2) return evaluateLinkChunkAvx2;
+#endif
+  (void)path;
+  return evaluateLinkChunkScalar;
+}
 
-  // the states as four quarters of four words each, transposed into one Lanes per word
-  const char* bytes = reinterpret_cast<const char*>(state);
-  auto quarter = [&](int q, Lanes& w0, Lanes& w1, Lanes& w2, Lanes& w3) {
-    auto row = [&](int l, Lanes& w) {
-      std::memcpy(&w, bytes + l * sizeof(LinkState) + q * sizeof(Lanes), sizeof(Lanes));
-    };
-    row(0, w0);
-    row(1, w1);
-    row(2, w2);
-    row(3, w3);
-    transpose4(w0, w1, w2, w3);
+// thread t takes the blocks [t nb / T, (t + 1) nb / T) of the nb blocks of links; a sphere
+// whose first and last links (in incidence order) fall to different threads is shared
+void ensurePartition(Links& links, std::size_t spheres, int threads) {
+  LinkPartition& part = links.partition;
+  const std::size_t n = links.size();
+  if (part.threads == threads && part.links == n && part.shared.size() == spheres &&
+      part.entries == links.incidence.entries.data())
+    return;
+  part.threads = threads;
+  part.links = n;
+  part.entries = links.incidence.entries.data();
+  const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize, t = std::size_t(threads);
+  part.begin.resize(t + 1);
+  for (std::size_t i = 0; i <= t; ++i) part.begin[i] = std::min(n, i * blocks / t * linkBlockSize);
+  part.queues.resize(t);
+  part.shared.assign(spheres, 0);
+  part.blockShared.assign(blocks, 0);
+  if (threads == 1) return;
+  auto threadOf = [&](Index entry) {
+    const std::size_t k = entry >> 1;
+    return std::upper_bound(part.begin.begin(), part.begin.end(), k) - part.begin.begin();
   };
-  LaneLinkState s;
-  Lanes brokenWord;
-  quarter(0, s.dEq, s.dMin, s.dRef, s.unloadRatio);
-  quarter(1, s.maxOpening, s.shear.x, s.shear.y, s.shear.z);
-  quarter(2, s.bending.x, s.bending.y, s.bending.z, s.twisting);
-  quarter(3, s.normal.x, s.normal.y, s.normal.z, brokenWord);
-  // a link's first step: no previous frame (a zero normal) to carry the history from
-  const Lanes zero = broadcast(0.0);
-  if (any(equal(s.normal.x, zero) & equal(s.normal.y, zero) & equal(s.normal.z, zero)))
-    return false;
-
-  const Index* a = &links.a[k0];
-  const Index* b = &links.b[k0];
-  auto ofA = [&](const std::vector<Vec3>& v) { return gatherLanes(v.data(), a); };
-  auto ofB = [&](const std::vector<Vec3>& v) { return gatherLanes(v.data(), b); };
-  const LaneKinematics k = laneKinematics(ofA(p.position), ofA(p.velocity), ofA(p.spin),
-                                          lanesOf([&](int l) { return p.radius[a[l]]; }),
-                                          ofB(p.position), ofB(p.velocity), ofB(p.spin),
-                                          lanesOf([&](int l) { return p.radius[b[l]]; }), dt);
-
-  LaneLinkResult r;
-  if (!linkLawLanes(law, k, s, r)) return false;
-
-  // the same quarters back, the last one with the bits of `broken` as they were
-  char* target = reinterpret_cast<char*>(state);
-  auto storeQuarter = [&](int q, Lanes w0, Lanes w1, Lanes w2, Lanes w3) {
-    transpose4(w0, w1, w2, w3);
-    auto row = [&](int l, const Lanes& w) {
-      std::memcpy(target + l * sizeof(LinkState) + q * sizeof(Lanes), &w, sizeof(Lanes));
-    };
-    row(0, w0);
-    row(1, w1);
-    row(2, w2);
-    row(3, w3);
-  };
-  storeQuarter(0, s.dEq, s.dMin, s.dRef, s.unloadRatio);
-  storeQuarter(1, s.maxOpening, s.shear.x, s.shear.y, s.shear.z);
-  storeQuarter(2, s.bending.x, s.bending.y, s.bending.z, s.twisting);
-  storeQuarter(3, s.normal.x, s.normal.y, s.normal.z, brokenWord);
-
-  InteractionResults& out = links.results;
-  storeLanes(r.forceOnB, &out.forceOnB[k0]);
-  storeLanes(r.torqueOnA, &out.torqueOnA[k0]);
-  storeLanes(r.torqueOnB, &out.torqueOnB[k0]);
-  std::memcpy(&out.normalForce[k0], &r.normalForce, sizeof(Lanes));
-  for (int l = 0; l < laneCount; ++l) out.state[k0 + std::size_t(l)] = InteractionState(r.state[l]);
-  return true;
+  const Incidence& inc = links.incidence;
+  for (std::size_t i = 0; i < spheres; ++i) {
+    const Index first = inc.offsets[i], last = inc.offsets[i + 1];
+    if (first < last && threadOf(inc.entries[first]) != threadOf(inc.entries[last - 1]))
+      part.shared[i] = 1;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (part.shared[links.a[k]] || part.shared[links.b[k]]) part.blockShared[k / linkBlockSize] = 1;
 }
 
 }  // namespace
 
-LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, const Particles& p, double dt,
-                             bool inLanes) {
-  const long n = long(links.size()), groups = n / laneCount;
-  const bool lanes = inLanes && law.normalLaw.unloading == CompactionUnloading::plastic;
-  std::size_t laneGroups = 0, scalarLinks = 0;
-#pragma omp parallel for schedule(static) if (groups * laneCount >= minParallelItems) \
-    reduction(+ : laneGroups, scalarLinks)
-  for (long g = 0; g < groups; ++g) {
-    const std::size_t k0 = std::size_t(g) * laneCount;
-    if (lanes && evaluateGroup(links, law, p, dt, k0)) {
-      ++laneGroups;
-      continue;
+LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, double dt,
+                             SimdPath path) {
+  const ChunkFunction evaluateChunk = chunkFunction(path, law);
+  const long n = long(links.size()), spheres = long(p.size());
+  const int threads = n >= minParallelItems ? omp_get_max_threads() : 1;
+  LinkLoopCounts total;
+#pragma omp parallel num_threads(threads)
+  {
+#pragma omp single
+    ensurePartition(links, std::size_t(spheres), omp_get_num_threads());
+    // the forces start from zero (the gather adds contacts and plates after the links)
+#pragma omp for schedule(static)
+    for (long i = 0; i < spheres; ++i) {
+      p.force[i] = {};
+      p.torque[i] = {};
     }
-    for (std::size_t k = k0; k < k0 + laneCount; ++k) evaluatePair(links, law, p, dt, k);
-    scalarLinks += laneCount;
+    const LinkPartition& part = links.partition;
+    const std::size_t t = std::size_t(omp_get_thread_num());
+    std::vector<QueuedForce>& queue = links.partition.queues[t];
+    queue.clear();
+    LinkChunk chunk{links,
+                    law,
+                    p,
+                    dt,
+                    part.begin[t],
+                    part.begin[t + 1],
+                    part.threads > 1 ? part.shared.data() : nullptr,
+                    &queue,
+                    {}};
+    evaluateChunk(chunk);
+#pragma omp critical(demcrete_link_counts)
+    {
+      total.laneLinks += chunk.counts.laneLinks;
+      total.scalarLinks += chunk.counts.scalarLinks;
+    }
+#pragma omp barrier
+    // the shared spheres: every thread's queue in thread order, which is link order
+#pragma omp single
+    for (const std::vector<QueuedForce>& q : links.partition.queues)
+      for (const QueuedForce& e : q) {
+        if (e.sideB)
+          p.force[e.sphere] += e.force;
+        else
+          p.force[e.sphere] -= e.force;
+        p.torque[e.sphere] += e.torque;
+      }
   }
-  for (long k = groups * laneCount; k < n; ++k) {
-    evaluatePair(links, law, p, dt, std::size_t(k));
-    ++scalarLinks;
-  }
-  return {laneGroups, scalarLinks};
+  return total;
 }
 
 }  // namespace demcrete

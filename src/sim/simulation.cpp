@@ -42,11 +42,15 @@ Particles particlesOf(const Sample& sample, const std::vector<Index>& order, dou
 
 Links linksOf(const Sample& sample, double interactionRange) {
   Links links;
-  for (const IndexPair& pair : linkPairs(sample, interactionRange)) {
+  const std::vector<IndexPair> pairs = linkPairs(sample, interactionRange);
+  links.a.reserve(pairs.size());
+  links.b.reserve(pairs.size());
+  links.state.resize(pairs.size());
+  for (const IndexPair& pair : pairs) {
+    links.state.set(links.a.size(),
+                    LinkLaw::newState(norm(sample.position[pair.b] - sample.position[pair.a])));
     links.a.push_back(pair.a);
     links.b.push_back(pair.b);
-    links.state.push_back(
-        LinkLaw::newState(norm(sample.position[pair.b] - sample.position[pair.a])));
   }
   links.results.resize(links.size());
   links.incidence = buildIncidence(sample.size(), links.a, links.b);
@@ -83,6 +87,7 @@ Simulation::Simulation(const StoredSample& stored, const Material& material,
                       : 0.0)),
       damping_(material.damping),
       safety_(settings.timeStepSafety),
+      simdPath_(settings.simdPath),
       timeStepCheckInterval_(
           settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
   initialLinks_ = links.size();
@@ -122,10 +127,10 @@ void Simulation::step() {
   }
 
   // forces: every interaction writes its own result, then every sphere gathers its own
-  evaluateLinks(links, linkLaw_, particles, dt_);
+  evaluateLinks(links, linkLaw_, particles, dt_, simdPath_);
   evaluatePairs(contacts, contactLaw_, particles, dt_);
   evaluatePlateContacts(plateContacts, plates, contactLaw_, particles, dt_);
-  gatherForces(particles, links, contacts, plateContacts);
+  gatherForces(particles, contacts, plateContacts);
   if (anyHeld_) addHeldLayerForces(plates, particles);
 
   // boundaries: the servo sets each plate's velocity from its measured stress
@@ -175,7 +180,7 @@ std::vector<std::uint32_t> Simulation::brokenLinksPerSphere() const {
   std::vector<std::uint32_t> count = removedPerSphere_;
   count.resize(particles.size(), 0);
   for (std::size_t k = 0; k < links.size(); ++k)
-    if (links.state[k].broken) {
+    if (links.state.broken(k)) {
       ++count[links.a[k]];
       ++count[links.b[k]];
     }
@@ -183,9 +188,9 @@ std::vector<std::uint32_t> Simulation::brokenLinksPerSphere() const {
 }
 
 std::size_t Simulation::brokenLinks() const {
-  return removedLinks_ +
-         static_cast<std::size_t>(std::count_if(links.state.begin(), links.state.end(),
-                                                [](const LinkState& s) { return s.broken; }));
+  std::size_t broken = 0;
+  for (std::size_t k = 0; k < links.size(); ++k) broken += links.state.broken(k);
+  return removedLinks_ + broken;
 }
 
 }  // namespace demcrete

@@ -14,6 +14,7 @@
 #include "model/particles.hpp"
 #include "model/plates.hpp"
 #include "model/sample.hpp"
+#include "sim/simd_path.hpp"
 #include "sim/time_step.hpp"
 
 namespace demcrete {
@@ -28,6 +29,8 @@ struct SimulationSettings {
   // re-estimate the critical step this often [steps] and shorten dt when compaction has
   // stiffened the links (never with an imposed step or density scaling); 0: never
   std::int64_t timeStepCheckInterval = 1000;
+  // the build of the link loop (sim/simd_path.hpp); every path gives the same bits
+  SimdPath simdPath = activeSimdPath();
 };
 
 class Simulation {
@@ -89,6 +92,7 @@ class Simulation {
   int loadingAxis_ = 1;
   double damping_;
   double safety_;
+  SimdPath simdPath_;
   std::int64_t timeStepCheckInterval_;
   std::size_t timeStepReductions_ = 0;
   double dt_ = 0, criticalTimeStep_ = 0, time_ = 0;

@@ -12,9 +12,9 @@ struct Stiffness {
   std::vector<double> translation, rotation;
 };
 
-template <class State, class Ratio>
-void addStiffness(const PairList<State>& list, const Particles& p,
-                  const StiffnessCoefficients& coefficients, Ratio normalRatio, Stiffness& k) {
+template <class List, class Ratio>
+void addStiffness(const List& list, const Particles& p, const StiffnessCoefficients& coefficients,
+                  Ratio normalRatio, Stiffness& k) {
   for (std::size_t c = 0; c < list.size(); ++c) {
     const Index i = list.a[c], j = list.b[c];
     const double distance = norm(p.position[j] - p.position[i]);
@@ -39,9 +39,8 @@ std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
   addStiffness(
       links, p, linkLaw.stiffness,
       [&](std::size_t c, double distance, double touching) {
-        const LinkState& s = links.state[c];
-        if (s.broken) return distance <= touching ? 1.0 : 0.0;
-        return linkLaw.normalLaw.stiffnessRatio(distance, s.normal);
+        if (links.state.broken(c)) return distance <= touching ? 1.0 : 0.0;
+        return linkLaw.normalLaw.stiffnessRatio(distance, links.state.get(c).normal);
       },
       k);
   addStiffness(

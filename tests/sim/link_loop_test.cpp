@@ -1,15 +1,23 @@
-// The link loop in lanes (sim/link_loop.hpp) against the scalar law (evaluatePairs): for
-// links on every branch (linear, envelope, unloading line, tension, softening, rupture,
-// capped shear and moment, broken, first step), every result and every state field must
-// have the same bits, over several steps, for each shear-failure mode and unloading rule.
+// The link loop (sim/link_loop.hpp) on every SIMD path this CPU runs (scalar, AVX2,
+// AVX-512) against a reference built from the scalar law alone: the law on each link in
+// turn, its forces in per-link result slots, then the gather over the incidence. For links
+// on every branch (linear, envelope, unloading line, tension, softening, rupture, capped
+// shear and moment, broken, first step), every state field, every result and every
+// sphere's force and torque must have the same bits, over several steps, for each
+// shear-failure mode and unloading rule, and for one to three threads.
+#include <omp.h>
+
+#include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 #include <gtest/gtest.h>
 
-#include "core/lanes.hpp"
+#include "detect/incidence.hpp"
 #include "laws/material_laws.hpp"
-#include "sim/interaction_loop.hpp"
+#include "sim/gather.hpp"
 #include "sim/link_loop.hpp"
 
 namespace demcrete::test {
@@ -113,6 +121,8 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
   }
   p.velocity.resize(p.position.size());
   p.spin.resize(p.position.size());
+  p.force.resize(p.position.size());
+  p.torque.resize(p.position.size());
   // the spheres of every third link spin fast enough for the exact spin factor
   // 1 / (1 + t^2) (t^2 above TangentRotation::smallSpin), the others for its series
   for (std::size_t i = 0; i < p.position.size(); ++i) {
@@ -120,81 +130,224 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
     p.spin[i] = u.vector((i / 2) % 3 == 0 ? 3e4 : 50.0);
   }
   set.links.results.resize(n);
+  set.links.incidence = buildIncidence(p.position.size(), set.links.a, set.links.b);
   return set;
 }
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 void expectSameBits(const Vec3& a, const Vec3& b, const char* what, std::size_t k) {
-  EXPECT_EQ(bits(a.x), bits(b.x)) << what << ".x of link " << k;
-  EXPECT_EQ(bits(a.y), bits(b.y)) << what << ".y of link " << k;
-  EXPECT_EQ(bits(a.z), bits(b.z)) << what << ".z of link " << k;
+  EXPECT_EQ(bits(a.x), bits(b.x)) << what << ".x of " << k;
+  EXPECT_EQ(bits(a.y), bits(b.y)) << what << ".y of " << k;
+  EXPECT_EQ(bits(a.z), bits(b.z)) << what << ".z of " << k;
 }
 
-void expectSameBits(const Links& scalar, const Links& lanes) {
-  for (std::size_t k = 0; k < scalar.size(); ++k) {
-    const LinkState &s = scalar.state[k], &l = lanes.state[k];
+// one step of the reference: the scalar law link by link, results in slots, the gather
+struct Reference {
+  Links links;
+  std::vector<Vec3> force, torque;
+
+  void step(const LinkLaw& law, const Particles& p, double dt) {
+    InteractionResults slots;
+    slots.resize(links.size());
+    for (std::size_t k = 0; k < links.size(); ++k) {
+      const Index i = links.a[k], j = links.b[k];
+      const PairKinematics kin =
+          pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], p.position[j],
+                         p.velocity[j], p.spin[j], p.radius[j], dt);
+      LinkState s = links.state.get(k);
+      const LawResult r = law(kin, s);
+      links.state.set(k, s);
+      const PairForces f = pairForces(kin, r);
+      slots.forceOnB[k] = f.forceOnB;
+      slots.torqueOnA[k] = f.torqueOnA;
+      slots.torqueOnB[k] = f.torqueOnB;
+      links.results.normalForce[k] = r.normalForce;
+      links.results.state[k] = r.state;
+    }
+    force.assign(p.position.size(), {});
+    torque.assign(p.position.size(), {});
+    for (std::size_t i = 0; i < p.position.size(); ++i)
+      addResults(slots, links.incidence, Index(i), force[i], torque[i]);
+  }
+};
+
+void expectSameBits(const Reference& ref, const Links& links, const Particles& p) {
+  for (std::size_t k = 0; k < ref.links.size(); ++k) {
+    const LinkState s = ref.links.state.get(k), l = links.state.get(k);
     EXPECT_EQ(bits(s.normal.dEq), bits(l.normal.dEq)) << "dEq of link " << k;
     EXPECT_EQ(bits(s.normal.dMin), bits(l.normal.dMin)) << "dMin of link " << k;
     EXPECT_EQ(bits(s.normal.dRef), bits(l.normal.dRef)) << "dRef of link " << k;
     EXPECT_EQ(bits(s.normal.unloadRatio), bits(l.normal.unloadRatio)) << "K_u of link " << k;
     EXPECT_EQ(bits(s.normal.maxOpening), bits(l.normal.maxOpening)) << "opening of link " << k;
-    expectSameBits(s.tangential.shear, l.tangential.shear, "shear", k);
-    expectSameBits(s.tangential.bending, l.tangential.bending, "bending", k);
+    expectSameBits(s.tangential.shear, l.tangential.shear, "shear of link", k);
+    expectSameBits(s.tangential.bending, l.tangential.bending, "bending of link", k);
     EXPECT_EQ(bits(s.tangential.twisting), bits(l.tangential.twisting)) << "twist of " << k;
-    expectSameBits(s.tangential.normal, l.tangential.normal, "normal", k);
+    expectSameBits(s.tangential.normal, l.tangential.normal, "normal of link", k);
     EXPECT_EQ(s.broken, l.broken) << "broken of link " << k;
-    const InteractionResults &rs = scalar.results, &rl = lanes.results;
-    expectSameBits(rs.forceOnB[k], rl.forceOnB[k], "forceOnB", k);
-    expectSameBits(rs.torqueOnA[k], rl.torqueOnA[k], "torqueOnA", k);
-    expectSameBits(rs.torqueOnB[k], rl.torqueOnB[k], "torqueOnB", k);
-    EXPECT_EQ(bits(rs.normalForce[k]), bits(rl.normalForce[k])) << "Fn of link " << k;
-    EXPECT_EQ(rs.state[k], rl.state[k]) << "state of link " << k;
+    EXPECT_EQ(bits(ref.links.results.normalForce[k]), bits(links.results.normalForce[k]))
+        << "Fn of link " << k;
+    EXPECT_EQ(ref.links.results.state[k], links.results.state[k]) << "state of link " << k;
+  }
+  for (std::size_t i = 0; i < p.position.size(); ++i) {
+    expectSameBits(ref.force[i], p.force[i], "force on sphere", i);
+    expectSameBits(ref.torque[i], p.torque[i], "torque on sphere", i);
   }
 }
 
-// steps of both loops on copies of the same links, the spheres moving between steps
-LinkLoopCounts compareLoops(const Material& material, std::size_t n, int steps,
-                            bool commonOnly = false, std::vector<int>* seen = nullptr) {
-  const LinkLaw law = linkLawOf(material);
-  LinkSet set = linkSet(law, n, 7, commonOnly);
-  Links scalar = set.links, lanes = set.links;
+int laneWidth(SimdPath path) {
+  return path == SimdPath::avx512 ? 8 : (path == SimdPath::avx2 ? 4 : 1);
+}
+
+// steps of the reference and of the loop on `path` on copies of the same links, the
+// spheres moving between steps
+LinkLoopCounts compare(const LinkLaw& law, LinkSet set, int steps, SimdPath path,
+                       std::vector<int>* seen = nullptr) {
+  Reference ref{set.links, {}, {}};
+  Links links = set.links;
   const double dt = 1e-7;
   LinkLoopCounts total;
   for (int step = 0; step < steps; ++step) {
-    evaluatePairs(scalar, law, set.particles, dt);
-    const LinkLoopCounts counts = evaluateLinks(lanes, law, set.particles, dt, true);
-    total.laneGroups += counts.laneGroups;
+    ref.step(law, set.particles, dt);
+    const LinkLoopCounts counts = evaluateLinks(links, law, set.particles, dt, path);
+    total.laneLinks += counts.laneLinks;
     total.scalarLinks += counts.scalarLinks;
-    expectSameBits(scalar, lanes);
+    expectSameBits(ref, links, set.particles);
     if (seen)
-      for (InteractionState st : lanes.results.state) ++(*seen)[std::size_t(st)];
+      for (InteractionState st : links.results.state) ++(*seen)[std::size_t(st)];
     for (std::size_t i = 0; i < set.particles.position.size(); ++i)
       set.particles.position[i] += dt * set.particles.velocity[i];
   }
+  EXPECT_EQ(total.laneLinks + total.scalarLinks, std::size_t(steps) * set.links.size());
   return total;
 }
 
-TEST(LinkLoop, LanesGiveTheScalarLawsBitsOnEveryBranch) {
-  const LinkLoopCounts counts = compareLoops(Material{}, 4001, 3);
-  // both paths ran: most groups in lanes, the others (rupture, broken, first step) and
-  // the tail of 1 by the scalar law
-  EXPECT_GT(counts.laneGroups, 3 * 4001 / laneCount / 2);
-  EXPECT_GT(counts.scalarLinks, 3u * 4001 / 20);
+LinkLoopCounts compareLoops(const Material& material, std::size_t n, int steps, SimdPath path,
+                            bool commonOnly = false, std::vector<int>* seen = nullptr) {
+  const LinkLaw law = linkLawOf(material);
+  return compare(law, linkSet(law, n, 7, commonOnly), steps, path, seen);
 }
 
-TEST(LinkLoop, IntactLinksOnEveryBranchRunInLanes) {
+// every path this CPU runs; the lanes paths where the test machine has them
+class LinkLoop : public ::testing::TestWithParam<SimdPath> {};
+
+std::vector<SimdPath> pathsToTest() {
+  std::vector<SimdPath> paths = availableSimdPaths();
+  for (SimdPath p : {SimdPath::avx2, SimdPath::avx512})
+    if (std::find(paths.begin(), paths.end(), p) == paths.end())
+      std::printf("note: this CPU has no %s: that path is not tested here\n",
+                  std::string(name(p)).c_str());
+  return paths;
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySimdPath, LinkLoop, ::testing::ValuesIn(pathsToTest()),
+                         [](const auto& info) { return std::string(name(info.param)); });
+
+TEST_P(LinkLoop, GivesTheScalarLawsBitsOnEveryBranch) {
+  const LinkLoopCounts counts = compareLoops(Material{}, 4001, 3, GetParam());
+  // on a lanes path both parts ran: many groups in lanes, the others (rupture, broken,
+  // first step) and the tail of 1 by the scalar law
+  if (laneWidth(GetParam()) > 1) {
+    EXPECT_GT(counts.laneLinks, 3u * 4001 / 4);
+    EXPECT_GT(counts.scalarLinks, 3u * 4001 / 20);
+  } else {
+    EXPECT_EQ(counts.laneLinks, 0u);
+  }
+}
+
+TEST_P(LinkLoop, IntactLinksOnEveryBranchRunInLanes) {
   std::vector<int> seen(allInteractionStates.size(), 0);
-  const LinkLoopCounts counts = compareLoops(Material{}, 4001, 2, true, &seen);
-  EXPECT_EQ(counts.laneGroups, 2u * (4001 / laneCount));
-  EXPECT_EQ(counts.scalarLinks, 2u * (4001 % laneCount));
+  const LinkLoopCounts counts = compareLoops(Material{}, 4001, 2, GetParam(), true, &seen);
+  const std::size_t w = std::size_t(laneWidth(GetParam()));
+  EXPECT_EQ(counts.laneLinks, w > 1 ? 2u * (4001 / w * w) : 0u);
+  EXPECT_EQ(counts.scalarLinks, w > 1 ? 2u * (4001 % w) : 2u * 4001);
   for (InteractionState st :
        {InteractionState::tension, InteractionState::softening, InteractionState::compressionLinear,
         InteractionState::compressionHardening})
     EXPECT_GT(seen[std::size_t(st)], 100) << name(st);
 }
 
-TEST(LinkLoop, TheSetReachesTheRareCasesOfTheLanes) {
+TEST_P(LinkLoop, GivesTheScalarLawsBitsWhenLinksBreakInShear) {
+  Material m;
+  m.link_shear_failure = LinkShearFailure::breakLink;
+  const LinkLoopCounts counts = compareLoops(m, 2002, 3, GetParam());
+  if (laneWidth(GetParam()) > 1) {
+    EXPECT_GT(counts.laneLinks, 0u);
+  }
+}
+
+TEST_P(LinkLoop, ElasticUnloadingRunsTheScalarLaw) {
+  Material m;
+  m.compaction_unloading = CompactionUnloading::elastic;
+  const LinkLoopCounts counts = compareLoops(m, 1001, 2, GetParam());
+  EXPECT_EQ(counts.laneLinks, 0u);
+  EXPECT_EQ(counts.scalarLinks, 2u * 1001);
+}
+
+TEST_P(LinkLoop, MatchesWithoutMomentsAndWithSmallSpins) {
+  Material m;
+  m.rolling_stiffness = 0;
+  m.softening = 0.5;
+  const LinkLoopCounts counts = compareLoops(m, 1003, 4, GetParam());
+  if (laneWidth(GetParam()) > 1) {
+    EXPECT_GT(counts.laneLinks, 0u);
+  }
+}
+
+// spheres with many links each, some of them far apart in index, so that with several
+// threads some spheres' links fall to two threads and their forces take the queue
+LinkSet sharedSet(const LinkLaw& law, std::size_t spheres) {
+  Random u{11};
+  LinkSet set;
+  Particles& p = set.particles;
+  for (std::size_t i = 0; i < spheres; ++i) {
+    p.position.push_back(u.vector(0.01));
+    p.radius.push_back(radius * (1 + 0.3 * u()));
+    p.velocity.push_back(u.vector(0.1));
+    p.spin.push_back(u.vector(50.0));
+  }
+  p.force.resize(spheres);
+  p.torque.resize(spheres);
+  for (std::size_t i = 0; i < spheres; ++i)
+    for (std::size_t j : {i + 1, i + 2, i + 5, i + spheres / 3, i + spheres / 2}) {
+      if (j >= spheres) continue;
+      const Vec3 d = p.position[j] - p.position[i];
+      LinkState s = LinkLaw::newState(norm(d) * (1 + 1e-4 * u()));
+      const Vec3 n = (1.0 / norm(d)) * d;
+      s.tangential.normal = n;
+      s.tangential.shear = tangentialPart(u.vector(law.cohesion * 1e-7), n);
+      set.links.a.push_back(Index(i));
+      set.links.b.push_back(Index(j));
+      set.links.state.push_back(s);
+    }
+  set.links.results.resize(set.links.size());
+  set.links.incidence = buildIncidence(spheres, set.links.a, set.links.b);
+  return set;
+}
+
+TEST_P(LinkLoop, GivesTheSameBitsOnOneToThreeThreads) {
+  const LinkLaw law = linkLawOf(Material{});
+  const LinkSet set = sharedSet(law, 1200);
+  ASSERT_GE(set.links.size(), std::size_t(minParallelItems));
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    const LinkLoopCounts counts = compare(law, set, 2, GetParam());
+    if (laneWidth(GetParam()) > 1) {
+      EXPECT_GT(counts.laneLinks, set.links.size());
+    }
+    // the split the loop used left spheres shared between threads
+    Links links = set.links;
+    Particles p = set.particles;
+    evaluateLinks(links, law, p, 1e-7, GetParam());
+    const auto shared = std::count(links.partition.shared.begin(), links.partition.shared.end(), 1);
+    if (threads > 1) {
+      EXPECT_GT(shared, 10) << threads << " threads";
+    }
+  }
+  omp_set_num_threads(1);
+}
+
+TEST(LinkSet, ReachesTheRareCasesOfTheLanes) {
   // besides the plain branches: an unloading line steeper than Kn, a softened link in
   // compression, and spins past the series of the spin factor
   const LinkLaw law = linkLawOf(Material{});
@@ -202,7 +355,7 @@ TEST(LinkLoop, TheSetReachesTheRareCasesOfTheLanes) {
   const Particles& p = set.particles;
   int steep = 0, softenedInCompression = 0, fastSpins = 0;
   for (std::size_t k = 0; k < set.links.size(); ++k) {
-    const LinkNormalState& s = set.links.state[k].normal;
+    const LinkNormalState s = set.links.state.get(k).normal;
     const Index a = set.links.a[k], b = set.links.b[k];
     const double distance = norm(p.position[b] - p.position[a]);
     const PairConstants c = pairConstants(law.stiffness, p.radius[a], p.radius[b]);
@@ -210,35 +363,12 @@ TEST(LinkLoop, TheSetReachesTheRareCasesOfTheLanes) {
     if (s.unloadRatio > 1 && distance > s.dMin && distance <= s.dRef) ++steep;
     if (s.maxOpening > uPeak && distance < s.dRef) ++softenedInCompression;
     const Vec3 n = (1.0 / distance) * (p.position[b] - p.position[a]);
-    const double t = 0.25 * dot(p.spin[a] + p.spin[b], n) * 1e-7;  // dt of compareLoops
+    const double t = 0.25 * dot(p.spin[a] + p.spin[b], n) * 1e-7;  // dt of compare
     if (t * t > TangentRotation::smallSpin) ++fastSpins;
   }
   EXPECT_GT(steep, 100);
   EXPECT_GT(softenedInCompression, 100);
   EXPECT_GT(fastSpins, 100);
-}
-
-TEST(LinkLoop, LanesGiveTheScalarLawsBitsWhenLinksBreakInShear) {
-  Material m;
-  m.link_shear_failure = LinkShearFailure::breakLink;
-  const LinkLoopCounts counts = compareLoops(m, 2002, 3);
-  EXPECT_GT(counts.laneGroups, 0u);
-}
-
-TEST(LinkLoop, ElasticUnloadingRunsTheScalarLaw) {
-  Material m;
-  m.compaction_unloading = CompactionUnloading::elastic;
-  const LinkLoopCounts counts = compareLoops(m, 1001, 2);
-  EXPECT_EQ(counts.laneGroups, 0u);
-  EXPECT_EQ(counts.scalarLinks, 2u * 1001);
-}
-
-TEST(LinkLoop, LanesMatchWithoutMomentsAndWithSmallSpins) {
-  Material m;
-  m.rolling_stiffness = 0;
-  m.softening = 0.5;
-  const LinkLoopCounts counts = compareLoops(m, 1003, 4);
-  EXPECT_GT(counts.laneGroups, 0u);
 }
 
 }  // namespace

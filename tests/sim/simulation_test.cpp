@@ -44,7 +44,7 @@ double elasticEnergy(const Simulation& sim) {
     const PairConstants c =
         pairConstants(sim.linkLaw().stiffness, sim.particles.radius[sim.links.a[k]],
                       sim.particles.radius[sim.links.b[k]]);
-    const TangentialState& t = sim.links.state[k].tangential;
+    const TangentialState t = sim.links.state.get(k).tangential;
     const double fn = sim.links.results.normalForce[k];
     e += 0.5 * fn * fn / c.kn + 0.5 * squaredNorm(t.shear) / c.ks;
     if (c.kr > 0) e += 0.5 * (squaredNorm(t.bending) + t.twisting * t.twisting) / c.kr;
@@ -311,16 +311,27 @@ TEST(ContactDetection, HistoryCrossesRebuilds) {
   EXPECT_NEAR(shear, ks * 2000 * 1e-4 * sim.timeStep(), 1e-3 * shear);
 }
 
-std::uint64_t runHash(int threads) {
+std::uint64_t runHash(int threads, SimdPath path = activeSimdPath()) {
   omp_set_num_threads(threads);
   Material m;  // the paper's law: links soften and break under this shaking
   m.interaction_range = 1.5;
   m.damping = 0.0;
-  Simulation sim(lattice(14), m, settings(0.4));  // enough pairs for threads to split
+  SimulationSettings s = settings(0.4);
+  s.simdPath = path;
+  Simulation sim(lattice(14), m, s);  // enough pairs for threads to split
   randomMotion(sim, 10.0, 500.0);
   for (int i = 0; i < 400; ++i) sim.step();
   EXPECT_GT(sim.brokenLinks(), 0u);
   return stateHash(sim.particles);
+}
+
+TEST(Reproducibility, SameBitsOnEverySimdPath) {
+  // links soften, break and become contacts: every group of links meets the scalar law
+  // and the lanes, on one and two threads
+  const std::uint64_t reference = runHash(1, SimdPath::scalar);
+  for (SimdPath path : availableSimdPaths())
+    for (int threads : {1, 2}) EXPECT_EQ(runHash(threads, path), reference) << name(path);
+  omp_set_num_threads(omp_get_num_procs());
 }
 
 TEST(Reproducibility, SameRunSameBitsAcrossThreadCounts) {

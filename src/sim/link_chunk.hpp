@@ -1,0 +1,70 @@
+#pragma once
+// One thread's share of the link loop (sim/link_loop.hpp): links [begin, end), evaluated
+// in order, each adding its forces to its two spheres at once. A sphere whose links are
+// split among threads (`shared`) gets its contributions queued instead, in link order, and
+// the loop adds them after every thread is done; so each sphere sums its links in the
+// order of their indices, starting from zero, whatever the thread count: the order of the
+// gather over the incidence (sim/gather.hpp), bit for bit. Baseline code, also called
+// from the lanes builds (sim/link_kernel.hpp) for the links they leave to the scalar law.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "laws/link_law.hpp"
+#include "model/interactions.hpp"
+#include "model/particles.hpp"
+
+namespace demcrete {
+
+struct LinkLoopCounts {
+  std::size_t laneLinks = 0;    // links evaluated in lanes
+  std::size_t scalarLinks = 0;  // links evaluated by the scalar law
+};
+
+struct LinkChunk {
+  Links& links;
+  const LinkLaw& law;
+  Particles& p;
+  double dt;
+  std::size_t begin, end;      // begin is a multiple of linkBlockSize
+  const std::uint8_t* shared;  // per sphere; nullptr when no sphere is shared
+  std::vector<QueuedForce>* queue;
+  LinkLoopCounts counts;
+};
+
+// what the gather did for one entry: force -= forceOnB (side a) or += (side b), torque +=
+inline void addLinkForce(LinkChunk& c, Index i, bool sideB, const Vec3& force, const Vec3& torque) {
+  if (c.shared && c.shared[i]) {
+    c.queue->push_back({i, sideB, force, torque});
+    return;
+  }
+  if (sideB)
+    c.p.force[i] += force;
+  else
+    c.p.force[i] -= force;
+  c.p.torque[i] += torque;
+}
+
+// link k by the scalar law (laws/link_law.hpp), as sim/interaction_loop.hpp evaluates a pair
+inline void evaluateLinkScalar(LinkChunk& c, std::size_t k) {
+  const Particles& p = c.p;
+  const Index i = c.links.a[k], j = c.links.b[k];
+  const PairKinematics kin =
+      pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], p.position[j],
+                     p.velocity[j], p.spin[j], p.radius[j], c.dt);
+  LinkState s = c.links.state.get(k);
+  const LawResult r = c.law(kin, s);
+  c.links.state.set(k, s);
+  const PairForces f = pairForces(kin, r);
+  c.links.results.normalForce[k] = r.normalForce;
+  c.links.results.state[k] = r.state;
+  addLinkForce(c, i, false, f.forceOnB, f.torqueOnA);
+  addLinkForce(c, j, true, f.forceOnB, f.torqueOnB);
+}
+
+// the chunk by the scalar law, and by the lanes builds (declared for x86-64 only)
+void evaluateLinkChunkScalar(LinkChunk& c);
+void evaluateLinkChunkAvx2(LinkChunk& c);
+void evaluateLinkChunkAvx512(LinkChunk& c);
+
+}  // namespace demcrete

@@ -1,0 +1,144 @@
+#pragma once
+// The link loop in lanes, for any width W: a thread's links in groups of W consecutive
+// links, each group in lanes (laws/link_law_lanes.hpp) when all of its links are in the
+// common case, else by the scalar law, and the tail by the scalar law. Both give the same
+// bits, so the split changes no result. States load and store a word of W links with one
+// instruction (model/link_states.hpp); the forces go to the spheres lane by lane, in link
+// order (sim/link_chunk.hpp). Compiled per instruction set, like core/lanes.hpp, by
+// sim/link_loop_avx2.cpp (W = 4) and sim/link_loop_avx512.cpp (W = 8).
+#include <cstddef>
+#include <cstdint>
+
+#include "laws/link_law_lanes.hpp"
+#include "sim/link_chunk.hpp"
+
+namespace demcrete::DEMCRETE_SIMD_NS {
+
+// bits -> bytes: byte l of the result is bit l of `bits` (l < 8)
+[[gnu::always_inline]] inline std::uint64_t byteLanes(unsigned bits) {
+  const std::uint64_t spread =
+      (std::uint64_t(bits) * 0x0101010101010101ull) & 0x8040201008040201ull;
+  return ((spread + 0x7F7F7F7F7F7F7F7Full) >> 7) & 0x0101010101010101ull;
+}
+
+// the group of W links at k0 in lanes; false (nothing written) when a lane is not in the
+// common case
+template <int W>
+[[gnu::always_inline]] inline bool evaluateGroup(LinkChunk& c, std::size_t k0) {
+  using V = Lanes<W>;
+  static_assert(linkBlockSize % W == 0);
+  const std::size_t lane0 = k0 % linkBlockSize;
+  if ((c.links.state.brokenBits()[k0 / linkBlockSize] >> lane0) & ((1u << W) - 1)) return false;
+  LinkStateBlock& block = c.links.state.blocks()[k0 / linkBlockSize];
+  auto load = [&](LinkWord w) { return loadLanes<V>(&block.word[w][lane0]); };
+  auto store = [&](LinkWord w, V v) { storeLanes(&block.word[w][lane0], v); };
+
+  // a link's first step: no previous frame (a zero normal) to carry the history from
+  LaneLinkState<V> s;
+  s.normal = {load(wordNormalX), load(wordNormalY), load(wordNormalZ)};
+  const V zero = broadcast<V>(0.0);
+  if (any(equal(s.normal.x, zero) & equal(s.normal.y, zero) & equal(s.normal.z, zero)))
+    return false;
+  s.dEq = load(wordDEq);
+  s.dMin = load(wordDMin);
+  s.dRef = load(wordDRef);
+  s.unloadRatio = load(wordUnloadRatio);
+  s.maxOpening = load(wordMaxOpening);
+  s.shear = {load(wordShearX), load(wordShearY), load(wordShearZ)};
+  s.bending = {load(wordBendingX), load(wordBendingY), load(wordBendingZ)};
+  s.twisting = load(wordTwisting);
+
+  const Particles& p = c.p;
+  const Index* a = &c.links.a[k0];
+  const Index* b = &c.links.b[k0];
+  auto ofA = [&](const std::vector<Vec3>& v) { return gatherLanes<V>(v.data(), a); };
+  auto ofB = [&](const std::vector<Vec3>& v) { return gatherLanes<V>(v.data(), b); };
+  const LaneKinematics<V> k = laneKinematics(
+      ofA(p.position), ofA(p.velocity), ofA(p.spin),
+      lanesOf<W>([&](int l) { return p.radius[a[l]]; }), ofB(p.position), ofB(p.velocity),
+      ofB(p.spin), lanesOf<W>([&](int l) { return p.radius[b[l]]; }), c.dt);
+
+  LaneLinkResult<V> r;
+  if (!linkLawLanes(c.law, k, s, r)) return false;
+
+  // the state back (D_eq does not change)
+  store(wordDMin, s.dMin);
+  store(wordDRef, s.dRef);
+  store(wordUnloadRatio, s.unloadRatio);
+  store(wordMaxOpening, s.maxOpening);
+  store(wordShearX, s.shear.x);
+  store(wordShearY, s.shear.y);
+  store(wordShearZ, s.shear.z);
+  store(wordBendingX, s.bending.x);
+  store(wordBendingY, s.bending.y);
+  store(wordBendingZ, s.bending.z);
+  store(wordTwisting, s.twisting);
+  store(wordNormalX, s.normal.x);
+  store(wordNormalY, s.normal.y);
+  store(wordNormalZ, s.normal.z);
+
+  // Fn and the InteractionState of each lane, as LinkLaw::intactState decides it
+  LinkResults& out = c.links.results;
+  storeLanes(&out.normalForce[k0], r.normalForce);
+  static_assert(int(InteractionState::tension) == 0 && int(InteractionState::softening) == 1 &&
+                int(InteractionState::compressionLinear) == 2 &&
+                int(InteractionState::compressionHardening) == 3);
+  const std::uint64_t pulled = byteLanes(bitsOf(r.pulled)) * 0xFF;
+  const std::uint64_t state = (pulled & byteLanes(bitsOf(r.softened))) |
+                              (~pulled & (0x0202020202020202ull + byteLanes(bitsOf(r.hardened))));
+  __builtin_memcpy(&out.state[k0], &state, W);
+
+  // the forces on the spheres, link by link
+  Quad force[W], torqueA[W], torqueB[W];
+  toQuads(r.forceOnB, force);
+  toQuads(r.torqueOnA, torqueA);
+  toQuads(r.torqueOnB, torqueB);
+  if (c.links.partition.blockShared[k0 / linkBlockSize]) {
+    for (int l = 0; l < W; ++l) {
+      auto vec = [](Quad q) { return Vec3{q[0], q[1], q[2]}; };
+      addLinkForce(c, a[l], false, vec(force[l]), vec(torqueA[l]));
+      addLinkForce(c, b[l], true, vec(force[l]), vec(torqueB[l]));
+    }
+    return true;
+  }
+  // no sphere of the group is shared: lane by lane, the links of one sphere a (which are
+  // consecutive) summed in registers; no side b of the group is any of its spheres a
+  // before that sphere's own links (b > a, and a grows with the lane)
+  Particles& q = c.p;
+  Index current = a[0];
+  Quad sumForce = loadQuad(q.force[current]), sumTorque = loadQuad(q.torque[current]);
+  for (int l = 0; l < W; ++l) {
+    if (a[l] != current) {
+      storeQuad(q.force[current], sumForce);
+      storeQuad(q.torque[current], sumTorque);
+      current = a[l];
+      sumForce = loadQuad(q.force[current]);
+      sumTorque = loadQuad(q.torque[current]);
+    }
+    sumForce -= force[l];
+    sumTorque += torqueA[l];
+    Vec3 &forceB = q.force[b[l]], &torqueOnB = q.torque[b[l]];
+    storeQuad(forceB, loadQuad(forceB) + force[l]);
+    storeQuad(torqueOnB, loadQuad(torqueOnB) + torqueB[l]);
+  }
+  storeQuad(q.force[current], sumForce);
+  storeQuad(q.torque[current], sumTorque);
+  return true;
+}
+
+template <int W>
+void evaluateChunk(LinkChunk& c) {
+  const std::size_t groupsEnd = c.begin + (c.end - c.begin) / W * W;
+  for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += W) {
+    if (evaluateGroup<W>(c, k0)) {
+      c.counts.laneLinks += W;
+      continue;
+    }
+    for (std::size_t k = k0; k < k0 + W; ++k) evaluateLinkScalar(c, k);
+    c.counts.scalarLinks += W;
+  }
+  for (std::size_t k = groupsEnd; k < c.end; ++k) evaluateLinkScalar(c, k);
+  c.counts.scalarLinks += c.end - groupsEnd;
+}
+
+}  // namespace demcrete::DEMCRETE_SIMD_NS

@@ -1,0 +1,50 @@
+// The link loop in lanes for AVX-512: eight lanes (sim/link_kernel.hpp with W = 8). Everything
+// included before the target region is compiled for the x86-64 baseline, as in every other
+// file; the kernel's headers are compiled inside it, in namespace demcrete::avx512, for this
+// instruction set only (no fma: -ffp-contract=off and no FMA instruction either). The
+// program calls evaluateLinkChunkAvx512 only where sim/simd_path.hpp found the instructions.
+#include "sim/link_chunk.hpp"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <utility>
+
+#include "core/vec3.hpp"
+#include "laws/link_law.hpp"
+#include "model/interaction_state.hpp"
+
+#define DEMCRETE_SIMD_NS avx512
+#if !defined(__clang__)
+// GCC 12 sees _mm512_undefined_pd() in _mm512_sqrt_pd as a read of an uninitialized value
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2"))), \
+                             apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx2")
+#endif
+
+#include "sim/link_kernel.hpp"
+
+namespace demcrete::avx512 {
+namespace {
+void evaluateChunkInLanes(LinkChunk& c) { evaluateChunk<8>(c); }
+}  // namespace
+}  // namespace demcrete::avx512
+
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+
+namespace demcrete {
+void evaluateLinkChunkAvx512(LinkChunk& c) { avx512::evaluateChunkInLanes(c); }
+}  // namespace demcrete
+#endif
