@@ -34,8 +34,9 @@ add_library(demcrete_lib
   src/detect/plate_detection.cpp
   src/sim/simulation.cpp
   src/sim/link_loop.cpp
-  src/sim/link_loop_avx2.cpp
-  src/sim/link_loop_avx512.cpp
+  src/sim/lanes_avx2.cpp
+  src/sim/lanes_avx512.cpp
+  src/sim/integrator.cpp
   src/sim/simd_path.cpp
   src/sim/time_step.cpp
   src/setup/link_detection.cpp

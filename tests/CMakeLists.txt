@@ -18,6 +18,7 @@ demcrete_test(sim_tests unit
   sim/simulation_test.cpp
   sim/plates_test.cpp
   sim/link_loop_test.cpp
+  sim/integrator_test.cpp
 )
 demcrete_test(sample_tests unit
   unit/detect/cell_grid_test.cpp

@@ -8,7 +8,7 @@
 // the scalar code's order gives its bits lane by lane, for any W.
 //
 // Compiled once per instruction set, inside the target region of the translation unit
-// that includes it (sim/link_loop_avx2.cpp, sim/link_loop_avx512.cpp), in the namespace
+// that includes it (sim/lanes_avx2.cpp, sim/lanes_avx512.cpp), in the namespace
 // DEMCRETE_SIMD_NS that it defines: nothing here is compiled for the baseline, and no
 // inline function of one target can stand in for another's at link time.
 #include <immintrin.h>
@@ -39,11 +39,13 @@ struct LaneTypes;
 template <>
 struct LaneTypes<4> {
   typedef double Value __attribute__((vector_size(4 * sizeof(double))));
-  typedef std::int64_t Mask __attribute__((vector_size(4 * sizeof(double))));
+  typedef std::int64_t Bits __attribute__((vector_size(4 * sizeof(double))));
+  using Mask = Bits;
 };
 template <>
 struct LaneTypes<8> {
   typedef double Value __attribute__((vector_size(8 * sizeof(double))));
+  typedef std::int64_t Bits __attribute__((vector_size(8 * sizeof(double))));
   using Mask = Mask8;
 };
 
@@ -128,6 +130,13 @@ DEMCRETE_LANE_INLINE V sqrt(V v) {
     return _mm512_sqrt_pd(v);
   else
     return _mm256_sqrt_pd(v);
+}
+
+// std::abs, lane-wise: the sign bit cleared
+template <class V>
+DEMCRETE_LANE_INLINE V abs(V v) {
+  using Bits = typename LaneTypes<widthOf<V>>::Bits;
+  return (V)((Bits)v & ~(Bits)broadcast<V>(-0.0));
 }
 
 // std::min and std::max, lane-wise, with their rule for ties and NaN

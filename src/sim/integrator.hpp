@@ -2,14 +2,15 @@
 // Leapfrog (velocities at half steps) for spheres, with Cundall's non-viscous local
 // damping on each degree of freedom: F_damped = F - d |F| sign(v) (SPEC section 5).
 // A sphere glued to a plate (particles.heldBy) moves with the plate and does not spin.
+// With AVX2 or AVX-512, W spheres at a time (sim/integrator_lanes.hpp), the same bits.
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-#include "core/parallel.hpp"
 #include "model/particles.hpp"
 #include "model/plates.hpp"
+#include "sim/simd_path.hpp"
 
 namespace demcrete {
 
@@ -28,20 +29,31 @@ inline Vec3 damped(const Vec3& f, const Vec3& v, double d) {
   return {damped(f.x, v.x, d), damped(f.y, v.y, d), damped(f.z, v.z, d)};
 }
 
-inline void integrate(Particles& p, const std::vector<Plate>& plates, double damping, double dt) {
-  const long n = long(p.size());
-  const bool anyHeld = !p.heldBy.empty();
-#pragma omp parallel for schedule(static) if (n >= minParallelItems)
-  for (long i = 0; i < n; ++i) {
-    if (anyHeld && p.heldBy[i] >= 0) {
-      p.velocity[i] = plateVelocity(plates[p.heldBy[i]]);
-      p.spin[i] = {};
-    } else {
-      p.velocity[i] += (dt / p.mass[i]) * damped(p.force[i], p.velocity[i], damping);
-      p.spin[i] += (dt / p.inertia[i]) * damped(p.torque[i], p.spin[i], damping);
-    }
-    p.position[i] += dt * p.velocity[i];
+// sphere i: half-step velocities from the step's force and torque, then the position
+inline void integrateSphere(Particles& p, const std::vector<Plate>& plates, double damping,
+                            double dt, std::size_t i) {
+  if (!p.heldBy.empty() && p.heldBy[i] >= 0) {
+    p.velocity[i] = plateVelocity(plates[p.heldBy[i]]);
+    p.spin[i] = {};
+  } else {
+    p.velocity[i] += (dt / p.mass[i]) * damped(p.force[i], p.velocity[i], damping);
+    p.spin[i] += (dt / p.inertia[i]) * damped(p.torque[i], p.spin[i], damping);
   }
+  p.position[i] += dt * p.velocity[i];
 }
+
+// spheres [begin, end) of one thread, by integrateSphere or in lanes (sim/integrator_lanes.hpp)
+struct IntegratorChunk {
+  Particles& p;
+  const std::vector<Plate>& plates;
+  double damping, dt;
+  std::size_t begin, end;
+};
+void integrateChunkAvx2(IntegratorChunk& c);
+void integrateChunkAvx512(IntegratorChunk& c);
+
+// every sphere, on the given build (the same bits on each)
+void integrate(Particles& p, const std::vector<Plate>& plates, double damping, double dt,
+               SimdPath path = activeSimdPath());
 
 }  // namespace demcrete

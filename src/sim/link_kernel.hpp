@@ -5,7 +5,7 @@
 // bits, so the split changes no result. States load and store a word of W links with one
 // instruction (model/link_states.hpp); the forces go to the spheres lane by lane, in link
 // order (sim/link_chunk.hpp). Compiled per instruction set, like core/lanes.hpp, by
-// sim/link_loop_avx2.cpp (W = 4) and sim/link_loop_avx512.cpp (W = 8).
+// sim/lanes_avx2.cpp (W = 4) and sim/lanes_avx512.cpp (W = 8).
 #include <cstddef>
 #include <cstdint>
 

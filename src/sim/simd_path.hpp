@@ -1,7 +1,7 @@
 #pragma once
 // SimdPath: which build of the link loop runs. One binary holds the scalar loop (the x86-64
 // baseline) and, on x86-64, the link law in lanes compiled for AVX2 (4 lanes) and for
-// AVX-512 (8 lanes) from one source (sim/link_loop_avx2.cpp, sim/link_loop_avx512.cpp); the
+// AVX-512 (8 lanes) from one source (sim/lanes_avx2.cpp, sim/lanes_avx512.cpp); the
 // fastest that the CPU runs is chosen once, when the program first asks. Every path gives
 // the same bits (tests/sim/link_loop_test.cpp), so the choice changes the speed only.
 #include <string_view>

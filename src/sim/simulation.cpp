@@ -137,7 +137,7 @@ void Simulation::step() {
   updateServo(plates, plateControls, servo, dt_);
 
   // motion: spheres, then plates along their normals
-  integrate(particles, plates, damping_, dt_);
+  integrate(particles, plates, damping_, dt_, simdPath_);
   for (Plate& plate : plates) plate.position += dt_ * plate.velocity;
   time_ += dt_;
   ++steps_;

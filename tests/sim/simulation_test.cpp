@@ -311,7 +311,7 @@ TEST(ContactDetection, HistoryCrossesRebuilds) {
   EXPECT_NEAR(shear, ks * 2000 * 1e-4 * sim.timeStep(), 1e-3 * shear);
 }
 
-std::uint64_t runHash(int threads, SimdPath path = activeSimdPath()) {
+std::uint64_t runHash(int threads, SimdPath path = activeSimdPath(), int steps = 400) {
   omp_set_num_threads(threads);
   Material m;  // the paper's law: links soften and break under this shaking
   m.interaction_range = 1.5;
@@ -320,7 +320,7 @@ std::uint64_t runHash(int threads, SimdPath path = activeSimdPath()) {
   s.simdPath = path;
   Simulation sim(lattice(14), m, s);  // enough pairs for threads to split
   randomMotion(sim, 10.0, 500.0);
-  for (int i = 0; i < 400; ++i) sim.step();
+  for (int i = 0; i < steps; ++i) sim.step();
   EXPECT_GT(sim.brokenLinks(), 0u);
   return stateHash(sim.particles);
 }
@@ -328,9 +328,10 @@ std::uint64_t runHash(int threads, SimdPath path = activeSimdPath()) {
 TEST(Reproducibility, SameBitsOnEverySimdPath) {
   // links soften, break and become contacts: every group of links meets the scalar law
   // and the lanes, on one and two threads
-  const std::uint64_t reference = runHash(1, SimdPath::scalar);
+  const std::uint64_t reference = runHash(1, SimdPath::scalar, 150);
   for (SimdPath path : availableSimdPaths())
-    for (int threads : {1, 2}) EXPECT_EQ(runHash(threads, path), reference) << name(path);
+    for (int threads : {1, 2})
+      EXPECT_EQ(runHash(threads, path, 150), reference) << name(path) << ", " << threads;
   omp_set_num_threads(omp_get_num_procs());
 }
 

@@ -1,8 +1,10 @@
-// The link loop in lanes for AVX-512: eight lanes (sim/link_kernel.hpp with W = 8). Everything
+// The kernels in lanes for AVX-512: eight lanes, W = 8: the link loop (sim/link_kernel.hpp) and
+// the integrator (sim/integrator_lanes.hpp). Everything
 // included before the target region is compiled for the x86-64 baseline, as in every other
 // file; the kernel's headers are compiled inside it, in namespace demcrete::avx512, for this
 // instruction set only (no fma: -ffp-contract=off and no FMA instruction either). The
-// program calls evaluateLinkChunkAvx512 only where sim/simd_path.hpp found the instructions.
+// program calls these functions only where sim/simd_path.hpp found the instructions.
+#include "sim/integrator.hpp"
 #include "sim/link_chunk.hpp"
 
 #if defined(__x86_64__)
@@ -16,6 +18,7 @@
 #include "core/vec3.hpp"
 #include "laws/link_law.hpp"
 #include "model/interaction_state.hpp"
+#include "model/particles.hpp"
 
 #define DEMCRETE_SIMD_NS avx512
 #if !defined(__clang__)
@@ -30,11 +33,13 @@
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx2")
 #endif
 
+#include "sim/integrator_lanes.hpp"
 #include "sim/link_kernel.hpp"
 
 namespace demcrete::avx512 {
 namespace {
 void evaluateChunkInLanes(LinkChunk& c) { evaluateChunk<8>(c); }
+void integrateInLanes(IntegratorChunk& c) { integrateRange<8>(c); }
 }  // namespace
 }  // namespace demcrete::avx512
 
@@ -46,5 +51,6 @@ void evaluateChunkInLanes(LinkChunk& c) { evaluateChunk<8>(c); }
 
 namespace demcrete {
 void evaluateLinkChunkAvx512(LinkChunk& c) { avx512::evaluateChunkInLanes(c); }
+void integrateChunkAvx512(IntegratorChunk& c) { avx512::integrateInLanes(c); }
 }  // namespace demcrete
 #endif
