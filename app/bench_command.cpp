@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -66,10 +67,9 @@ int runBench(const BenchOptions& o) {
       o.interactionRange > 0 ? o.interactionRange : interactionRangeFor(sample, o.meanLinks);
   SimulationSettings settings;
   settings.densityScaling = o.densityScaling;
-  Simulation sim(sample, material, settings);
   // affine axial compression about the centre: v_y = -rate (y - y_centre)
   const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
-  sample = Sample{};  // the simulation holds its own copy of the spheres
+  Simulation sim(std::move(sample), material, settings);  // the sample is freed once stored
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
     sim.particles.velocity[i].y = -o.strainRate * (sim.particles.position[i].y - yCentre);
 

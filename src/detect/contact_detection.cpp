@@ -76,7 +76,6 @@ std::size_t compactBrokenLinks(Links& links, const Particles& particles,
   links.b.resize(kept);
   links.state.resize(kept);
   links.results.resize(kept);
-  links.incidence = buildIncidence(particles.size(), links.a, links.b);
   return n - kept;
 }
 

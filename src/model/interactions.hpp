@@ -1,9 +1,9 @@
 #pragma once
 // Links and Contacts: flat, persistent lists of pairs (a < b, sorted by (a, b)) with their
-// law state, the per-interaction result of the last step, and a per-sphere incidence
-// (CSR) that fixes the order in which a sphere sums its interactions. Contacts keep their
-// forces in result slots that a gather sums; links add theirs to the spheres as they are
-// evaluated (sim/link_loop.hpp) and keep only Fn and the state of the step. Data only.
+// law state and the per-interaction result of the last step. Contacts keep their forces
+// in result slots, which a gather sums over a per-sphere incidence (CSR) in a fixed order;
+// links add theirs to the spheres as they are evaluated, in link order (sim/link_loop.hpp),
+// and keep only Fn and the state of the step. Data only.
 #include <cstdint>
 #include <vector>
 
@@ -71,12 +71,13 @@ struct QueuedForce {
 
 // how the link loop splits the links among T threads (sim/link_loop.cpp): thread t takes
 // links [begin[t], begin[t + 1]), and a sphere whose links fall to more than one thread is
-// `shared` (its forces are summed after the loop, in link order). Derived from a, b and
-// the incidence for one thread count; rebuilt when either changes.
+// `shared` (its forces are summed after the loop, in link order). Derived from a and b for
+// one thread count; rebuilt when the thread count or the links change (a and b change
+// only by compaction, which changes their count).
 struct LinkPartition {
   int threads = 0;
   std::size_t links = 0;
-  const Index* entries = nullptr;  // incidence.entries.data() it was built from
+  const Index* a = nullptr;  // the a.data() it was built from
   std::vector<std::size_t> begin;
   std::vector<std::uint8_t> shared;       // per sphere
   std::vector<std::uint8_t> blockShared;  // per block of linkBlockSize links: any shared sphere
@@ -84,11 +85,11 @@ struct LinkPartition {
   std::vector<std::vector<QueuedForce>> queues;
 };
 
+// links sum their forces in the order of their index (sim/link_loop.hpp): no incidence
 struct Links {
   std::vector<Index> a, b;
   LinkStates state;
   LinkResults results;
-  Incidence incidence;
   LinkPartition partition;
 
   std::size_t size() const { return a.size(); }

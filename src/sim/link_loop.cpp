@@ -36,16 +36,16 @@ ChunkFunction chunkFunction(SimdPath path, const LinkLaw& law) {
 }
 
 // thread t takes the blocks [t nb / T, (t + 1) nb / T) of the nb blocks of links; a sphere
-// whose first and last links (in incidence order) fall to different threads is shared
+// that links of two threads touch is shared
 void ensurePartition(Links& links, std::size_t spheres, int threads) {
   LinkPartition& part = links.partition;
   const std::size_t n = links.size();
   if (part.threads == threads && part.links == n && part.shared.size() == spheres &&
-      part.entries == links.incidence.entries.data())
+      part.a == links.a.data())
     return;
   part.threads = threads;
   part.links = n;
-  part.entries = links.incidence.entries.data();
+  part.a = links.a.data();
   const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize, t = std::size_t(threads);
   part.begin.resize(t + 1);
   for (std::size_t i = 0; i <= t; ++i) part.begin[i] = std::min(n, i * blocks / t * linkBlockSize);
@@ -53,16 +53,13 @@ void ensurePartition(Links& links, std::size_t spheres, int threads) {
   part.shared.assign(spheres, 0);
   part.blockShared.assign(blocks, 0);
   if (threads == 1) return;
-  auto threadOf = [&](Index entry) {
-    const std::size_t k = entry >> 1;
-    return std::upper_bound(part.begin.begin(), part.begin.end(), k) - part.begin.begin();
-  };
-  const Incidence& inc = links.incidence;
-  for (std::size_t i = 0; i < spheres; ++i) {
-    const Index first = inc.offsets[i], last = inc.offsets[i + 1];
-    if (first < last && threadOf(inc.entries[first]) != threadOf(inc.entries[last - 1]))
-      part.shared[i] = 1;
-  }
+  std::vector<int> owner(spheres, -1);
+  for (std::size_t thread = 0; thread < t; ++thread)
+    for (std::size_t k = part.begin[thread]; k < part.begin[thread + 1]; ++k)
+      for (const Index i : {links.a[k], links.b[k]}) {
+        if (owner[i] < 0) owner[i] = int(thread);
+        if (owner[i] != int(thread)) part.shared[i] = 1;
+      }
   for (std::size_t k = 0; k < n; ++k)
     if (part.shared[links.a[k]] || part.shared[links.b[k]]) part.blockShared[k / linkBlockSize] = 1;
 }

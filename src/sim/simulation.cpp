@@ -4,9 +4,9 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "boundary/held_layer.hpp"
-#include "detect/incidence.hpp"
 #include "laws/material_laws.hpp"
 #include "setup/link_detection.hpp"
 #include "setup/spatial_order.hpp"
@@ -42,24 +42,27 @@ Particles particlesOf(const Sample& sample, const std::vector<Index>& order, dou
 
 Links linksOf(const Sample& sample, double interactionRange) {
   Links links;
-  const std::vector<IndexPair> pairs = linkPairs(sample, interactionRange);
-  links.a.reserve(pairs.size());
-  links.b.reserve(pairs.size());
-  links.state.resize(pairs.size());
-  for (const IndexPair& pair : pairs) {
-    links.state.set(links.a.size(),
-                    LinkLaw::newState(norm(sample.position[pair.b] - sample.position[pair.a])));
-    links.a.push_back(pair.a);
-    links.b.push_back(pair.b);
+  {
+    // the pairs go before the states come (memory: docs/PERFORMANCE.md)
+    const std::vector<IndexPair> pairs = linkPairs(sample, interactionRange);
+    links.a.reserve(pairs.size());
+    links.b.reserve(pairs.size());
+    for (const IndexPair& pair : pairs) {
+      links.a.push_back(pair.a);
+      links.b.push_back(pair.b);
+    }
   }
+  links.state.resize(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k)
+    links.state.set(
+        k, LinkLaw::newState(norm(sample.position[links.b[k]] - sample.position[links.a[k]])));
   links.results.resize(links.size());
-  links.incidence = buildIncidence(sample.size(), links.a, links.b);
   return links;
 }
 
 }  // namespace
 
-Simulation::StoredSample Simulation::store(const Sample& sample, bool spatialOrder) {
+Simulation::StoredSample Simulation::store(Sample sample, bool spatialOrder) {
   StoredSample stored;
   if (spatialOrder) {
     stored.order = mortonOrder(sample);
@@ -75,7 +78,11 @@ Simulation::Simulation(const Sample& sample, const Material& material,
                        const SimulationSettings& settings)
     : Simulation(store(sample, settings.spatialOrder), material, settings) {}
 
-Simulation::Simulation(const StoredSample& stored, const Material& material,
+Simulation::Simulation(Sample&& sample, const Material& material,
+                       const SimulationSettings& settings)
+    : Simulation(store(std::move(sample), settings.spatialOrder), material, settings) {}
+
+Simulation::Simulation(StoredSample&& stored, const Material& material,
                        const SimulationSettings& settings)
     : particles(particlesOf(stored.sample, stored.order, material.density)),
       links(linksOf(stored.sample, material.interaction_range)),
@@ -90,6 +97,7 @@ Simulation::Simulation(const StoredSample& stored, const Material& material,
       simdPath_(settings.simdPath),
       timeStepCheckInterval_(
           settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
+  stored.sample = Sample{};  // the particles hold it now (memory: docs/PERFORMANCE.md)
   initialLinks_ = links.size();
   removedPerSphere_.assign(particles.size(), 0);
   detection_.rebuild(particles, links, contacts, plates, plateContacts);

@@ -36,6 +36,8 @@ struct SimulationSettings {
 class Simulation {
  public:
   Simulation(const Sample& sample, const Material& material, const SimulationSettings& settings);
+  // the same, freeing the sample's memory as soon as the spheres are stored
+  Simulation(Sample&& sample, const Material& material, const SimulationSettings& settings);
 
   void step();
 
@@ -79,9 +81,8 @@ class Simulation {
     Sample sample;
     std::vector<Index> order;
   };
-  static StoredSample store(const Sample& sample, bool spatialOrder);
-  Simulation(const StoredSample& stored, const Material& material,
-             const SimulationSettings& settings);
+  static StoredSample store(Sample sample, bool spatialOrder);
+  Simulation(StoredSample&& stored, const Material& material, const SimulationSettings& settings);
 
   LinkLaw linkLaw_;
   ContactLaw contactLaw_;

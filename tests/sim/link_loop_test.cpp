@@ -130,7 +130,6 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
     p.spin[i] = u.vector((i / 2) % 3 == 0 ? 3e4 : 50.0);
   }
   set.links.results.resize(n);
-  set.links.incidence = buildIncidence(p.position.size(), set.links.a, set.links.b);
   return set;
 }
 
@@ -167,8 +166,9 @@ struct Reference {
     }
     force.assign(p.position.size(), {});
     torque.assign(p.position.size(), {});
+    const Incidence incidence = buildIncidence(p.position.size(), links.a, links.b);
     for (std::size_t i = 0; i < p.position.size(); ++i)
-      addResults(slots, links.incidence, Index(i), force[i], torque[i]);
+      addResults(slots, incidence, Index(i), force[i], torque[i]);
   }
 };
 
@@ -321,7 +321,6 @@ LinkSet sharedSet(const LinkLaw& law, std::size_t spheres) {
       set.links.state.push_back(s);
     }
   set.links.results.resize(set.links.size());
-  set.links.incidence = buildIncidence(spheres, set.links.a, set.links.b);
   return set;
 }
 
