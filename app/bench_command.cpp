@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <utility>
 
@@ -75,8 +76,12 @@ int runBench(const BenchOptions& o) {
 
   const std::size_t links = sim.links.size();
   const auto t1 = Clock::now();
+  const std::clock_t c1 = std::clock();
   for (std::int64_t s = 0; s < o.steps; ++s) sim.step();
   const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
+  // the processor time of every thread of the process over the steps (on a loaded
+  // machine, less disturbed than the wall time; with spinning threads it counts the spin)
+  const double cpu = double(std::clock() - c1) / CLOCKS_PER_SEC;
 
   const double steps = double(o.steps);
   nlohmann::json report = {
@@ -87,6 +92,7 @@ int runBench(const BenchOptions& o) {
       {"threads", omp_get_max_threads()},
       {"simd_path", std::string(name(settings.simdPath))},
       {"wall_s", wall},
+      {"cpu_s", cpu},
       {"steps_per_s", steps / wall},
       {"link_updates_per_s", double(links) * steps / wall},
       {"particle_steps_per_s", double(sim.particles.size()) * steps / wall},

@@ -43,6 +43,46 @@ DEMCRETE_LANE_INLINE LaneVec3<V> gatherLanes(const Vec3* v, const std::uint32_t*
   }
 }
 
+// eight indices within 4 of the first (the sides a of eight consecutive links, sorted by
+// a): where `valid`, the values of v[index[l]] are two loads and a permute away (AVX-512
+// only: V = Lanes<8>)
+template <class V>
+struct RunIndex {
+  bool valid;
+  std::uint32_t first;
+  __m512i offset;  // index[l] - first
+};
+
+template <class V>
+DEMCRETE_LANE_INLINE RunIndex<V> runIndex(const std::uint32_t* index, std::size_t size) {
+  static_assert(widthOf<V> == 8);
+  RunIndex<V> run{false, index[0], {}};
+  if (std::size_t(run.first) + 8 > size) return run;  // the loads below stay inside v
+  __m256i i;
+  __builtin_memcpy(&i, index, sizeof i);
+  const __m256i d = _mm256_sub_epi32(i, _mm256_set1_epi32(int(run.first)));
+  run.valid = _mm256_cmple_epu32_mask(d, _mm256_set1_epi32(4)) == 0xFF;
+  run.offset = _mm512_cvtepu32_epi64(d);
+  return run;
+}
+
+// v[index[l]] for a valid run
+template <class V>
+DEMCRETE_LANE_INLINE V gatherRun(const double* v, const RunIndex<V>& run) {
+  return _mm512_permutexvar_pd(run.offset, _mm512_loadu_pd(v + run.first));
+}
+template <class V>
+DEMCRETE_LANE_INLINE LaneVec3<V> gatherRun(const Vec3* v, const RunIndex<V>& run) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  const double* from = &v[run.first].x;  // 16 doubles, within v[first .. first + 8)
+  const __m512d lo = _mm512_loadu_pd(from), hi = _mm512_loadu_pd(from + 8);
+  const __m512i x = _mm512_add_epi64(run.offset, _mm512_add_epi64(run.offset, run.offset));
+  const __m512i one = _mm512_set1_epi64(1);
+  const __m512i y = _mm512_add_epi64(x, one), z = _mm512_add_epi64(y, one);
+  return {_mm512_permutex2var_pd(lo, x, hi), _mm512_permutex2var_pd(lo, y, hi),
+          _mm512_permutex2var_pd(lo, z, hi)};
+}
+
 template <class V>
 DEMCRETE_LANE_INLINE LaneVec3<V> operator+(const LaneVec3<V>& a, const LaneVec3<V>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};

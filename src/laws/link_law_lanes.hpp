@@ -38,6 +38,8 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   V normalForce;
   LaneVec3<V> forceOnB, torqueOnA, torqueOnB;
   MaskOf<V> pulled, softened, hardened;  // what LinkLaw::intactState decides from
+  // which words of the normal state may have changed: dMin, maxOpening, dRef and K_u
+  bool loaded, opened, enveloped;
 };
 
 // pairKinematics
@@ -111,7 +113,8 @@ template <class V>
   const V uPeak = normal.tensileStrength * area / kn;
   const V uRupture = uPeak * (1.0 + normal.softening);
   if (any(opening & greaterThan(u, uRupture))) return false;
-  const V maxOpening = select(opening & greaterThan(u, s.maxOpening), u, s.maxOpening);
+  const MaskOf<V> opened = opening & greaterThan(u, s.maxOpening);
+  const V maxOpening = select(opened, u, s.maxOpening);
   const MaskOf<V> beforePeak = lessEqual(maxOpening, uPeak);
   V tension = -kn * u;
   if (!all(beforePeak))
@@ -121,7 +124,10 @@ template <class V>
                 select(unloadingLine, kn * s.unloadRatio * (s.dRef - d), tension));
   s.dMin = select(loading, d, s.dMin);
   s.maxOpening = maxOpening;
-  if (any(onEnvelope)) {
+  out.loaded = any(loading);
+  out.opened = any(opened);
+  out.enveloped = any(onEnvelope);
+  if (out.enveloped) {
     for (unsigned bits = bitsOf(onEnvelope); bits != 0; bits &= bits - 1) {
       const int l = __builtin_ctz(bits);
       LinkNormalState one{s.dEq[l], s.dMin[l], s.dRef[l], s.unloadRatio[l], s.maxOpening[l]};

@@ -69,19 +69,23 @@ struct QueuedForce {
   Vec3 force, torque;
 };
 
-// how the link loop splits the links among T threads (sim/link_loop.cpp): thread t takes
-// links [begin[t], begin[t + 1]), and a sphere whose links fall to more than one thread is
-// `shared` (its forces are summed after the loop, in link order). Derived from a and b for
-// one thread count; rebuilt when the thread count or the links change (a and b change
-// only by compaction, which changes their count).
+// how the link loop splits the links into chunks, one per thread (sim/link_loop.cpp):
+// chunk c is links [begin[c], begin[c + 1]); a sphere that the links of one chunk alone
+// touch is owned by it (its forces are summed by that chunk's thread, in link order), the
+// others (`notOwned`: shared by two chunks, or touched by none) are summed after the loop,
+// in link order, from the chunks' queues. Derived from a and b for one chunk count; rebuilt
+// when the count or the links change (a and b change only by compaction, which changes
+// their count).
 struct LinkPartition {
-  int threads = 0;
+  static constexpr std::uint8_t notOwned = 255;
+  int chunks = 0;
   std::size_t links = 0;
   const Index* a = nullptr;  // the a.data() it was built from
   std::vector<std::size_t> begin;
-  std::vector<std::uint8_t> shared;       // per sphere
-  std::vector<std::uint8_t> blockShared;  // per block of linkBlockSize links: any shared sphere
-  // per thread, the contributions to shared spheres of its last loop, in link order
+  std::vector<std::uint8_t> owner;        // per sphere: its chunk, or notOwned
+  std::vector<std::uint8_t> blockShared;  // per block of linkBlockSize links: a sphere not
+                                          // owned by the block's chunk
+  // per chunk, its contributions to the spheres it does not own, in link order
   std::vector<std::vector<QueuedForce>> queues;
 };
 

@@ -1,11 +1,12 @@
 #pragma once
-// One thread's share of the link loop (sim/link_loop.hpp): links [begin, end), evaluated
-// in order, each adding its forces to its two spheres at once. A sphere whose links are
-// split among threads (`shared`) gets its contributions queued instead, in link order, and
-// the loop adds them after every thread is done; so each sphere sums its links in the
-// order of their indices, starting from zero, whatever the thread count: the order of the
-// gather over the incidence (sim/gather.hpp), bit for bit. Baseline code, also called
-// from the lanes builds (sim/link_kernel.hpp) for the links they leave to the scalar law.
+// One chunk of the link loop (sim/link_loop.hpp, model/interactions.hpp LinkPartition):
+// links [begin, end), evaluated in order, each adding its forces to its two spheres at
+// once. A sphere the chunk does not own (its links are split among chunks) gets its
+// contributions queued instead, in link order, and the loop adds them after every chunk
+// is done; so each sphere sums its links in the order of their indices, starting from
+// zero, whatever the thread count: the order of a gather over the incidence, bit for bit. Baseline
+// code, also called from the lanes builds (sim/link_kernel.hpp) for the links they leave to the
+// scalar law.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -26,15 +27,17 @@ struct LinkChunk {
   const LinkLaw& law;
   Particles& p;
   double dt;
-  std::size_t begin, end;      // begin is a multiple of linkBlockSize
-  const std::uint8_t* shared;  // per sphere; nullptr when no sphere is shared
+  std::size_t begin, end;     // begin is a multiple of linkBlockSize
+  std::uint8_t index;         // the chunk's number
+  const std::uint8_t* owner;  // per sphere: the chunk that owns it (LinkPartition)
+  const std::uint8_t* blockShared;
   std::vector<QueuedForce>* queue;
   LinkLoopCounts counts;
 };
 
 // what the gather did for one entry: force -= forceOnB (side a) or += (side b), torque +=
 inline void addLinkForce(LinkChunk& c, Index i, bool sideB, const Vec3& force, const Vec3& torque) {
-  if (c.shared && c.shared[i]) {
+  if (c.owner[i] != c.index) {
     c.queue->push_back({i, sideB, force, torque});
     return;
   }

@@ -51,21 +51,41 @@ template <int W>
   const Particles& p = c.p;
   const Index* a = &c.links.a[k0];
   const Index* b = &c.links.b[k0];
-  auto ofA = [&](const std::vector<Vec3>& v) { return gatherLanes<V>(v.data(), a); };
   auto ofB = [&](const std::vector<Vec3>& v) { return gatherLanes<V>(v.data(), b); };
-  const LaneKinematics<V> k = laneKinematics(
-      ofA(p.position), ofA(p.velocity), ofA(p.spin),
-      lanesOf<W>([&](int l) { return p.radius[a[l]]; }), ofB(p.position), ofB(p.velocity),
-      ofB(p.spin), lanesOf<W>([&](int l) { return p.radius[b[l]]; }), c.dt);
+  const V radiusB = lanesOf<W>([&](int l) { return p.radius[b[l]]; });
+  // side a: with eight lanes, most groups hold the links of two or three spheres a
+  LaneVec3<V> positionA, velocityA, spinA;
+  V radiusA;
+  bool inRun = false;
+  if constexpr (W == 8) {
+    const RunIndex<V> run = runIndex<V>(a, p.size());
+    if (run.valid) {
+      positionA = gatherRun(p.position.data(), run);
+      velocityA = gatherRun(p.velocity.data(), run);
+      spinA = gatherRun(p.spin.data(), run);
+      radiusA = gatherRun(p.radius.data(), run);
+      inRun = true;
+    }
+  }
+  if (!inRun) {
+    positionA = gatherLanes<V>(p.position.data(), a);
+    velocityA = gatherLanes<V>(p.velocity.data(), a);
+    spinA = gatherLanes<V>(p.spin.data(), a);
+    radiusA = lanesOf<W>([&](int l) { return p.radius[a[l]]; });
+  }
+  const LaneKinematics<V> k = laneKinematics(positionA, velocityA, spinA, radiusA, ofB(p.position),
+                                             ofB(p.velocity), ofB(p.spin), radiusB, c.dt);
 
   LaneLinkResult<V> r;
   if (!linkLawLanes(c.law, k, s, r)) return false;
 
-  // the state back (D_eq does not change)
-  store(wordDMin, s.dMin);
-  store(wordDRef, s.dRef);
-  store(wordUnloadRatio, s.unloadRatio);
-  store(wordMaxOpening, s.maxOpening);
+  // the state back: the words that may have changed (never D_eq)
+  if (r.loaded) store(wordDMin, s.dMin);
+  if (r.enveloped) {
+    store(wordDRef, s.dRef);
+    store(wordUnloadRatio, s.unloadRatio);
+  }
+  if (r.opened) store(wordMaxOpening, s.maxOpening);
   store(wordShearX, s.shear.x);
   store(wordShearY, s.shear.y);
   store(wordShearZ, s.shear.z);
@@ -93,7 +113,7 @@ template <int W>
   toQuads(r.forceOnB, force);
   toQuads(r.torqueOnA, torqueA);
   toQuads(r.torqueOnB, torqueB);
-  if (c.links.partition.blockShared[k0 / linkBlockSize]) {
+  if (c.blockShared[k0 / linkBlockSize]) {
     for (int l = 0; l < W; ++l) {
       auto vec = [](Quad q) { return Vec3{q[0], q[1], q[2]}; };
       addLinkForce(c, a[l], false, vec(force[l]), vec(torqueA[l]));
@@ -101,7 +121,7 @@ template <int W>
     }
     return true;
   }
-  // no sphere of the group is shared: lane by lane, the links of one sphere a (which are
+  // the chunk owns every sphere of the group: lane by lane, the links of one sphere a (which are
   // consecutive) summed in registers; no side b of the group is any of its spheres a
   // before that sphere's own links (b > a, and a grows with the lane)
   Particles& q = c.p;

@@ -35,33 +35,35 @@ ChunkFunction chunkFunction(SimdPath path, const LinkLaw& law) {
   return evaluateLinkChunkScalar;
 }
 
-// thread t takes the blocks [t nb / T, (t + 1) nb / T) of the nb blocks of links; a sphere
-// that links of two threads touch is shared
-void ensurePartition(Links& links, std::size_t spheres, int threads) {
+// chunk c takes the blocks [c nb / C, (c + 1) nb / C) of the nb blocks of links
+void ensurePartition(Links& links, std::size_t spheres, int chunks) {
   LinkPartition& part = links.partition;
   const std::size_t n = links.size();
-  if (part.threads == threads && part.links == n && part.shared.size() == spheres &&
+  if (part.chunks == chunks && part.links == n && part.owner.size() == spheres &&
       part.a == links.a.data())
     return;
-  part.threads = threads;
+  part.chunks = chunks;
   part.links = n;
   part.a = links.a.data();
-  const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize, t = std::size_t(threads);
-  part.begin.resize(t + 1);
-  for (std::size_t i = 0; i <= t; ++i) part.begin[i] = std::min(n, i * blocks / t * linkBlockSize);
-  part.queues.resize(t);
-  part.shared.assign(spheres, 0);
-  part.blockShared.assign(blocks, 0);
-  if (threads == 1) return;
-  std::vector<int> owner(spheres, -1);
-  for (std::size_t thread = 0; thread < t; ++thread)
-    for (std::size_t k = part.begin[thread]; k < part.begin[thread + 1]; ++k)
+  const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize, count = std::size_t(chunks);
+  part.begin.resize(count + 1);
+  for (std::size_t c = 0; c <= count; ++c)
+    part.begin[c] = std::min(n, c * blocks / count * linkBlockSize);
+  part.queues.resize(count);
+  part.owner.assign(spheres, LinkPartition::notOwned);
+  std::vector<std::uint8_t> touched(spheres, 0);
+  for (std::size_t c = 0; c < count; ++c)
+    for (std::size_t k = part.begin[c]; k < part.begin[c + 1]; ++k)
       for (const Index i : {links.a[k], links.b[k]}) {
-        if (owner[i] < 0) owner[i] = int(thread);
-        if (owner[i] != int(thread)) part.shared[i] = 1;
+        if (!touched[i]) part.owner[i] = std::uint8_t(c);
+        if (touched[i] && part.owner[i] != c) part.owner[i] = LinkPartition::notOwned;
+        touched[i] = 1;
       }
-  for (std::size_t k = 0; k < n; ++k)
-    if (part.shared[links.a[k]] || part.shared[links.b[k]]) part.blockShared[k / linkBlockSize] = 1;
+  part.blockShared.assign(blocks, 0);
+  for (std::size_t c = 0; c < count; ++c)
+    for (std::size_t k = part.begin[c]; k < part.begin[c + 1]; ++k)
+      if (part.owner[links.a[k]] != c || part.owner[links.b[k]] != c)
+        part.blockShared[k / linkBlockSize] = 1;
 }
 
 }  // namespace
@@ -69,49 +71,49 @@ void ensurePartition(Links& links, std::size_t spheres, int threads) {
 LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, double dt,
                              SimdPath path) {
   const ChunkFunction evaluateChunk = chunkFunction(path, law);
-  const long n = long(links.size()), spheres = long(p.size());
-  const int threads = n >= minParallelItems ? omp_get_max_threads() : 1;
-  LinkLoopCounts total;
-#pragma omp parallel num_threads(threads)
-  {
-#pragma omp single
-    ensurePartition(links, std::size_t(spheres), omp_get_num_threads());
-    // the forces start from zero (the gather adds contacts and plates after the links)
-#pragma omp for schedule(static)
-    for (long i = 0; i < spheres; ++i) {
-      p.force[i] = {};
-      p.torque[i] = {};
-    }
-    const LinkPartition& part = links.partition;
-    const std::size_t t = std::size_t(omp_get_thread_num());
-    std::vector<QueuedForce>& queue = links.partition.queues[t];
-    queue.clear();
+  const std::size_t spheres = p.size();
+  // one chunk per thread (at most notOwned of them), one chunk for few links
+  const int chunks = long(links.size()) >= minParallelItems
+                         ? std::min(omp_get_max_threads(), int(LinkPartition::notOwned))
+                         : 1;
+  ensurePartition(links, spheres, chunks);
+  LinkPartition& part = links.partition;
+  std::vector<LinkLoopCounts> counts(static_cast<std::size_t>(chunks));
+  // one parallel region, no barrier inside it: each chunk first zeroes the spheres it owns
+#pragma omp parallel num_threads(chunks)
+  for (int c = omp_get_thread_num(); c < chunks; c += omp_get_num_threads()) {
+    for (std::size_t i = 0; i < spheres; ++i)
+      if (part.owner[i] == c) p.force[i] = p.torque[i] = {};
+    part.queues[std::size_t(c)].clear();
     LinkChunk chunk{links,
                     law,
                     p,
                     dt,
-                    part.begin[t],
-                    part.begin[t + 1],
-                    part.threads > 1 ? part.shared.data() : nullptr,
-                    &queue,
+                    part.begin[std::size_t(c)],
+                    part.begin[std::size_t(c) + 1],
+                    std::uint8_t(c),
+                    part.owner.data(),
+                    part.blockShared.data(),
+                    &part.queues[std::size_t(c)],
                     {}};
     evaluateChunk(chunk);
-#pragma omp critical(demcrete_link_counts)
-    {
-      total.laneLinks += chunk.counts.laneLinks;
-      total.scalarLinks += chunk.counts.scalarLinks;
+    counts[std::size_t(c)] = chunk.counts;
+  }
+  // the spheres no chunk owns: from zero, every chunk's queue in chunk order (link order)
+  for (std::size_t i = 0; i < spheres; ++i)
+    if (part.owner[i] == LinkPartition::notOwned) p.force[i] = p.torque[i] = {};
+  for (const std::vector<QueuedForce>& queue : part.queues)
+    for (const QueuedForce& e : queue) {
+      if (e.sideB)
+        p.force[e.sphere] += e.force;
+      else
+        p.force[e.sphere] -= e.force;
+      p.torque[e.sphere] += e.torque;
     }
-#pragma omp barrier
-    // the shared spheres: every thread's queue in thread order, which is link order
-#pragma omp single
-    for (const std::vector<QueuedForce>& q : links.partition.queues)
-      for (const QueuedForce& e : q) {
-        if (e.sideB)
-          p.force[e.sphere] += e.force;
-        else
-          p.force[e.sphere] -= e.force;
-        p.torque[e.sphere] += e.torque;
-      }
+  LinkLoopCounts total;
+  for (const LinkLoopCounts& c : counts) {
+    total.laneLinks += c.laneLinks;
+    total.scalarLinks += c.scalarLinks;
   }
   return total;
 }

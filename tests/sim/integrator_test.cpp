@@ -6,11 +6,17 @@
 
 #include <bit>
 #include <cstdint>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "sim/integrator.hpp"
+
+namespace demcrete {
+// test names and failures print the path by name
+inline void PrintTo(SimdPath path, std::ostream* os) { *os << name(path); }
+}  // namespace demcrete
 
 namespace demcrete::test {
 namespace {

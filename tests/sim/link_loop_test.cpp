@@ -11,6 +11,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -19,6 +20,11 @@
 #include "laws/material_laws.hpp"
 #include "sim/gather.hpp"
 #include "sim/link_loop.hpp"
+
+namespace demcrete {
+// test names and failures print the path by name
+inline void PrintTo(SimdPath path, std::ostream* os) { *os << name(path); }
+}  // namespace demcrete
 
 namespace demcrete::test {
 namespace {
@@ -34,7 +40,9 @@ struct Random {
 
 constexpr double radius = 1e-3;  // [m]
 
-// spheres in pairs: link k joins spheres 2k and 2k + 1, at a distance the branch asks for
+// link k joins sphere k / 3 (its side a, shared by three consecutive links as in a packing,
+// whose links are sorted by a) and a sphere of its own (side b, after all the spheres a),
+// at a distance the branch asks for
 struct LinkSet {
   Particles particles;
   Links links;
@@ -45,9 +53,16 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
   LinkSet set;
   Particles& p = set.particles;
   const double epsMax = law.normalLaw.envelope.epsMax;
+  const std::size_t shared = (n + 2) / 3;
+  std::vector<Vec3> ends;
+  std::vector<double> endRadii;
   for (std::size_t k = 0; k < n; ++k) {
-    const double ra = radius * (1 + 0.3 * u()), rb = radius * (1 + 0.3 * u());
-    const Vec3 centre = u.vector(0.05);
+    if (k % 3 == 0) {
+      p.position.push_back(u.vector(0.05));
+      p.radius.push_back(radius * (1 + 0.3 * u()));
+    }
+    const double ra = p.radius.back(), rb = radius * (1 + 0.3 * u());
+    const Vec3 centre = p.position.back();
     Vec3 dir = u.vector(1.0);
     dir = (1.0 / norm(dir)) * dir;
     const double dEq = (ra + rb) * (1 + 0.2 * u());
@@ -99,10 +114,8 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
         distance = dEq * (1 - 0.5 * epsMax * (1 + u()));
         break;
     }
-    p.position.push_back(centre);
-    p.position.push_back(centre + distance * dir);
-    p.radius.push_back(ra);
-    p.radius.push_back(rb);
+    ends.push_back(centre + distance * dir);
+    endRadii.push_back(rb);
 
     // the frame of the previous step (none for some: their first step), and a history
     // near or past the caps
@@ -115,19 +128,21 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
       s.tangential.bending = tangentialPart(u.vector(m), n);
       s.tangential.twisting = m * u();
     }
-    set.links.a.push_back(Index(2 * k));
-    set.links.b.push_back(Index(2 * k + 1));
+    set.links.a.push_back(Index(k / 3));
+    set.links.b.push_back(Index(shared + k));
     set.links.state.push_back(s);
   }
+  p.position.insert(p.position.end(), ends.begin(), ends.end());
+  p.radius.insert(p.radius.end(), endRadii.begin(), endRadii.end());
   p.velocity.resize(p.position.size());
   p.spin.resize(p.position.size());
   p.force.resize(p.position.size());
   p.torque.resize(p.position.size());
-  // the spheres of every third link spin fast enough for the exact spin factor
+  // the sphere b of every third link spins fast enough for the exact spin factor
   // 1 / (1 + t^2) (t^2 above TangentRotation::smallSpin), the others for its series
   for (std::size_t i = 0; i < p.position.size(); ++i) {
     p.velocity[i] = u.vector(0.1);
-    p.spin[i] = u.vector((i / 2) % 3 == 0 ? 3e4 : 50.0);
+    p.spin[i] = u.vector(i >= shared && (i - shared) % 3 == 0 ? 3e4 : 50.0);
   }
   set.links.results.resize(n);
   return set;
@@ -338,7 +353,8 @@ TEST_P(LinkLoop, GivesTheSameBitsOnOneToThreeThreads) {
     Links links = set.links;
     Particles p = set.particles;
     evaluateLinks(links, law, p, 1e-7, GetParam());
-    const auto shared = std::count(links.partition.shared.begin(), links.partition.shared.end(), 1);
+    const auto shared = std::count(links.partition.owner.begin(), links.partition.owner.end(),
+                                   LinkPartition::notOwned);
     if (threads > 1) {
       EXPECT_GT(shared, 10) << threads << " threads";
     }
