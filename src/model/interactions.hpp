@@ -83,6 +83,7 @@ struct LinkPartition {
   const Index* a = nullptr;  // the a.data() it was built from
   std::vector<std::size_t> begin;
   std::vector<std::uint8_t> owner;        // per sphere: its chunk, or notOwned
+  std::vector<Index> notOwnedSpheres;     // the spheres no chunk owns
   std::vector<std::uint8_t> blockShared;  // per block of linkBlockSize links: a sphere not
                                           // owned by the block's chunk
   // per chunk, its contributions to the spheres it does not own, in link order

@@ -59,6 +59,9 @@ void ensurePartition(Links& links, std::size_t spheres, int chunks) {
         if (touched[i] && part.owner[i] != c) part.owner[i] = LinkPartition::notOwned;
         touched[i] = 1;
       }
+  part.notOwnedSpheres.clear();
+  for (std::size_t i = 0; i < spheres; ++i)
+    if (part.owner[i] == LinkPartition::notOwned) part.notOwnedSpheres.push_back(Index(i));
   part.blockShared.assign(blocks, 0);
   for (std::size_t c = 0; c < count; ++c)
     for (std::size_t k = part.begin[c]; k < part.begin[c + 1]; ++k)
@@ -82,8 +85,13 @@ LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, dou
   // one parallel region, no barrier inside it: each chunk first zeroes the spheres it owns
 #pragma omp parallel num_threads(chunks)
   for (int c = omp_get_thread_num(); c < chunks; c += omp_get_num_threads()) {
-    for (std::size_t i = 0; i < spheres; ++i)
-      if (part.owner[i] == c) p.force[i] = p.torque[i] = {};
+    if (chunks == 1) {
+      std::fill(p.force.begin(), p.force.end(), Vec3{});
+      std::fill(p.torque.begin(), p.torque.end(), Vec3{});
+    } else {
+      for (std::size_t i = 0; i < spheres; ++i)
+        if (part.owner[i] == c) p.force[i] = p.torque[i] = {};
+    }
     part.queues[std::size_t(c)].clear();
     LinkChunk chunk{links,
                     law,
@@ -100,8 +108,7 @@ LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, dou
     counts[std::size_t(c)] = chunk.counts;
   }
   // the spheres no chunk owns: from zero, every chunk's queue in chunk order (link order)
-  for (std::size_t i = 0; i < spheres; ++i)
-    if (part.owner[i] == LinkPartition::notOwned) p.force[i] = p.torque[i] = {};
+  for (const Index i : part.notOwnedSpheres) p.force[i] = p.torque[i] = {};
   for (const std::vector<QueuedForce>& queue : part.queues)
     for (const QueuedForce& e : queue) {
       if (e.sideB)
