@@ -115,6 +115,17 @@ DEMCRETE_LANE_INLINE unsigned bitsOf(LaneMask<4> m) {
   return unsigned(_mm256_movemask_pd((Lanes<4>)m));
 }
 
+// the mask whose lane l is set where bit l of `bits` is
+template <class V>
+DEMCRETE_LANE_INLINE MaskOf<V> maskOfBits(unsigned bits) {
+  if constexpr (widthOf<V> == 8) {
+    return {__mmask8(bits)};
+  } else {
+    const MaskOf<V> bit = {1, 2, 4, 8};
+    return (MaskOf<V>)((bit & std::int64_t(bits)) != 0);
+  }
+}
+
 template <class M>
 DEMCRETE_LANE_INLINE bool any(M m) {
   return bitsOf(m) != 0;

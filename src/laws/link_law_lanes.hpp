@@ -6,9 +6,9 @@
 // counterpart in pairKinematics, pairConstants, advanceTangential, LinkNormal, capShear,
 // capMoment and pairForces operation for operation, so each lane has the scalar law's bits
 // (tests/sim/link_loop_test.cpp compares them). A link on the compaction envelope runs the
-// scalar LinkNormal in its lane (one exp). When a lane leaves the common case, the caller
-// evaluates the group with the scalar law instead. Compiled per instruction set, like
-// core/lanes.hpp.
+// scalar LinkNormal in its lane (one exp). A lane that leaves the common case (broken,
+// first step, rupture or shear break) is left to the scalar law by the caller. Compiled per
+// instruction set, like core/lanes.hpp.
 #include <numbers>
 
 #include "core/lane_vec3.hpp"
@@ -64,12 +64,15 @@ template <class V>
   return k;
 }
 
-// the law on the lanes of s (updated); false when a lane ruptures or breaks in shear, and
-// then s and out are to be discarded. A division or square root whose every lane would be
-// discarded by its select is skipped.
+// the law on the lanes of s (updated) that are `valid`; returns the valid lanes that
+// rupture or break in shear during the step: their s and out are to be discarded, like
+// those of the lanes that are not valid (whatever their words hold, they only cost time),
+// and the scalar law is to evaluate them. A division or square root whose every valid lane
+// would discard it is skipped.
 template <class V>
-[[gnu::always_inline]] inline bool linkLawLanes(const LinkLaw& law, const LaneKinematics<V>& k,
-                                                LaneLinkState<V>& s, LaneLinkResult<V>& out) {
+[[gnu::always_inline]] inline MaskOf<V> linkLawLanes(const LinkLaw& law, const LaneKinematics<V>& k,
+                                                     LaneLinkState<V>& s, LaneLinkResult<V>& out,
+                                                     MaskOf<V> valid) {
   // pairConstants
   const V rAvg = 0.5 * (k.radiusA + k.radiusB);
   const V kn = law.stiffness.alphaYoung * rAvg;
@@ -86,7 +89,7 @@ template <class V>
     const V t = 0.5 * k.twistAngle, t2 = t * t;
     const MaskOf<V> smallSpin = lessThan(t2, broadcast<V>(TangentRotation::smallSpin));
     V scale = 1.0 - t2 + t2 * t2;
-    if (!all(smallSpin)) scale = select(smallSpin, scale, 1.0 / (1.0 + t2));
+    if (any(valid & ~smallSpin)) scale = select(smallSpin, scale, 1.0 / (1.0 + t2));
     const V keep = scale * (1.0 - t2), mix = scale * 2.0 * t;
     auto carry = [&](const LaneVec3<V>& v) {
       const LaneVec3<V> r = v - (dot(v, n) * inverse) * sum;
@@ -112,23 +115,23 @@ template <class V>
   const V u = d - s.dRef;
   const V uPeak = normal.tensileStrength * area / kn;
   const V uRupture = uPeak * (1.0 + normal.softening);
-  if (any(opening & greaterThan(u, uRupture))) return false;
+  MaskOf<V> broke = valid & opening & greaterThan(u, uRupture);
   const MaskOf<V> opened = opening & greaterThan(u, s.maxOpening);
   const V maxOpening = select(opened, u, s.maxOpening);
   const MaskOf<V> beforePeak = lessEqual(maxOpening, uPeak);
   V tension = -kn * u;
-  if (!all(beforePeak))
+  if (any(valid & ~beforePeak))
     tension = select(beforePeak, tension,
                      (maxOpening - uRupture) * kn / normal.softening * (u / maxOpening));
   V fn = select(loading, kn * (s.dEq - d),
                 select(unloadingLine, kn * s.unloadRatio * (s.dRef - d), tension));
   s.dMin = select(loading, d, s.dMin);
   s.maxOpening = maxOpening;
-  out.loaded = any(loading);
-  out.opened = any(opened);
-  out.enveloped = any(onEnvelope);
+  out.loaded = any(valid & loading);
+  out.opened = any(valid & opened);
+  out.enveloped = any(valid & onEnvelope);
   if (out.enveloped) {
-    for (unsigned bits = bitsOf(onEnvelope); bits != 0; bits &= bits - 1) {
+    for (unsigned bits = bitsOf(valid & onEnvelope); bits != 0; bits &= bits - 1) {
       const int l = __builtin_ctz(bits);
       LinkNormalState one{s.dEq[l], s.dMin[l], s.dRef[l], s.unloadRatio[l], s.maxOpening[l]};
       fn[l] = normal(d[l], kn[l], area[l], one).force;
@@ -143,8 +146,8 @@ template <class V>
   limit = max(limit, broadcast<V>(0.0));
   const V s2 = dot(s.shear, s.shear);
   const MaskOf<V> sheared = ~lessEqual(s2, limit * limit);
-  if (law.shearFailure == LinkShearFailure::breakLink && any(sheared)) return false;
-  if (any(sheared)) {
+  if (law.shearFailure == LinkShearFailure::breakLink) broke = broke | (valid & sheared);
+  if (any(valid & sheared)) {
     const V scale = select(greaterThan(s2, broadcast<V>(0.0)), limit / sqrt(s2), broadcast<V>(0.0));
     s.shear = select(sheared, s.shear * scale, s.shear);
   }
@@ -153,7 +156,7 @@ template <class V>
   const V momentLimit = law.rollingPlasticity * max(fn, broadcast<V>(0.0)) * rAvg;
   const V m2 = dot(s.bending, s.bending) + s.twisting * s.twisting;
   const MaskOf<V> rolled = ~lessEqual(m2, momentLimit * momentLimit);
-  if (any(rolled)) {
+  if (any(valid & rolled)) {
     const V scale =
         select(greaterThan(m2, broadcast<V>(0.0)), momentLimit / sqrt(m2), broadcast<V>(0.0));
     s.bending = select(rolled, s.bending * scale, s.bending);
@@ -170,7 +173,7 @@ template <class V>
   out.pulled = lessThan(fn, broadcast<V>(0.0));
   out.softened = greaterThan(s.maxOpening, uPeak);
   out.hardened = lessThan(d, linearEnd);
-  return true;
+  return broke;
 }
 
 }  // namespace demcrete::DEMCRETE_SIMD_NS

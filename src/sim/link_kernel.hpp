@@ -1,8 +1,9 @@
 #pragma once
-// The link loop in lanes, for any width W: a thread's links in groups of W consecutive
-// links, each group in lanes (laws/link_law_lanes.hpp) when all of its links are in the
-// common case, else by the scalar law, and the tail by the scalar law. Both give the same
-// bits, so the split changes no result. States load and store a word of W links with one
+// The link loop in lanes, for any width W: a chunk's links in groups of W consecutive
+// links, each group in lanes (laws/link_law_lanes.hpp), its lanes that are not in the
+// common case (broken, first step, rupture or shear break during the step) by the scalar
+// law in their place, and the tail by the scalar law. Both give the same bits, so the
+// split changes no result. States load and store a word of W links with one
 // instruction (model/link_states.hpp); the forces go to the spheres lane by lane, in link
 // order (sim/link_chunk.hpp). Compiled per instruction set, like core/lanes.hpp, by
 // sim/lanes_avx2.cpp (W = 4) and sim/lanes_avx512.cpp (W = 8).
@@ -21,24 +22,26 @@ namespace demcrete::DEMCRETE_SIMD_NS {
   return ((spread + 0x7F7F7F7F7F7F7F7Full) >> 7) & 0x0101010101010101ull;
 }
 
-// the group of W links at k0 in lanes; false (nothing written) when a lane is not in the
-// common case
+// the group of W links at k0: the links it evaluated in lanes (and the others in their
+// turn by the scalar law), or 0 (nothing written: the caller runs the scalar law on all)
 template <int W>
-[[gnu::always_inline]] inline bool evaluateGroup(LinkChunk& c, std::size_t k0) {
+[[gnu::always_inline]] inline int evaluateGroup(LinkChunk& c, std::size_t k0) {
   using V = Lanes<W>;
   static_assert(linkBlockSize % W == 0);
+  constexpr unsigned all = (1u << W) - 1;
   const std::size_t lane0 = k0 % linkBlockSize;
-  if ((c.links.state.brokenBits()[k0 / linkBlockSize] >> lane0) & ((1u << W) - 1)) return false;
+  // lanes for the scalar law: broken links, and links in their first step
+  unsigned scalar = (c.links.state.brokenBits()[k0 / linkBlockSize] >> lane0) & all;
+  if (scalar == all) return 0;
   LinkStateBlock& block = c.links.state.blocks()[k0 / linkBlockSize];
   auto load = [&](LinkWord w) { return loadLanes<V>(&block.word[w][lane0]); };
-  auto store = [&](LinkWord w, V v) { storeLanes(&block.word[w][lane0], v); };
 
   // a link's first step: no previous frame (a zero normal) to carry the history from
   LaneLinkState<V> s;
   s.normal = {load(wordNormalX), load(wordNormalY), load(wordNormalZ)};
   const V zero = broadcast<V>(0.0);
-  if (any(equal(s.normal.x, zero) & equal(s.normal.y, zero) & equal(s.normal.z, zero)))
-    return false;
+  scalar |= bitsOf(equal(s.normal.x, zero) & equal(s.normal.y, zero) & equal(s.normal.z, zero));
+  if (scalar == all) return 0;
   s.dEq = load(wordDEq);
   s.dMin = load(wordDMin);
   s.dRef = load(wordDRef);
@@ -77,9 +80,15 @@ template <int W>
                                              ofB(p.velocity), ofB(p.spin), radiusB, c.dt);
 
   LaneLinkResult<V> r;
-  if (!linkLawLanes(c.law, k, s, r)) return false;
+  scalar |= bitsOf(linkLawLanes(c.law, k, s, r, maskOfBits<V>(~scalar & all)));
+  if (scalar == all) return 0;
 
-  // the state back: the words that may have changed (never D_eq)
+  // the state back: the words that may have changed (never D_eq), in the lanes of the
+  // group's own law (the scalar law finds its lanes' words as they were)
+  const MaskOf<V> inLanes = maskOfBits<V>(~scalar & all);
+  auto store = [&](LinkWord w, V v) {
+    storeLanes(&block.word[w][lane0], scalar ? select(inLanes, v, load(w)) : v);
+  };
   if (r.loaded) store(wordDMin, s.dMin);
   if (r.enveloped) {
     store(wordDRef, s.dRef);
@@ -97,7 +106,8 @@ template <int W>
   store(wordNormalY, s.normal.y);
   store(wordNormalZ, s.normal.z);
 
-  // Fn and the InteractionState of each lane, as LinkLaw::intactState decides it
+  // Fn and the InteractionState of each lane, as LinkLaw::intactState decides it (the
+  // scalar law overwrites its lanes')
   LinkResults& out = c.links.results;
   storeLanes(&out.normalForce[k0], r.normalForce);
   static_assert(int(InteractionState::tension) == 0 && int(InteractionState::softening) == 1 &&
@@ -113,13 +123,17 @@ template <int W>
   toQuads(r.forceOnB, force);
   toQuads(r.torqueOnA, torqueA);
   toQuads(r.torqueOnB, torqueB);
-  if (c.blockShared[k0 / linkBlockSize]) {
+  if (scalar || c.blockShared[k0 / linkBlockSize]) {
     for (int l = 0; l < W; ++l) {
+      if (scalar & (1u << l)) {
+        evaluateLinkScalar(c, k0 + std::size_t(l));
+        continue;
+      }
       auto vec = [](Quad q) { return Vec3{q[0], q[1], q[2]}; };
       addLinkForce(c, a[l], false, vec(force[l]), vec(torqueA[l]));
       addLinkForce(c, b[l], true, vec(force[l]), vec(torqueB[l]));
     }
-    return true;
+    return W - __builtin_popcount(scalar);
   }
   // the chunk owns every sphere of the group: lane by lane, the links of one sphere a (which are
   // consecutive) summed in registers; no side b of the group is any of its spheres a
@@ -143,19 +157,18 @@ template <int W>
   }
   storeQuad(q.force[current], sumForce);
   storeQuad(q.torque[current], sumTorque);
-  return true;
+  return W;
 }
 
 template <int W>
 void evaluateChunk(LinkChunk& c) {
   const std::size_t groupsEnd = c.begin + (c.end - c.begin) / W * W;
   for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += W) {
-    if (evaluateGroup<W>(c, k0)) {
-      c.counts.laneLinks += W;
-      continue;
-    }
-    for (std::size_t k = k0; k < k0 + W; ++k) evaluateLinkScalar(c, k);
-    c.counts.scalarLinks += W;
+    const int inLanes = evaluateGroup<W>(c, k0);
+    if (inLanes == 0)
+      for (std::size_t k = k0; k < k0 + W; ++k) evaluateLinkScalar(c, k);
+    c.counts.laneLinks += std::size_t(inLanes);
+    c.counts.scalarLinks += std::size_t(W - inLanes);
   }
   for (std::size_t k = groupsEnd; k < c.end; ++k) evaluateLinkScalar(c, k);
   c.counts.scalarLinks += c.end - groupsEnd;

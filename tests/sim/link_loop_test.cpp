@@ -260,11 +260,11 @@ INSTANTIATE_TEST_SUITE_P(EverySimdPath, LinkLoop, ::testing::ValuesIn(pathsToTes
 
 TEST_P(LinkLoop, GivesTheScalarLawsBitsOnEveryBranch) {
   const LinkLoopCounts counts = compareLoops(Material{}, 4001, 3, GetParam());
-  // on a lanes path both parts ran: many groups in lanes, the others (rupture, broken,
-  // first step) and the tail of 1 by the scalar law
+  // on a lanes path both parts ran: most links in lanes, the others (rupture, broken,
+  // first step: in their place within their group) and the tail of 1 by the scalar law
   if (laneWidth(GetParam()) > 1) {
-    EXPECT_GT(counts.laneLinks, 3u * 4001 / 4);
-    EXPECT_GT(counts.scalarLinks, 3u * 4001 / 20);
+    EXPECT_GT(counts.laneLinks, 3u * 4001 * 3 / 4);
+    EXPECT_GT(counts.scalarLinks, 3u * 4001 / 40);
   } else {
     EXPECT_EQ(counts.laneLinks, 0u);
   }
