@@ -28,12 +28,16 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -Wno-psabi)
 
 add_library(demcrete_lib
+  src/core/simd_path.cpp
   src/detect/cell_grid.cpp
   src/detect/contact_detection.cpp
   src/detect/incidence.cpp
   src/detect/plate_detection.cpp
   src/sim/simulation.cpp
   src/sim/link_loop.cpp
+  src/sim/lanes_avx2.cpp
+  src/sim/lanes_avx512.cpp
+  src/sim/integrator.cpp
   src/sim/time_step.cpp
   src/detect/link_detection.cpp
   src/detect/spatial_order.cpp
@@ -91,7 +95,7 @@ if(DEMCRETE_OPENMP)
 endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
-  app/run_command.cpp app/folder_commands.cpp app/cpu_check.cpp)
+  app/run_command.cpp app/folder_commands.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demcrete PRIVATE demcrete_lib CLI11::CLI11)

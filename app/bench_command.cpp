@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -65,17 +68,20 @@ int benchCommand(const BenchOptions& o) {
       o.interactionRange > 0 ? o.interactionRange : interactionRangeFor(sample, o.meanLinks);
   SimulationSettings settings;
   settings.densityScaling = o.densityScaling;
-  Simulation sim(sample, material, settings);
-
   // affine axial compression about the centre: v_y = -rate (y - y_centre)
   const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
+  Simulation sim(std::move(sample), material, settings);  // the sample is freed once stored
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
     sim.particles.velocity[i].y = -o.strainRate * (sim.particles.position[i].y - yCentre);
 
   const std::size_t links = sim.links.size();
   const auto t1 = Clock::now();
+  const std::clock_t c1 = std::clock();
   for (std::int64_t s = 0; s < o.steps; ++s) sim.step();
   const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
+  // the processor time of every thread of the process over the steps (on a loaded
+  // machine, less disturbed than the wall time; with spinning threads it counts the spin)
+  const double cpu = double(std::clock() - c1) / CLOCKS_PER_SEC;
 
   const double steps = double(o.steps);
   nlohmann::json report = {
@@ -84,7 +90,9 @@ int benchCommand(const BenchOptions& o) {
       {"n_contacts", sim.contacts.size()},
       {"steps", o.steps},
       {"threads", omp_get_max_threads()},
+      {"simd_path", std::string(name(settings.simdPath))},
       {"wall_s", wall},
+      {"cpu_s", cpu},
       {"steps_per_s", steps / wall},
       {"link_updates_per_s", double(links) * steps / wall},
       {"particle_steps_per_s", double(sim.particles.size()) * steps / wall},

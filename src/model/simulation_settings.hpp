@@ -3,6 +3,8 @@
 // configs (setup/) can hold them without depending on the time loop.
 #include <cstdint>
 
+#include "core/simd_path.hpp"
+
 namespace demcrete {
 
 struct SimulationSettings {
@@ -15,6 +17,9 @@ struct SimulationSettings {
   // re-estimate the critical step this often [steps] and shorten dt when compaction has
   // stiffened the links (never with an imposed step or density scaling); 0: never
   std::int64_t timeStepCheckInterval = 1000;
+  // the build of the link loop and the integrator (core/simd_path.hpp); every path gives
+  // the same bits
+  SimdPath simdPath = activeSimdPath();
 };
 
 }  // namespace demcrete

@@ -4,9 +4,9 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "boundary/held_layer.hpp"
-#include "detect/incidence.hpp"
 #include "detect/link_detection.hpp"
 #include "detect/spatial_order.hpp"
 #include "laws/material_laws.hpp"
@@ -42,20 +42,27 @@ Particles particlesOf(const Sample& sample, const std::vector<Index>& order, dou
 
 Links linksOf(const Sample& sample, double interactionRange) {
   Links links;
-  for (const IndexPair& pair : linkPairs(sample, interactionRange)) {
-    links.a.push_back(pair.a);
-    links.b.push_back(pair.b);
-    links.state.push_back(
-        LinkLaw::newState(norm(sample.position[pair.b] - sample.position[pair.a])));
+  {
+    // the pairs go before the states come (memory: docs/PERFORMANCE.md)
+    const std::vector<IndexPair> pairs = linkPairs(sample, interactionRange);
+    links.a.reserve(pairs.size());
+    links.b.reserve(pairs.size());
+    for (const IndexPair& pair : pairs) {
+      links.a.push_back(pair.a);
+      links.b.push_back(pair.b);
+    }
   }
+  links.state.resize(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k)
+    links.state.set(
+        k, LinkLaw::newState(norm(sample.position[links.b[k]] - sample.position[links.a[k]])));
   links.results.resize(links.size());
-  links.incidence = buildIncidence(sample.size(), links.a, links.b);
   return links;
 }
 
 }  // namespace
 
-Simulation::StoredSample Simulation::store(const Sample& sample, bool spatialOrder) {
+Simulation::StoredSample Simulation::store(Sample sample, bool spatialOrder) {
   StoredSample stored;
   if (spatialOrder) {
     stored.order = mortonOrder(sample);
@@ -71,7 +78,11 @@ Simulation::Simulation(const Sample& sample, const Material& material,
                        const SimulationSettings& settings)
     : Simulation(store(sample, settings.spatialOrder), material, settings) {}
 
-Simulation::Simulation(const StoredSample& stored, const Material& material,
+Simulation::Simulation(Sample&& sample, const Material& material,
+                       const SimulationSettings& settings)
+    : Simulation(store(std::move(sample), settings.spatialOrder), material, settings) {}
+
+Simulation::Simulation(StoredSample&& stored, const Material& material,
                        const SimulationSettings& settings)
     : particles(particlesOf(stored.sample, stored.order, material.density)),
       links(linksOf(stored.sample, material.interaction_range)),
@@ -83,8 +94,10 @@ Simulation::Simulation(const StoredSample& stored, const Material& material,
                       : 0.0)),
       damping_(material.damping),
       safety_(settings.timeStepSafety),
+      simdPath_(settings.simdPath),
       timeStepCheckInterval_(
           settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
+  stored.sample = Sample{};  // the particles hold it now (memory: docs/PERFORMANCE.md)
   initialLinks_ = links.size();
   removedPerSphere_.assign(particles.size(), 0);
   detection_.rebuild(particles, links, contacts, plates, plateContacts);
@@ -122,17 +135,17 @@ void Simulation::step() {
   }
 
   // forces: every interaction writes its own result, then every sphere gathers its own
-  evaluateLinks(links, linkLaw_, particles, dt_);
+  evaluateLinks(links, linkLaw_, particles, dt_, simdPath_);
   evaluatePairs(contacts, contactLaw_, particles, dt_);
   evaluatePlateContacts(plateContacts, plates, contactLaw_, particles, dt_);
-  gatherForces(particles, links, contacts, plateContacts);
+  gatherForces(particles, contacts, plateContacts);
   if (anyHeld_) addHeldLayerForces(plates, particles);
 
   // boundaries: the servo sets each plate's velocity from its measured stress
   updateServo(plates, plateControls, servo, dt_);
 
   // motion: spheres, then plates along their normals
-  integrate(particles, plates, damping_, dt_);
+  integrate(particles, plates, damping_, dt_, simdPath_);
   for (Plate& plate : plates) plate.position += dt_ * plate.velocity;
   time_ += dt_;
   ++steps_;
@@ -175,7 +188,7 @@ std::vector<std::uint32_t> Simulation::brokenLinksPerSphere() const {
   std::vector<std::uint32_t> count = removedPerSphere_;
   count.resize(particles.size(), 0);
   for (std::size_t k = 0; k < links.size(); ++k)
-    if (links.state[k].broken) {
+    if (links.state.broken(k)) {
       ++count[links.a[k]];
       ++count[links.b[k]];
     }
@@ -183,9 +196,9 @@ std::vector<std::uint32_t> Simulation::brokenLinksPerSphere() const {
 }
 
 std::size_t Simulation::brokenLinks() const {
-  return removedLinks_ +
-         static_cast<std::size_t>(std::count_if(links.state.begin(), links.state.end(),
-                                                [](const LinkState& s) { return s.broken; }));
+  std::size_t broken = 0;
+  for (std::size_t k = 0; k < links.size(); ++k) broken += links.state.broken(k);
+  return removedLinks_ + broken;
 }
 
 }  // namespace demcrete
