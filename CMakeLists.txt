@@ -84,6 +84,7 @@ add_library(demcrete_lib
   src/launch/slurm_jobs.cpp
   src/setup/launcher_config.cpp
   src/protocol/lab_test.cpp
+  src/protocol/bench.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # where the plot and report scripts are (launch/python_scripts.cpp; DEMCRETE_SCRIPTS overrides)

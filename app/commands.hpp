@@ -1,10 +1,11 @@
 #pragma once
 // The subcommands of demcrete, one function each: they translate the arguments into a
 // library call (src/), print what it gives and return the exit status.
-#include <cstdint>
 #include <string>
 
 #include <toml++/toml.h>
+
+#include "protocol/bench.hpp"
 
 namespace CLI {
 class App;
@@ -39,18 +40,6 @@ int campaignCommand(const FolderArgs& args);
 int calibrateCommand(const FolderArgs& args);
 int targetsCommand(const FolderArgs& args);
 
-struct BenchOptions {
-  std::int64_t steps = 1000;
-  int threads = 0;                 // 0: OpenMP's default
-  std::string sample;              // a demcrete sample file; "" with importText "": generate
-  std::string importText;          // an `x y z r` text (or YADE's SpherePack text)
-  std::int64_t particles = 10000;  // for a generated sample
-  std::uint64_t seed = 1;
-  double meanLinks = 12;  // gamma solved for it, unless interactionRange > 0
-  double interactionRange = 0;
-  double strainRate = 10.0;     // affine axial compression [1/s]
-  bool densityScaling = false;  // per-sphere mass scaling to the median stable step
-};
-int benchCommand(const BenchOptions& options);
+int benchCommand(const BenchSettings& settings);
 
 }  // namespace demcrete

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       "calibration config (its [material] is the truth)", "output folder (default out/targets)",
       "simulations at a time (default: one per core)");
 
-  demcrete::BenchOptions bench;
+  demcrete::BenchSettings bench;
   CLI::App* benchCommand = app.add_subcommand(
       "bench", "time full steps on the paper's 10,000-sphere sample; print JSON");
   benchCommand->add_option("--steps", bench.steps, "steps to time");

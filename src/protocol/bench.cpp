@@ -1,0 +1,109 @@
+#include "protocol/bench.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "detect/link_detection.hpp"
+#include "setup/config_reader.hpp"
+#include "setup/packing.hpp"
+#include "setup/sample_file.hpp"
+#include "sim/simulation.hpp"
+#include "sim/state_hash.hpp"
+
+namespace demcrete {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// one-line errors naming the option, the value and what is allowed
+void checkSettings(const BenchSettings& o) {
+  auto fail = [](const std::string& option, const std::string& value, const char* allowed) {
+    throw ConfigError(fmt::format("bench {} = {}: allowed: {}", option, value, allowed));
+  };
+  if (o.steps <= 0) fail("--steps", std::to_string(o.steps), "an integer > 0");
+  if (o.threads < 0) fail("--threads", std::to_string(o.threads), "an integer > 0");
+  if (o.particles <= 0) fail("--particles", std::to_string(o.particles), "an integer > 0");
+  if (!(o.meanLinks > 0)) fail("--mean-links", fmt::format("{}", o.meanLinks), "a number > 0");
+  if (o.interactionRange != 0 && !(o.interactionRange >= 1))
+    fail("--interaction-range", fmt::format("{}", o.interactionRange), "a number >= 1");
+  if (!std::isfinite(o.strainRate))
+    fail("--strain-rate", fmt::format("{}", o.strainRate), "a finite number [1/s]");
+  if (!o.sample.empty() && !o.importText.empty())
+    fail("--import", o.importText, "either --sample or --import, not both");
+}
+
+// the sample: a file, an imported text, or the default packing
+Sample benchSample(const BenchSettings& o) {
+  if (!o.sample.empty()) return readSample(o.sample);
+  if (!o.importText.empty()) return importSphereText(o.importText);
+  PackSettings pack;
+  pack.n_particles = o.particles;
+  pack.seed = o.seed;
+  return generatePacking(pack);
+}
+
+}  // namespace
+
+nlohmann::json runBench(const BenchSettings& o) {
+  checkSettings(o);
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+
+  const auto t0 = Clock::now();
+  Sample sample = benchSample(o);
+  const double sampleSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  Material material;
+  material.interaction_range =
+      o.interactionRange > 0 ? o.interactionRange : interactionRangeFor(sample, o.meanLinks);
+  SimulationSettings settings;
+  settings.densityScaling = o.densityScaling;
+  // affine axial compression about the centre: v_y = -rate (y - y_centre)
+  const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
+  Simulation sim(std::move(sample), material, settings);  // the sample is freed once stored
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    sim.particles.velocity[i].y = -o.strainRate * (sim.particles.position[i].y - yCentre);
+
+  const std::size_t links = sim.links.size();
+  const auto t1 = Clock::now();
+  const std::clock_t c1 = std::clock();
+  for (std::int64_t s = 0; s < o.steps; ++s) sim.step();
+  const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
+  // the processor time of every thread of the process over the steps (on a loaded
+  // machine, less disturbed than the wall time; with spinning threads it counts the spin)
+  const double cpu = double(std::clock() - c1) / CLOCKS_PER_SEC;
+
+  const double steps = double(o.steps);
+  return {
+      {"n_particles", sim.particles.size()},
+      {"n_links", links},
+      {"n_contacts", sim.contacts.size()},
+      {"steps", o.steps},
+      {"threads", omp_get_max_threads()},
+      {"simd_path", std::string(name(settings.simdPath))},
+      {"wall_s", wall},
+      {"cpu_s", cpu},
+      {"steps_per_s", steps / wall},
+      {"link_updates_per_s", double(links) * steps / wall},
+      {"particle_steps_per_s", double(sim.particles.size()) * steps / wall},
+      {"dt", sim.timeStep()},
+      {"critical_dt", sim.criticalTimeStep()},
+      {"density_scaling", o.densityScaling},
+      {"density_scale_max", sim.densityScaling().maxFactor},
+      {"density_scale_mean", sim.densityScaling().meanFactor},
+      {"interaction_range", material.interaction_range},
+      {"mean_links", 2.0 * double(links) / double(sim.particles.size())},
+      {"broken_links", sim.brokenLinks()},
+      {"contact_rebuilds", sim.detection().rebuilds()},
+      {"sample_s", sampleSeconds},
+      {"state_hash", fmt::format("{:016x}", stateHash(sim.particles))},
+  };
+}
+
+}  // namespace demcrete
