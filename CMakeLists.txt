@@ -28,6 +28,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -Wno-psabi)
 
 add_library(demcrete_lib
+  src/core/simd_path.cpp
   src/detect/cell_grid.cpp
   src/detect/contact_detection.cpp
   src/detect/incidence.cpp
@@ -36,6 +37,9 @@ add_library(demcrete_lib
   src/sim/simulation_state.cpp
   src/sim/motion_check.cpp
   src/sim/link_loop.cpp
+  src/sim/lanes_avx2.cpp
+  src/sim/lanes_avx512.cpp
+  src/sim/integrator.cpp
   src/sim/time_step.cpp
   src/detect/link_detection.cpp
   src/detect/spatial_order.cpp
@@ -88,6 +92,7 @@ add_library(demcrete_lib
   src/launch/slurm_jobs.cpp
   src/setup/launcher_config.cpp
   src/protocol/lab_test.cpp
+  src/protocol/bench.cpp
 )
 target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # where the plot and report scripts are (launch/python_scripts.cpp; DEMCRETE_SCRIPTS overrides)
@@ -99,7 +104,7 @@ if(DEMCRETE_OPENMP)
 endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
-  app/run_command.cpp app/folder_commands.cpp app/cpu_check.cpp)
+  app/run_command.cpp app/folder_commands.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demcrete PRIVATE demcrete_lib CLI11::CLI11)

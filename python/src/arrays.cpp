@@ -1,5 +1,7 @@
 #include "arrays.hpp"
 
+#include "sim/interaction_forces.hpp"
+
 namespace demcrete::python {
 
 namespace {
@@ -31,7 +33,7 @@ py::dict interactionArrays(const List& list, const Particles& p, Broken broken,
     const Vec3 branch = p.position[j] - p.position[i];
     const double distance = norm(branch);
     const Vec3 u = (1.0 / distance) * branch;
-    const Vec3& f = list.results.forceOnB[k];
+    const Vec3 f = forceOnB(list, std::size_t(k));
     Fn(k) = list.results.normalForce[k];
     Fs(k) = norm(f - dot(f, u) * u);
     const double rest = restLength(std::size_t(k), i, j);
@@ -87,8 +89,8 @@ py::array sampleOrder(const std::vector<double>& v, const std::vector<std::uint3
 py::dict linkArrays(const Simulation& sim) {
   const Links& links = sim.links;
   return interactionArrays(
-      links, sim.particles, [&](std::size_t k) { return links.state[k].broken; },
-      [&](std::size_t k, Index, Index) { return links.state[k].normal.dEq; });
+      links, sim.particles, [&](std::size_t k) { return links.state.broken(k); },
+      [&](std::size_t k, Index, Index) { return links.state.get(k).normal.dEq; });
 }
 
 py::dict contactArrays(const Simulation& sim) {

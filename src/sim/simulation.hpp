@@ -27,6 +27,8 @@ class SectionReader;
 class Simulation {
  public:
   Simulation(const Sample& sample, const Material& material, const SimulationSettings& settings);
+  // the same, freeing the sample's memory as soon as the spheres are stored
+  Simulation(Sample&& sample, const Material& material, const SimulationSettings& settings);
 
   void step();
 
@@ -82,9 +84,8 @@ class Simulation {
     Sample sample;
     std::vector<Index> order;
   };
-  static StoredSample store(const Sample& sample, bool spatialOrder);
-  Simulation(const StoredSample& stored, const Material& material,
-             const SimulationSettings& settings);
+  static StoredSample store(Sample sample, bool spatialOrder);
+  Simulation(StoredSample&& stored, const Material& material, const SimulationSettings& settings);
 
   LinkLaw linkLaw_;
   ContactLaw contactLaw_;
@@ -95,6 +96,7 @@ class Simulation {
   int loadingAxis_ = 1;
   double damping_;
   double safety_;
+  SimdPath simdPath_;
   std::int64_t timeStepCheckInterval_;
   std::size_t timeStepReductions_ = 0;
   double dt_ = 0, criticalTimeStep_ = 0, time_ = 0;

@@ -73,6 +73,56 @@ void writePairs(ByteWriter& w, const PairList<State>& list) {
   }
 }
 
+// the links in their order: each pair, its law state and what its last step kept (Fn and
+// the state; its forces went to the spheres)
+void writeLinks(ByteWriter& w, const Links& links) {
+  w.u64(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    w.u32(links.a[k]);
+    w.u32(links.b[k]);
+    write(w, links.state.get(k));
+    w.f64(links.results.normalForce[k]);
+    w.u8(std::uint8_t(links.results.state[k]));
+  }
+}
+
+// a pair (a, b) of a sorted list, checked: below the limits (and a below b for two
+// spheres), after the pair before it
+IndexPair readPair(ByteReader& r, std::size_t k, const IndexPair* before, std::size_t aLimit,
+                   std::size_t bLimit, bool spherePairs) {
+  const Index a = r.u32(), b = r.u32();
+  if (a >= aLimit || b >= bLimit || (spherePairs && a >= b))
+    r.fail(fmt::format("pair {} is ({}, {}): out of range", k, a, b));
+  if (before && !(*before < IndexPair{a, b}))
+    r.fail(fmt::format("pair {} is ({}, {}): not after the pair before it", k, a, b));
+  return {a, b};
+}
+
+// the links must be sorted by (a, b), a < b below `spheres`; the link loop's partition is
+// derived from them at the next step
+void readLinks(ByteReader& r, Links& links, std::size_t spheres) {
+  const std::size_t n = r.count(8 + linkStateBytes + 8 + 1);
+  Links next;
+  next.a.resize(n);
+  next.b.resize(n);
+  next.state.resize(n);
+  next.results.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const IndexPair before{k > 0 ? next.a[k - 1] : 0, k > 0 ? next.b[k - 1] : 0};
+    const IndexPair ab = readPair(r, k, k > 0 ? &before : nullptr, spheres, spheres, true);
+    next.a[k] = ab.a;
+    next.b[k] = ab.b;
+    LinkState state;
+    read(r, state);
+    next.state.set(k, state);
+    next.results.normalForce[k] = r.f64();
+    next.results.state[k] =
+        InteractionState(r.below(std::uint8_t(allInteractionStates.size()), "state"));
+  }
+  r.finish();
+  links = std::move(next);
+}
+
 // the pairs must be sorted by (a, b), a below `aLimit` and b below `bLimit` (and above a
 // for two spheres); the incidence is rebuilt from them
 template <class State>
@@ -86,13 +136,10 @@ void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::si
   next.results.resize(n);
   InteractionResults& out = next.results;
   for (std::size_t k = 0; k < n; ++k) {
-    const Index a = r.u32(), b = r.u32();
-    if (a >= aLimit || b >= bLimit || (spherePairs && a >= b))
-      r.fail(fmt::format("pair {} is ({}, {}): out of range", k, a, b));
-    if (k > 0 && !(IndexPair{next.a[k - 1], next.b[k - 1]} < IndexPair{a, b}))
-      r.fail(fmt::format("pair {} is ({}, {}): not after the pair before it", k, a, b));
-    next.a[k] = a;
-    next.b[k] = b;
+    const IndexPair before{k > 0 ? next.a[k - 1] : 0, k > 0 ? next.b[k - 1] : 0};
+    const IndexPair ab = readPair(r, k, k > 0 ? &before : nullptr, aLimit, bLimit, spherePairs);
+    next.a[k] = ab.a;
+    next.b[k] = ab.b;
     read(r, next.state[k]);
     out.forceOnB[k] = r.vec3();
     out.torqueOnA[k] = r.vec3();
@@ -165,7 +212,7 @@ void Simulation::writeState(SectionWriter& out) const {
     s.u32(removedPerSphere_[i]);
   }
 
-  writePairs(out.add("links"), links);
+  writeLinks(out.add("links"), links);
   writePairs(out.add("contacts"), contacts);
   writePairs(out.add("plate contacts"), plateContacts);
 
@@ -239,7 +286,7 @@ void Simulation::readState(SectionReader& in) {
   s.finish();
 
   ByteReader l = in.next("links");
-  readPairs(l, links, n, n, true, linkStateBytes);
+  readLinks(l, links, n);
   ByteReader c = in.next("contacts");
   readPairs(c, contacts, n, n, true, tangentialBytes);
   ByteReader pc = in.next("plate contacts");

@@ -1,0 +1,177 @@
+#pragma once
+// The link loop in lanes, for any width W: a chunk's links in groups of W consecutive
+// links, each group in lanes (laws/link_law_lanes.hpp), its lanes that are not in the
+// common case (broken, first step, rupture or shear break during the step) by the scalar
+// law in their place, and the tail by the scalar law. Both give the same bits, so the
+// split changes no result. States load and store a word of W links with one
+// instruction (model/link_states.hpp); the forces go to the spheres lane by lane, in link
+// order (sim/link_chunk.hpp). Compiled per instruction set, like core/lanes.hpp, by
+// sim/lanes_avx2.cpp (W = 4) and sim/lanes_avx512.cpp (W = 8).
+#include <cstddef>
+#include <cstdint>
+
+#include "laws/link_law_lanes.hpp"
+#include "sim/link_chunk.hpp"
+
+namespace demcrete::DEMCRETE_SIMD_NS {
+
+// bits -> bytes: byte l of the result is bit l of `bits` (l < 8)
+[[gnu::always_inline]] inline std::uint64_t byteLanes(unsigned bits) {
+  const std::uint64_t spread =
+      (std::uint64_t(bits) * 0x0101010101010101ull) & 0x8040201008040201ull;
+  return ((spread + 0x7F7F7F7F7F7F7F7Full) >> 7) & 0x0101010101010101ull;
+}
+
+// the group of W links at k0: the links it evaluated in lanes (and the others in their
+// turn by the scalar law), or 0 (nothing written: the caller runs the scalar law on all)
+template <int W>
+[[gnu::always_inline]] inline int evaluateGroup(LinkChunk& c, std::size_t k0) {
+  using V = Lanes<W>;
+  static_assert(linkBlockSize % W == 0);
+  constexpr unsigned all = (1u << W) - 1;
+  const std::size_t lane0 = k0 % linkBlockSize;
+  // lanes for the scalar law: broken links, and links in their first step
+  unsigned scalar = (c.links.state.brokenBits()[k0 / linkBlockSize] >> lane0) & all;
+  if (scalar == all) return 0;
+  LinkStateBlock& block = c.links.state.blocks()[k0 / linkBlockSize];
+  auto load = [&](LinkWord w) { return loadLanes<V>(&block.word[w][lane0]); };
+
+  // a link's first step: no previous frame (a zero normal) to carry the history from
+  LaneLinkState<V> s;
+  s.normal = {load(wordNormalX), load(wordNormalY), load(wordNormalZ)};
+  const V zero = broadcast<V>(0.0);
+  scalar |= bitsOf(equal(s.normal.x, zero) & equal(s.normal.y, zero) & equal(s.normal.z, zero));
+  if (scalar == all) return 0;
+  s.dEq = load(wordDEq);
+  s.dMin = load(wordDMin);
+  s.dRef = load(wordDRef);
+  s.unloadRatio = load(wordUnloadRatio);
+  s.maxOpening = load(wordMaxOpening);
+  s.shear = {load(wordShearX), load(wordShearY), load(wordShearZ)};
+  s.bending = {load(wordBendingX), load(wordBendingY), load(wordBendingZ)};
+  s.twisting = load(wordTwisting);
+
+  const Particles& p = c.p;
+  const Index* a = &c.links.a[k0];
+  const Index* b = &c.links.b[k0];
+  auto ofB = [&](const std::vector<Vec3>& v) { return gatherLanes<V>(v.data(), b); };
+  const V radiusB = lanesOf<W>([&](int l) { return p.radius[b[l]]; });
+  // side a: with eight lanes, most groups hold the links of two or three spheres a
+  LaneVec3<V> positionA, velocityA, spinA;
+  V radiusA;
+  bool inRun = false;
+  if constexpr (W == 8) {
+    const RunIndex<V> run = runIndex<V>(a, p.size());
+    if (run.valid) {
+      positionA = gatherRun(p.position.data(), run);
+      velocityA = gatherRun(p.velocity.data(), run);
+      spinA = gatherRun(p.spin.data(), run);
+      radiusA = gatherRun(p.radius.data(), run);
+      inRun = true;
+    }
+  }
+  if (!inRun) {
+    positionA = gatherLanes<V>(p.position.data(), a);
+    velocityA = gatherLanes<V>(p.velocity.data(), a);
+    spinA = gatherLanes<V>(p.spin.data(), a);
+    radiusA = lanesOf<W>([&](int l) { return p.radius[a[l]]; });
+  }
+  const LaneKinematics<V> k = laneKinematics(positionA, velocityA, spinA, radiusA, ofB(p.position),
+                                             ofB(p.velocity), ofB(p.spin), radiusB, c.dt);
+
+  LaneLinkResult<V> r;
+  scalar |= bitsOf(linkLawLanes(c.law, k, s, r, maskOfBits<V>(~scalar & all)));
+  if (scalar == all) return 0;
+
+  // the state back: the words that may have changed (never D_eq), in the lanes of the
+  // group's own law (the scalar law finds its lanes' words as they were)
+  const MaskOf<V> inLanes = maskOfBits<V>(~scalar & all);
+  auto store = [&](LinkWord w, V v) {
+    storeLanes(&block.word[w][lane0], scalar ? select(inLanes, v, load(w)) : v);
+  };
+  if (r.loaded) store(wordDMin, s.dMin);
+  if (r.enveloped) {
+    store(wordDRef, s.dRef);
+    store(wordUnloadRatio, s.unloadRatio);
+  }
+  if (r.opened) store(wordMaxOpening, s.maxOpening);
+  store(wordShearX, s.shear.x);
+  store(wordShearY, s.shear.y);
+  store(wordShearZ, s.shear.z);
+  store(wordBendingX, s.bending.x);
+  store(wordBendingY, s.bending.y);
+  store(wordBendingZ, s.bending.z);
+  store(wordTwisting, s.twisting);
+  store(wordNormalX, s.normal.x);
+  store(wordNormalY, s.normal.y);
+  store(wordNormalZ, s.normal.z);
+
+  // Fn and the InteractionState of each lane, as LinkLaw::intactState decides it (the
+  // scalar law overwrites its lanes')
+  LinkResults& out = c.links.results;
+  storeLanes(&out.normalForce[k0], r.normalForce);
+  static_assert(int(InteractionState::tension) == 0 && int(InteractionState::softening) == 1 &&
+                int(InteractionState::compressionLinear) == 2 &&
+                int(InteractionState::compressionHardening) == 3);
+  const std::uint64_t pulled = byteLanes(bitsOf(r.pulled)) * 0xFF;
+  const std::uint64_t state = (pulled & byteLanes(bitsOf(r.softened))) |
+                              (~pulled & (0x0202020202020202ull + byteLanes(bitsOf(r.hardened))));
+  __builtin_memcpy(&out.state[k0], &state, W);
+
+  // the forces on the spheres, link by link
+  Quad force[W], torqueA[W], torqueB[W];
+  toQuads(r.forceOnB, force);
+  toQuads(r.torqueOnA, torqueA);
+  toQuads(r.torqueOnB, torqueB);
+  if (scalar || c.blockShared[k0 / linkBlockSize]) {
+    for (int l = 0; l < W; ++l) {
+      if (scalar & (1u << l)) {
+        evaluateLinkScalar(c, k0 + std::size_t(l));
+        continue;
+      }
+      auto vec = [](Quad q) { return Vec3{q[0], q[1], q[2]}; };
+      addLinkForce(c, a[l], false, vec(force[l]), vec(torqueA[l]));
+      addLinkForce(c, b[l], true, vec(force[l]), vec(torqueB[l]));
+    }
+    return W - __builtin_popcount(scalar);
+  }
+  // the chunk owns every sphere of the group: lane by lane, the links of one sphere a (which are
+  // consecutive) summed in registers; no side b of the group is any of its spheres a
+  // before that sphere's own links (b > a, and a grows with the lane)
+  Particles& q = c.p;
+  Index current = a[0];
+  Quad sumForce = loadQuad(q.force[current]), sumTorque = loadQuad(q.torque[current]);
+  for (int l = 0; l < W; ++l) {
+    if (a[l] != current) {
+      storeQuad(q.force[current], sumForce);
+      storeQuad(q.torque[current], sumTorque);
+      current = a[l];
+      sumForce = loadQuad(q.force[current]);
+      sumTorque = loadQuad(q.torque[current]);
+    }
+    sumForce -= force[l];
+    sumTorque += torqueA[l];
+    Vec3 &forceB = q.force[b[l]], &torqueOnB = q.torque[b[l]];
+    storeQuad(forceB, loadQuad(forceB) + force[l]);
+    storeQuad(torqueOnB, loadQuad(torqueOnB) + torqueB[l]);
+  }
+  storeQuad(q.force[current], sumForce);
+  storeQuad(q.torque[current], sumTorque);
+  return W;
+}
+
+template <int W>
+void evaluateChunk(LinkChunk& c) {
+  const std::size_t groupsEnd = c.begin + (c.end - c.begin) / W * W;
+  for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += W) {
+    const int inLanes = evaluateGroup<W>(c, k0);
+    if (inLanes == 0)
+      for (std::size_t k = k0; k < k0 + W; ++k) evaluateLinkScalar(c, k);
+    c.counts.laneLinks += std::size_t(inLanes);
+    c.counts.scalarLinks += std::size_t(W - inLanes);
+  }
+  for (std::size_t k = groupsEnd; k < c.end; ++k) evaluateLinkScalar(c, k);
+  c.counts.scalarLinks += c.end - groupsEnd;
+}
+
+}  // namespace demcrete::DEMCRETE_SIMD_NS
