@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sched.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,33 +61,45 @@ void runChildren(std::vector<ChildRun>& runs, int parallel,
   parallel = std::max(1, parallel);
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
   std::size_t next = 0;
-  while (next < runs.size() || !running.empty()) {
-    while (next < runs.size() && int(running.size()) < parallel) {
-      ChildRun& r = runs[next];
-      try {
-        running[spawn(r.args, r.stdoutFile, r.stderrFile)] = {next, Clock::now()};
-        started(next);
-      } catch (const std::exception&) {  // this one fails; the others go on
-        r.status = 127;
-        finished(next);
+  try {
+    while (next < runs.size() || !running.empty()) {
+      while (next < runs.size() && int(running.size()) < parallel) {
+        ChildRun& r = runs[next];
+        pid_t pid = 0;
+        try {
+          pid = spawn(r.args, r.stdoutFile, r.stderrFile);
+        } catch (const std::exception&) {  // this one fails; the others go on
+          r.status = 127;
+          finished(next++);
+          continue;
+        }
+        running[pid] = {next, Clock::now()};
+        started(next++);
       }
-      ++next;
+      if (running.empty()) continue;
+      int status = 0;
+      const pid_t done = waitpid(-1, &status, 0);
+      if (done < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error("lost track of its child runs");
+      }
+      const auto it = running.find(done);
+      if (it == running.end()) continue;
+      ChildRun& r = runs[it->second.first];
+      r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      r.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
+      const std::size_t index = it->second.first;
+      running.erase(it);
+      finished(index);
     }
-    if (running.empty()) continue;
-    int status = 0;
-    const pid_t done = waitpid(-1, &status, 0);
-    if (done < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("lost track of its child runs");
-    }
-    const auto it = running.find(done);
-    if (it == running.end()) continue;
-    ChildRun& r = runs[it->second.first];
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
-    const std::size_t index = it->second.first;
-    running.erase(it);
-    finished(index);
+  } catch (...) {
+    // a callback (a front end's log) threw: what it threw passes unchanged, and the children
+    // still running are stopped and waited for, not left behind (as Slurm jobs are cancelled)
+    for (const auto& child : running) kill(child.first, SIGTERM);
+    for (const auto& child : running)
+      while (waitpid(child.first, nullptr, 0) < 0 && errno == EINTR) {
+      }
+    throw;
   }
 }
 

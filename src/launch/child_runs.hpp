@@ -29,6 +29,8 @@ int usableCores();
 std::string demcreteProgram();
 
 // runs every child, `parallel` at a time; `started(i)` and `finished(i)` are told of each
+// (finished alone, status 127, for one that could not be started). What started or finished
+// throws passes unchanged, once the children still running are stopped (SIGTERM) and waited
 void runChildren(std::vector<ChildRun>& runs, int parallel,
                  const std::function<void(std::size_t)>& started,
                  const std::function<void(std::size_t)>& finished);
