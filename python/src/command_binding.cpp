@@ -4,7 +4,9 @@
 #include <omp.h>
 #include <stdlib.h>
 
+#include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,19 +102,25 @@ py::dict progressDict(const Progress& p) {
 }
 
 TestResult runTest(py::handle config, py::object out, std::optional<int> threads,
-                   std::optional<bool> plot, py::object progress) {
+                   std::optional<bool> plot, py::object progress, bool resume) {
   const ConfigSource source = configOf(config, "run_test config");
   RunConfig c = source.isFile ? readRunConfig(source.file) : readRunTable(source.root, source.dir);
   LabTestOptions options;
   options.threads = threads.value_or(0);
   options.plot = plot.value_or(!out.is_none());
+  // OUT/checkpoint of an earlier run_test: its identity names this module's build, so only
+  // this module continues it (`demcrete run --resume` refuses it as another build's)
+  options.resume = resume;
   std::optional<ScratchFolder> scratch;
   if (out.is_none()) {
     if (options.plot)
       throw ConfigError("run_test plot = True: without out= there is nowhere to put the plots");
+    if (resume)
+      throw ConfigError("run_test resume = True: without out= there is no checkpoint to resume");
     scratch.emplace();
     options.out = scratch->path();
-    c.snapshots = false;  // nobody would see them
+    c.snapshots = false;       // nobody would see them
+    c.checkpointInterval = 0;  // nor resume from them
   } else {
     options.out = pathOf(out);
   }
@@ -144,14 +152,53 @@ TestResult runTest(py::handle config, py::object out, std::optional<int> threads
   return r;
 }
 
-// the log of a long command: stderr, or the caller's function (a line at a time)
-MessageLog logOf(py::object log) {
-  if (log.is_none()) return logToStderr;
-  return [log](const std::string& line) {
-    py::gil_scoped_acquire gil;
-    log(line);
+// thrown through the library when the caller's log function raised, to stop the command;
+// not a std::exception, so that no `catch (const std::exception&)` takes it for a failure
+struct LogRaised {};
+
+// the log of a long command: stderr, or the caller's function (a line at a time). The
+// library copies and drops the log with the GIL released, so the function is held where
+// only the GIL's holder touches it. Its first exception is kept, the command stopped by
+// LogRaised (where a line is logged during unwinding: dropped, the command goes on), and
+// raised again by raiseLogError once the command has returned; later lines are dropped.
+class PythonLog {
+ public:
+  explicit PythonLog(py::object function)
+      : state_(new State{std::move(function), std::nullopt}, [](State* s) {
+          py::gil_scoped_acquire gil;
+          delete s;
+        }) {}
+
+  MessageLog log() const {
+    if (state_->function.is_none()) return logToStderr;
+    return [state = state_](const std::string& line) {
+      {
+        py::gil_scoped_acquire gil;
+        if (!state->error) {
+          try {
+            state->function(line);
+            return;
+          } catch (py::error_already_set& e) {
+            state->error = e;
+          }
+        }
+      }
+      if (std::uncaught_exceptions() == 0) throw LogRaised{};
+    };
+  }
+
+  // after the command (with the GIL): the log function's exception, unchanged
+  void raiseLogError() const {
+    if (state_->error) throw *state_->error;
+  }
+
+ private:
+  struct State {
+    py::object function;
+    std::optional<py::error_already_set> error;
   };
-}
+  std::shared_ptr<State> state_;
+};
 
 toml::table launcherOf(py::object launcher) {
   return launcher.is_none() ? toml::table{} : tableOf(launcher, "launcher");
@@ -176,16 +223,20 @@ void addCommands(py::module_& m) {
 
   m.def("run_test", &runTest, py::arg("config"), py::arg("out") = py::none(), py::kw_only(),
         py::arg("threads") = py::none(), py::arg("plot") = py::none(),
-        py::arg("progress") = py::none(),
+        py::arg("progress") = py::none(), py::arg("resume") = false,
         R"(One lab test, what `demcrete run` does: run_test(config, out=None, *, threads=None,
-plot=None, progress=None) -> Result.
+plot=None, progress=None, resume=False) -> Result.
 
 config: the path of a run config (TOML), or a dict of its tables (relative paths from the
 current folder). out: the folder for curve.csv, summary.json, config.resolved.toml, the
-snapshots and (plot, default True with out) the plots; None: no files (no snapshots).
-threads: OpenMP threads (set for the process). progress(dict) is called at each recorded
-row. Ctrl-C stops the test at the next recorded row (KeyboardInterrupt, nothing written).
-A stage that ends at max_steps gives Result.finished False and a RuntimeWarning.)");
+snapshots, OUT/checkpoint every [output] checkpoint_interval and (plot, default True with
+out) the plots; None: no files (no snapshots, no checkpoints). threads: OpenMP threads (set
+for the process). progress(dict) is called at each recorded row. Ctrl-C (KeyboardInterrupt)
+or an exception of progress stops the test at a recorded row: summary.json and
+config.resolved.toml are not written, but curve.csv up to that row, the snapshots so far
+(and their .pvd) and the last checkpoint stay in OUT. resume=True continues from OUT's
+checkpoint, one written by run_test of this module's build, to the bits of a test never
+stopped. A stage that ends at max_steps gives Result.finished False and a RuntimeWarning.)");
 
   m.def(
       "run_campaign",
@@ -195,14 +246,17 @@ A stage that ends at max_steps gives Result.finished False and a RuntimeWarning.
         if (!out.is_none()) options.out = pathOf(out);
         options.jobs = jobs;
         options.launcher = launcherOf(launcher);
-        options.log = logOf(log);
+        const PythonLog pythonLog(log);
+        options.log = pythonLog.log();
         CampaignOutcome outcome;
-        {
+        try {
           py::gil_scoped_release release;
           outcome = source.isFile
                         ? runCampaign(source.file, options)
                         : runCampaignTable(source.root, source.dir, source.source, options);
+        } catch (const LogRaised&) {
         }
+        pythonLog.raiseLogError();
         py::dict d;
         d["report"] = outcome.report.string();
         d["tests"] = outcome.tests;
@@ -215,8 +269,9 @@ A stage that ends at max_steps gives Result.finished False and a RuntimeWarning.
 
 config: a campaign file's path or a dict; out: its folder (default out/campaign); jobs:
 tests at a time (0: one per core); launcher: [launcher] keys that win over the config's
-(type = "slurm", partition, ...); log(line): where its lines go (default stderr). The
-tests run as `demcrete run` processes of the built binary ($DEMCRETE_PROGRAM).)");
+(type = "slurm", partition, ...); log(line): where its lines go (default stderr; an
+exception it raises stops the campaign, its runs too, and propagates once it has stopped).
+The tests run as `demcrete run` processes of the built binary ($DEMCRETE_PROGRAM).)");
 
   auto calibration = [](auto fromFile, auto fromTable) {
     return [fromFile, fromTable](py::handle config, py::object out, int jobs, py::object launcher,
@@ -226,13 +281,16 @@ tests run as `demcrete run` processes of the built binary ($DEMCRETE_PROGRAM).)"
       if (!out.is_none()) options.out = pathOf(out);
       options.jobs = jobs;
       options.launcher = launcherOf(launcher);
-      options.log = logOf(log);
+      const PythonLog pythonLog(log);
+      options.log = pythonLog.log();
       fs::path result;
-      {
+      try {
         py::gil_scoped_release release;
         result = source.isFile ? fromFile(source.file, options)
                                : fromTable(source.root, source.dir, source.source, options);
+      } catch (const LogRaised&) {
       }
+      pythonLog.raiseLogError();
       return result.string();
     };
   };

@@ -1,6 +1,8 @@
 #include "py_simulation.hpp"
 
 #include <algorithm>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -14,6 +16,7 @@
 #include "protocol/run_outputs.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/run_config.hpp"
+#include "sim/motion_check.hpp"
 
 namespace demcrete::python {
 
@@ -79,16 +82,21 @@ const char* modeName(PlateControl::Mode m) {
   return "?";
 }
 
-// set while C++ steps with the GIL released
+// the thread that steps the simulation, for the whole of a step or run call: between its
+// chunks (signals, callbacks) it may use the simulation, other threads may not; a call
+// nested in a callback gives it back to the outer call when it returns
 class Busy {
  public:
-  explicit Busy(bool& flag) : flag_(flag) { flag_ = true; }
-  ~Busy() { flag_ = false; }
+  explicit Busy(std::thread::id& owner) : owner_(owner), was_(owner) {
+    owner_ = std::this_thread::get_id();
+  }
+  ~Busy() { owner_ = was_; }
   Busy(const Busy&) = delete;
   Busy& operator=(const Busy&) = delete;
 
  private:
-  bool& flag_;
+  std::thread::id& owner_;
+  std::thread::id was_;
 };
 
 // curve.csv's value as Python: an int for the counts and the step
@@ -120,8 +128,14 @@ PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, p
   }
   gamma_ = m.interaction_range;
   box_ = s.box;
-  radii_ = py::array_t<double>(py::ssize_t(s.size()), s.radius.data());
-  readOnly(radii_);
+  // owned by a capsule, not by an array: no array in the chain of bases can be made
+  // writeable, so neither can a view of it
+  auto radii = std::make_unique<std::vector<double>>(s.radius);
+  const double* data = radii->data();
+  const py::capsule owner(radii.get(),
+                          [](void* v) { delete static_cast<std::vector<double>*>(v); });
+  radii.release();  // the capsule's now
+  radii_ = readOnly(py::array_t<double>(py::ssize_t(s.size()), data, owner));
   if (plates) {
     ref_ = referenceOf(*sim_, interiorMargin_);
   } else {
@@ -130,28 +144,33 @@ PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, p
   }
 }
 
-Simulation& PySimulation::sim() {
-  if (busy_) throw std::runtime_error("the simulation is stepping in another thread");
-  return *sim_;
-}
+Simulation& PySimulation::sim() { return const_cast<Simulation&>(std::as_const(*this).sim()); }
 
 const Simulation& PySimulation::sim() const {
-  if (busy_) throw std::runtime_error("the simulation is stepping in another thread");
+  if (stepper_ != std::thread::id() && stepper_ != std::this_thread::get_id())
+    throw std::runtime_error("the simulation is stepping in another thread");
   return *sim_;
 }
 
 void PySimulation::step(std::int64_t n) {
   if (n < 0) throw ConfigError(fmt::format("step n = {}: allowed: an integer >= 0", n));
   Simulation& s = sim();
+  const Busy busy(stepper_);
+  stepChunks(s, n);
+}
+
+void PySimulation::stepChunks(Simulation& s, std::int64_t n) {
   std::int64_t done = 0;
   while (done < n) {
     {
-      Busy busy(busy_);
       py::gil_scoped_release release;
       const auto start = Clock::now();
       do {
         s.step();
         ++done;
+        // the runner's blow-up guard at the runner's steps (it only reads: the same bits)
+        if (s.steps() % motionCheckInterval == 0)
+          if (const auto problem = checkMotion(s)) throw BlowUpError(*problem);
       } while (done < n && Clock::now() - start < chunk_);
     }
     checkSignals();
@@ -164,21 +183,27 @@ std::int64_t PySimulation::run(py::object self, std::int64_t steps,
   if (steps < 0) throw ConfigError(fmt::format("run steps = {}: allowed: an integer >= 0", steps));
   if (interval <= 0)
     throw ConfigError(fmt::format("run every = {}: allowed: an integer > 0", interval));
+  Simulation& s = sim();
+  const Busy busy(stepper_);
   std::int64_t done = 0;
   while (done < steps) {
     const std::int64_t chunk = std::min(interval, steps - done);
-    step(chunk);
+    stepChunks(s, chunk);
     done += chunk;
     if (!callback.is_none() && chunk == interval) {
+      // any true value stops it (a numpy bool too), None goes on
       const py::object stop = callback(self);
-      if (py::isinstance<py::bool_>(stop) && stop.cast<bool>()) break;
+      if (stop.is_none()) continue;
+      const int truth = PyObject_IsTrue(stop.ptr());
+      if (truth < 0) throw py::error_already_set();
+      if (truth) break;
     }
   }
   return done;
 }
 
 void PySimulation::requirePlates(const char* what) const {
-  if (sim_->plates.size() != 6)
+  if (sim().plates.size() != 6)
     throw std::runtime_error(
         fmt::format("{}: this Simulation has no plates (made with plates=False)", what));
 }
@@ -246,8 +271,11 @@ void PySimulation::setPlate(py::handle plate, const py::kwargs& keys) {
     const std::string name = plate.cast<std::string>();
     for (int k = 0; k < 6; ++k)
       if (name == plateNames[k]) n = k;
-  } else if (py::isinstance<py::int_>(plate)) {
-    n = plate.cast<int>();
+  } else if (py::isinstance<py::int_>(plate) && !py::isinstance<py::bool_>(plate)) {
+    // any size of integer, refused as out of range rather than as a failed cast
+    int overflow = 0;
+    const long long k = PyLong_AsLongLongAndOverflow(plate.ptr(), &overflow);
+    if (overflow == 0 && k >= 0 && k <= 5) n = int(k);
   }
   if (n < 0 || n > 5)
     throw ConfigError(fmt::format("set_plate plate = {}: allowed: x-, x+, y-, y+, z-, z+ or 0 .. 5",
@@ -317,14 +345,25 @@ void PySimulation::snapshot(py::handle out, py::object sliceAxis, py::object sli
   r.finish();
   const std::string dir = std::filesystem::absolute(pathOf(out)).lexically_normal().string();
   auto [it, made] = snapshots_.try_emplace(dir, SnapshotSeries{slice, Snapshots(dir, slice)});
-  const SliceSettings& was = it->second.slice;
+  SnapshotSeries& series = it->second;
+  const SliceSettings& was = series.slice;
   if (!made && (was.axis != slice.axis || was.position != slice.position ||
                 was.thickness != slice.thickness))
     throw ConfigError(fmt::format(
         "snapshot {}: another slice than this Simulation's earlier snapshots there; allowed: "
         "the same slice, or another folder",
         dir));
-  it->second.snapshots.take(s, ref);
+  // a second snapshot of a step replaces the first (the same files, rewritten), so that the
+  // collections list each step once
+  if (series.lastStep == s.steps()) {
+    Snapshots::Entries spheres = series.snapshots.sphereEntries();
+    Snapshots::Entries interactions = series.snapshots.interactionEntries();
+    spheres.pop_back();
+    interactions.pop_back();
+    series.snapshots.restore(std::move(spheres), std::move(interactions));
+  }
+  series.snapshots.take(s, ref);
+  series.lastStep = s.steps();
 }
 
 }  // namespace demcrete::python

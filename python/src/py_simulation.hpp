@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <pybind11/pybind11.h>
 
@@ -30,12 +31,14 @@ class PySimulation {
   PySimulation(const PySample& sample, const PyMaterial& material, py::handle settings,
                double meanLinks, bool plates);
 
-  // the simulation, for any call: refused while another Python thread steps it
+  // the simulation, for any call: refused while another Python thread steps it (the
+  // stepping thread's own callbacks may use it)
   Simulation& sim();
   const Simulation& sim() const;
 
   // n steps in chunks of at most `chunk` wall time with the GIL released; raises what a
-  // signal handler raised between chunks (the simulation stays between two steps)
+  // signal handler raised between chunks (the simulation stays between two steps), and
+  // BlowUpError when the runner's blow-up guard (sim/motion_check.hpp) finds one
   void step(std::int64_t n);
 
   // `steps` steps, calling callback(self) every `every` (default: record_interval) of them;
@@ -54,7 +57,10 @@ class PySimulation {
   void snapshot(py::handle out, py::object sliceAxis, py::object slicePosition,
                 py::object sliceThickness);
   // a read-only view of the sample-order radii, made once: no copy, and no way to write
-  py::object radii() const { return radii_.attr("view")(); }
+  py::object radii() const {
+    sim();
+    return radii_.attr("view")();
+  }
   double interactionRange() const { return gamma_; }
   std::int64_t recordInterval() const { return recordInterval_; }
 
@@ -65,6 +71,8 @@ class PySimulation {
   void controlsChanged();
   int axisLength0Index(int axis) const;
   void requirePlates(const char* what) const;
+  // step's loop, for step and run (which hold the simulation for the whole call)
+  void stepChunks(Simulation& s, std::int64_t n);
 
   std::unique_ptr<Simulation> sim_;
   std::optional<MacroReference> ref_;
@@ -77,9 +85,12 @@ class PySimulation {
   struct SnapshotSeries {
     SliceSettings slice;
     Snapshots snapshots;
+    std::int64_t lastStep = -1;  // the step of the last snapshot there
   };
   std::map<std::string, SnapshotSeries> snapshots_;
-  bool busy_ = false;  // C++ is stepping with the GIL released
+  // the thread inside a step or run call (none: std::thread::id()); read and written with
+  // the GIL held
+  std::thread::id stepper_;
   std::chrono::steady_clock::duration chunk_ = std::chrono::milliseconds(50);
 };
 

@@ -1,5 +1,9 @@
 // demcrete.Simulation: the time loop under Python's control (py_simulation.hpp), its
 // sphere arrays (sample-order copies, storage-order views) and interaction lists.
+#include <stdexcept>
+#include <typeinfo>
+#include <utility>
+
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -14,17 +18,36 @@ namespace demcrete::python {
 
 namespace {
 
+// Simulation.__new__ alone makes an instance whose __init__ never ran: pybind11 then passes
+// a pointer to raw memory (allocated on first use), which is never a registered instance
+PySimulation& live(PySimulation* s) {
+  static const py::detail::type_info* type = py::detail::get_type_info(typeid(PySimulation));
+  if (!s || !py::detail::get_object_handle(s, type))
+    throw std::runtime_error("Simulation: not initialised (its __init__ was not called)");
+  return *s;
+}
+
+// a member function as a method, through live()
+template <class R, class... A>
+auto method(R (PySimulation::*f)(A...)) {
+  return [f](PySimulation* s, A... a) -> R { return (live(s).*f)(std::forward<A>(a)...); };
+}
+template <class R>
+auto method(R (PySimulation::*f)() const) {
+  return [f](PySimulation* s) -> R { return (live(s).*f)(); };
+}
+
 // the storage-order views of a Simulation (Simulation.stored); holds the Simulation
 struct StoredArrays {
   py::object owner;
-  const Particles& particles() const { return owner.cast<PySimulation&>().sim().particles; }
+  const Particles& particles() const { return live(owner.cast<PySimulation*>()).sim().particles; }
 };
 
 // a sample-order array: (n, 3) from the sphere array, in sample order
 template <class Field>
 auto sampleOrderProperty(Field field) {
-  return [field](PySimulation& s) {
-    const Particles& p = s.sim().particles;
+  return [field](PySimulation* s) {
+    const Particles& p = live(s).sim().particles;
     return sampleOrder(p.*field, p.sampleIndex);
   };
 }
@@ -35,10 +58,10 @@ auto storedProperty(Field field) {
 }
 
 // sample-order values (n, 3) into a sphere array
-void setSampleOrder(PySimulation& s, std::vector<Vec3> Particles::*field,
+void setSampleOrder(PySimulation* s, std::vector<Vec3> Particles::*field,
                     const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
                     const char* what) {
-  Particles& p = s.sim().particles;
+  Particles& p = live(s).sim().particles;
   if (values.ndim() != 2 || values.shape(0) != py::ssize_t(p.size()) || values.shape(1) != 3)
     throw ConfigError(fmt::format("{}: an array of shape ({}, 3) is needed, not {}", what, p.size(),
                                   py::repr(values.attr("shape")).cast<std::string>()));
@@ -86,20 +109,20 @@ controls and steps as a loading path give the same bits as `demcrete run`.)")
            }),
            py::arg("sample"), py::arg("material") = py::none(), py::arg("settings") = py::none(),
            py::kw_only(), py::arg("mean_links") = 12.0, py::arg("plates") = true)
-      .def("step", &PySimulation::step, py::arg("n") = 1,
+      .def("step", method(&PySimulation::step), py::arg("n") = 1,
            "n steps, with the GIL released; Ctrl-C raises KeyboardInterrupt between two steps "
            "(within 50 ms) and leaves the simulation usable")
       .def(
           "run",
           [](py::object self, std::int64_t steps, std::optional<std::int64_t> every,
              py::object callback) {
-            return self.cast<PySimulation&>().run(self, steps, every, callback);
+            return live(self.cast<PySimulation*>()).run(self, steps, every, callback);
           },
           py::arg("steps"), py::arg("every") = py::none(), py::arg("callback") = py::none(),
           "steps steps, calling callback(sim) every `every` of them (default: the settings' "
-          "record_interval); a callback that returns True stops the run; its exceptions "
+          "record_interval); a callback that returns a true value stops the run; its exceptions "
           "propagate unchanged, between two steps. Returns the steps done.")
-      .def("set_axis", &PySimulation::setAxis, py::arg("axis"),
+      .def("set_axis", method(&PySimulation::setAxis), py::arg("axis"),
            R"(The two plates normal to an axis: set_axis(axis, *, GOAL=value).
 
 axis: "x", "y", "z", "axial" (y) or "lateral" (x and z). GOAL, one of: fixed=True,
@@ -108,45 +131,45 @@ removed=True (no contact with spheres), strain_rate=R (each plate moves inward a
 velocity=V (each plate inward at V [m/s]), stress=S (a stress servo on each plate
 aiming at S [Pa], compression positive). Values: numbers in SI units or strings with a
 unit ("50 MPa", "1 1/s"). The controls stay until changed.)")
-      .def("set_plate", &PySimulation::setPlate, py::arg("plate"),
+      .def("set_plate", method(&PySimulation::setPlate), py::arg("plate"),
            R"(One plate: set_plate(plate, *, GOAL=value): plate "x-", "x+", "y-", "y+", "z-",
 "z+" (or 0 .. 5); GOAL fixed=True, removed=True, velocity=V (inward) or stress=S.)")
-      .def("measure", &PySimulation::measure,
+      .def("measure", method(&PySimulation::measure),
            "the macroscopic state as a dict: curve.csv's columns (step, time, eps1..3, ev, "
            "ev_sum, s1..3, p, q, eps1_in..3_in, ev_in, the state counts n_*, n_broken, "
            "unbalanced, the plates' positions and forces), strains from the start")
-      .def("plates", &PySimulation::plates,
+      .def("plates", method(&PySimulation::plates),
            "each plate's position, velocity, normal force, stress, area, stiffness, active "
            "flag and control (mode, target), as a list of dicts")
       .def(
           "state_hash",
-          [](PySimulation& s) { return fmt::format("{:016x}", stateHash(s.sim())); },
+          [](PySimulation* s) { return fmt::format("{:016x}", stateHash(live(s).sim())); },
           "the hash of the whole state of the time loop (summary.json's state_hash)")
-      .def("snapshot", &PySimulation::snapshot, py::arg("out"), py::kw_only(),
+      .def("snapshot", method(&PySimulation::snapshot), py::arg("out"), py::kw_only(),
            py::arg("slice_axis") = py::none(), py::arg("slice_position") = py::none(),
            py::arg("slice_thickness") = py::none(),
            "ParaView files of this step in OUT (snapshots/spheres_STEP.vtp, "
            "interactions_STEP.vtp, spheres.pvd, interactions.pvd), as a run writes them")
       .def(
-          "links", [](PySimulation& s) { return linkArrays(s.sim()); },
+          "links", [](PySimulation* s) { return linkArrays(live(s).sim()); },
           "the links as a dict of new arrays: a, b (sample indices), state (a code: "
           "demcrete.STATES[code]), broken, normal_force [N], shear_force [N], strain "
           "((D_eq - D) / D_eq), normal (unit, a to b). Links broken and compacted away (once "
           "their spheres parted) are no longer listed: broken_links counts them")
       .def(
-          "contacts", [](PySimulation& s) { return contactArrays(s.sim()); },
+          "contacts", [](PySimulation* s) { return contactArrays(live(s).sim()); },
           "the contact candidates, as links(); strain (R_a + R_b - D) / (R_a + R_b), state "
           "none while apart")
       .def(
           "set_velocities",
-          [](PySimulation& s,
+          [](PySimulation* s,
              const py::array_t<double, py::array::c_style | py::array::forcecast>& v) {
             setSampleOrder(s, &Particles::velocity, v, "set_velocities");
           },
           py::arg("velocities"), "(n, 3) sphere velocities [m/s], in sample order")
       .def(
           "set_spins",
-          [](PySimulation& s,
+          [](PySimulation* s,
              const py::array_t<double, py::array::c_style | py::array::forcecast>& v) {
             setSampleOrder(s, &Particles::spin, v, "set_spins");
           },
@@ -161,31 +184,32 @@ unit ("50 MPa", "1 1/s"). The controls stay until changed.)")
                              "(n, 3) [N] in sample order: a read-only copy")
       .def_property_readonly("torques", sampleOrderProperty(&Particles::torque),
                              "(n, 3) [N m] in sample order: a read-only copy")
-      .def_property_readonly("radii", &PySimulation::radii,
+      .def_property_readonly("radii", method(&PySimulation::radii),
                              "(n,) [m] in sample order: read-only, made once")
       .def_property_readonly(
           "stored", [](py::object self) { return StoredArrays{self}; },
           "the sphere arrays in storage order as read-only views (StoredArrays)")
-      .def_property_readonly("steps", [](PySimulation& s) { return s.sim().steps(); })
+      .def_property_readonly("steps", [](PySimulation* s) { return live(s).sim().steps(); })
       .def_property_readonly(
-          "time", [](PySimulation& s) { return s.sim().time(); }, "[s]")
+          "time", [](PySimulation* s) { return live(s).sim().time(); }, "[s]")
       .def_property_readonly(
-          "dt", [](PySimulation& s) { return s.sim().timeStep(); }, "the time step [s]")
+          "dt", [](PySimulation* s) { return live(s).sim().timeStep(); }, "the time step [s]")
       .def_property_readonly("critical_dt",
-                             [](PySimulation& s) { return s.sim().criticalTimeStep(); })
-      .def_property_readonly("interaction_range", &PySimulation::interactionRange, "gamma")
+                             [](PySimulation* s) { return live(s).sim().criticalTimeStep(); })
+      .def_property_readonly("interaction_range", method(&PySimulation::interactionRange), "gamma")
       .def_property_readonly(
-          "n_links", [](PySimulation& s) { return s.sim().links.size(); },
+          "n_links", [](PySimulation* s) { return live(s).sim().links.size(); },
           "links listed now (intact and broken ones not yet compacted)")
       .def_property_readonly("initial_links",
-                             [](PySimulation& s) { return s.sim().initialLinks(); })
+                             [](PySimulation* s) { return live(s).sim().initialLinks(); })
       .def_property_readonly(
-          "broken_links", [](PySimulation& s) { return s.sim().brokenLinks(); },
+          "broken_links", [](PySimulation* s) { return live(s).sim().brokenLinks(); },
           "links broken so far, compacted ones included")
-      .def_property_readonly("n_contacts", [](PySimulation& s) { return s.sim().contacts.size(); })
-      .def("__len__", [](PySimulation& s) { return s.sim().particles.size(); })
-      .def("__repr__", [](PySimulation& s) {
-        const Simulation& sim = s.sim();
+      .def_property_readonly("n_contacts",
+                             [](PySimulation* s) { return live(s).sim().contacts.size(); })
+      .def("__len__", [](PySimulation* s) { return live(s).sim().particles.size(); })
+      .def("__repr__", [](PySimulation* s) {
+        const Simulation& sim = live(s).sim();
         return fmt::format("demcrete.Simulation({} spheres, {} links, step {}, dt {:.4g} s)",
                            sim.particles.size(), sim.links.size(), sim.steps(), sim.timeStep());
       });

@@ -65,6 +65,15 @@ def test_views_refuse_writes(tiny_sim, tiny_sample, get):
         array.setflags(write=True)
 
 
+def test_no_base_of_the_radii_can_be_made_writeable(tiny_sim):
+    array, arrays = tiny_sim.radii, 0
+    while isinstance(array, np.ndarray):
+        with pytest.raises(ValueError):
+            array.setflags(write=True)
+        array, arrays = array.base, arrays + 1
+    assert arrays >= 2 and array is not None  # the view, its array, and what owns the values
+
+
 def test_copies_refuse_writes_and_are_only_copies(tiny_sim):
     for name in FIELDS:
         copy = getattr(tiny_sim, name)

@@ -2,6 +2,8 @@
 targets: from a dict (relative paths from the current folder) as from a file, the same
 checks, and campaign tests that run the built demcrete binary."""
 import json
+import os
+import time
 
 import pytest
 
@@ -36,6 +38,31 @@ def test_a_campaign_from_a_dict(tmp_path, monkeypatch):
     alone = cli("run", tmp_path / "out" / "tension" / "config.toml", "--out", tmp_path / "alone",
                 "--no-plot")
     assert json.loads(alone.stdout)["state_hash"] == summary["state_hash"]
+
+
+def test_a_raising_log_stops_the_campaign_and_propagates_unchanged(tmp_path):
+    class Raised(Exception):
+        pass
+
+    raised = Raised("from the log")
+    lines = []
+
+    def log(line):
+        lines.append(line)
+        if "started" in line:
+            raise raised
+
+    campaign = {"pack": TINY_PACK, "output": {"snapshots": False},
+                "test": [{"name": f"t{k}", "protocol": {"type": "hydrostatic"}}
+                         for k in range(3)]}
+    start = time.monotonic()
+    with pytest.raises(Raised) as e:
+        demcrete.run_campaign(campaign, tmp_path / "out", jobs=2, log=log)
+    assert e.value is raised
+    assert len(lines) == 1 and "t0 started" in lines[0]  # no line after it raised
+    assert time.monotonic() - start < 30  # stopped, the tests not run to their end
+    with pytest.raises(ChildProcessError):  # and no child run left behind
+        os.waitpid(-1, os.WNOHANG)
 
 
 def test_campaign_errors_are_the_command_lines(tmp_path):

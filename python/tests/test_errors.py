@@ -5,7 +5,9 @@ SimulationErrors; a second thread cannot step a simulation that is stepping."""
 import os
 import signal
 import threading
+import time
 
+import numpy as np
 import pytest
 
 import demcrete
@@ -37,6 +39,26 @@ def test_a_callback_that_returns_true_stops_the_run(tiny_sim):
     assert tiny_sim.run(1000, every=100, callback=lambda s: s.steps >= 300) == 300
     assert tiny_sim.run(250, every=100) == 250 and tiny_sim.steps == 550
     assert tiny_sim.run(250) == 250  # every: the settings' record_interval
+
+
+def test_any_true_value_stops_the_run(tiny_sim):
+    # a numpy bool (a comparison of numpy values), or any other true value
+    assert tiny_sim.run(1000, every=100, callback=lambda s: np.bool_(s.steps >= 200)) == 200
+    assert tiny_sim.run(1000, every=100, callback=lambda s: [s.steps]) == 100
+    # None and false values go on; a value without a truth raises its own error
+    assert tiny_sim.run(300, every=100, callback=lambda s: np.float64(0)) == 300
+    with pytest.raises(ValueError, match="truth value"):
+        tiny_sim.run(300, every=100, callback=lambda s: np.zeros(2))
+    assert tiny_sim.steps == 700
+
+
+def test_a_blow_up_in_step_is_a_simulation_error(tiny_sim):
+    velocities = np.zeros((len(tiny_sim), 3))
+    velocities[7] = [0, 1e5, 0]  # a sphere far faster than a step may move it
+    tiny_sim.set_velocities(velocities)
+    with pytest.raises(demcrete.SimulationError, match="blow-up at step 200: sphere"):
+        tiny_sim.step(1000)
+    assert tiny_sim.steps == 200  # where the runner's guard looks
 
 
 def interrupt_soon(delay=0.5):
@@ -91,3 +113,40 @@ def test_another_thread_cannot_step_it_meanwhile(tiny_sim):
     worker.join()
     assert refused is not None and "stepping in another thread" in str(refused)
     assert tiny_sim.steps == 20_000
+
+
+def test_another_thread_cannot_step_it_between_chunks(tiny_sim):
+    # the stepping thread's callbacks hold the GIL between chunks, and give it up (here in
+    # sleep): the simulation stays its own until run returns, and its callbacks may use it
+    seen, inside, last = [], threading.Event(), threading.Event()
+
+    def callback(s):
+        seen.append(s.measure()["step"])
+        inside.set()
+        if s.steps == 3000:
+            last.set()
+        time.sleep(0.002)
+
+    worker = threading.Thread(target=tiny_sim.run, args=(3000,),
+                              kwargs={"every": 100, "callback": callback})
+    worker.start()
+    inside.wait()
+    stepped = refused = 0
+    while not last.is_set() and worker.is_alive():  # from the first callback to the last
+        try:
+            tiny_sim.step(1)
+            stepped += 1
+        except RuntimeError:
+            refused += 1
+    worker.join()
+    assert stepped == 0 and refused > 0
+    assert seen == list(range(100, 3001, 100)) and tiny_sim.steps == 3000
+
+
+def test_an_instance_never_initialised_is_refused():
+    sim = demcrete.Simulation.__new__(demcrete.Simulation)
+    for call in (lambda: sim.step(1), lambda: sim.run(10), lambda: sim.radii, lambda: sim.steps,
+                 lambda: sim.measure(), lambda: sim.stored.positions, lambda: len(sim),
+                 lambda: repr(sim), lambda: sim.set_plate(0, fixed=True)):
+        with pytest.raises(RuntimeError, match="not initialised"):
+            call()

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import demcrete
-from conftest import SOURCE, TINY_PACK, cli
+from conftest import SOURCE, TINY_PACK, TINY_PACK_TOML, cli
 
 EXAMPLE = SOURCE / "examples" / "quick" / "uniaxial_tension.toml"
 
@@ -69,13 +69,20 @@ def test_files_only_when_asked(tmp_path, monkeypatch):
     seen = []
     config = {"pack": TINY_PACK, "simulation": {"record_interval": 50},
               "protocol": {"type": "hydrostatic", "p_max": "20 MPa",
-                           "pressure_rate": "400 GPa/s"}}
-    result = demcrete.run_test(config,
-                               progress=lambda p: seen.append((p, list(scratch.iterdir()))))
+                           "pressure_rate": "400 GPa/s"},
+              "output": {"checkpoint_interval": 1e-3}}
+    def progress(p):
+        folders = list(scratch.iterdir())
+        seen.append((p, folders, [f.name for folder in folders for f in folder.iterdir()]))
+
+    result = demcrete.run_test(config, progress=progress)
     assert result.out is None and list(tmp_path.iterdir()) == []
     made = seen[0][1]
     assert len(made) == 1 and made[0].name.startswith("demcrete-run-")
     assert list(scratch.iterdir()) == []  # made, and removed
+    # and no checkpoint was written there, whatever the config's checkpoint_interval
+    assert "curve.csv" in seen[-1][2]
+    assert not any(name.startswith("checkpoint") for _, _, names in seen for name in names)
     assert seen[-1][0]["stage_done"] and seen[-1][0]["name"] == "hydrostatic"
     assert result.summary["snapshots"] == 0
     # a dict gives the bits of the same config as a file
@@ -106,7 +113,64 @@ def test_a_raising_progress_function_stops_the_test(tmp_path):
         if p["step"] >= 100:
             raise Stop(p["step"])
 
-    config = {"pack": TINY_PACK, "protocol": {"type": "hydrostatic"}}
+    config = {"pack": TINY_PACK, "simulation": {"record_interval": 20},
+              "protocol": {"type": "hydrostatic"}}
+    out = tmp_path / "out"
     with pytest.raises(Stop):
-        demcrete.run_test(config, out=tmp_path / "out", progress=progress)
-    assert not (tmp_path / "out" / "summary.json").exists()  # nothing half written
+        demcrete.run_test(config, out=out, progress=progress)
+    # no results, but what the test wrote as it ran stays: curve.csv to the row where it
+    # stopped, the snapshot of the start and its collections
+    assert not (out / "summary.json").exists() and not (out / "config.resolved.toml").exists()
+    rows = (out / "curve.csv").read_text().splitlines()
+    assert rows[0].startswith("step,") and [int(r.split(",")[0]) for r in rows[1:]] == \
+        list(range(0, 100, 20))  # the row where it stopped is not written
+    assert (out / "snapshots" / "spheres_000000000.vtp").exists()
+    assert (out / "spheres.pvd").read_text().count("<DataSet") == 1
+    assert (out / "interactions.pvd").exists()
+    assert not (out / "checkpoint").exists()  # none due yet (every 300 s)
+
+
+RESUMED = {"pack": TINY_PACK, "simulation": {"record_interval": 20},
+           "protocol": {"type": "hydrostatic", "p_max": "20 MPa", "pressure_rate": "100 GPa/s"},
+           "output": {"snapshot_interval": 200, "checkpoint_interval": 0.01}}
+RESUMED_TOML = TINY_PACK_TOML + (
+    '[simulation]\nrecord_interval = 20\n[protocol]\ntype = "hydrostatic"\np_max = "20 MPa"\n'
+    'pressure_rate = "100 GPa/s"\n[output]\nsnapshot_interval = 200\n'
+    'checkpoint_interval = 0.01\n')
+
+
+def test_resume_continues_a_stopped_test_to_the_same_bits(tmp_path):
+    whole = demcrete.run_test(RESUMED, out=tmp_path / "whole", plot=False)
+    out = tmp_path / "stopped"
+
+    class Stop(Exception):
+        pass
+
+    def progress(p):
+        if (out / "checkpoint").exists() and p["step"] >= 200:
+            raise Stop(p["step"])
+
+    with pytest.raises(Stop) as stopped:
+        demcrete.run_test(RESUMED, out=out, plot=False, progress=progress)
+    assert stopped.value.args[0] < whole.summary["steps"]
+    assert (out / "checkpoint").exists() and not (out / "summary.json").exists()
+    # a checkpoint of this module's build: the command line refuses it, in one line, and
+    # leaves it as it was
+    (tmp_path / "run.toml").write_text(RESUMED_TOML)
+    bytes_before = (out / "checkpoint").read_bytes()
+    refused = cli("run", tmp_path / "run.toml", "--out", out, "--resume", "--no-plot",
+                  check=False)
+    assert refused.returncode != 0 and "build of demcrete" in refused.stderr
+    assert len(refused.stderr.strip().splitlines()) == 1, refused.stderr
+    assert (out / "checkpoint").read_bytes() == bytes_before
+    # run_test continues it to the bits of the test never stopped
+    resumed = demcrete.run_test(RESUMED, out=out, plot=False, resume=True)
+    assert resumed.summary["state_hash"] == whole.summary["state_hash"]
+    assert list(resumed.curve) == list(whole.curve)
+    for name, column in whole.curve.items():
+        assert np.array_equal(resumed.curve[name], column), name
+    for name in ("curve.csv", "spheres.pvd", "interactions.pvd"):
+        assert (out / name).read_text() == (tmp_path / "whole" / name).read_text(), name
+    assert not (out / "checkpoint").exists()  # done: nothing more to resume
+    with pytest.raises(demcrete.ConfigError, match="run_test resume = True: without out="):
+        demcrete.run_test(RESUMED, resume=True)

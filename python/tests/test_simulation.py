@@ -97,6 +97,9 @@ def test_controls_per_axis_and_per_plate(tiny_sim):
     (lambda s: s.set_axis("y", speed=1), r'set_axis\("y"\).speed = 1: unknown key'),
     (lambda s: s.set_plate("y+", strain_rate=1), r'set_plate\("y\+"\).strain_rate = 1: unknown'),
     (lambda s: s.set_plate(6, fixed=True), "set_plate plate = 6: allowed"),
+    (lambda s: s.set_plate(True, fixed=True), "set_plate plate = True: allowed: x-, x"),
+    (lambda s: s.set_plate(2**40, fixed=True), "set_plate plate = 1099511627776: allowed: x-"),
+    (lambda s: s.set_plate(-1, fixed=True), "set_plate plate = -1: allowed: x-"),
     (lambda s: s.step(-1), "step n = -1"),
     (lambda s: s.run(10, every=0), "run every = 0"),
     (lambda s: s.set_velocities(np.zeros((3, 3))), r"set_velocities: an array of shape \(300, 3\)"),
@@ -138,6 +141,16 @@ def test_snapshots_as_a_run_writes_them(tiny_sim, tmp_path):
     assert files == ["interactions_000000000.vtp", "interactions_000000010.vtp",
                      "spheres_000000000.vtp", "spheres_000000010.vtp"]
     assert (tmp_path / "spheres.pvd").read_text().count("<DataSet") == 2
+    # again at the same step: it replaces that step's snapshot, listed once
+    spheres = tmp_path / "snapshots" / "spheres_000000010.vtp"
+    before = spheres.read_bytes()
+    tiny_sim.set_velocities(np.ones((len(tiny_sim), 3)))
+    tiny_sim.snapshot(tmp_path)
+    for name in ("spheres.pvd", "interactions.pvd"):
+        text = (tmp_path / name).read_text()
+        assert text.count("<DataSet") == 2 and text.count("_000000010.vtp") == 1, name
+    assert len(list((tmp_path / "snapshots").iterdir())) == 4
+    assert spheres.read_bytes() != before  # the velocities of now
     tiny_sim.snapshot(tmp_path / "slice", slice_axis="z", slice_thickness="5 mm")
     with pytest.raises(demcrete.ConfigError, match="another slice"):
         tiny_sim.snapshot(tmp_path / "slice", slice_axis="x")
