@@ -142,10 +142,11 @@ void ProtocolRunner::readState(SectionReader& in) {
           fmt::format("row {} of stage {}; the protocol has {}", k, log.rowStage.back(), stages));
   }
   log.stages = w.list<StageLog>(stageLogBytes, [&] { return readStageLog(w); });
+  // a stage that ended recorded its last step
   for (const StageLog& s : log.stages)
-    if (s.firstRow + s.rows > rows || s.rows > rows)
-      w.fail(fmt::format("stage \"{}\" with rows {} .. {} of {}", s.name, s.firstRow,
-                         s.firstRow + s.rows, rows));
+    if (s.firstRow > rows || s.rows > rows - s.firstRow || s.rows == 0)
+      w.fail(fmt::format("stage \"{}\" with {} rows from row {}; the log has {}", s.name, s.rows,
+                         s.firstRow, rows));
   log.heldSpheres = std::size_t(w.u64());
   log.rateFactorLowest = w.f64();
   log.maxStepsReached = w.flag();
@@ -165,6 +166,11 @@ void ProtocolRunner::readState(SectionReader& in) {
   run_.reset();
   if (running) {
     stageLog_ = readStageLog(r);
+    if (stageLog_.firstRow > rows || stageLog_.firstStep < 0 || stageLog_.firstStep > sim_.steps())
+      r.fail(
+          fmt::format("stage \"{}\" under way from row {} and step {}; the log has {} rows, the "
+                      "simulation is at step {}",
+                      stageLog_.name, stageLog_.firstRow, stageLog_.firstStep, rows, sim_.steps()));
     run_ = std::make_unique<StageRun>(protocol_.stages[stage_], PlateReading{}, 0);
     run_->read(r);
   }

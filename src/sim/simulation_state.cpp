@@ -176,31 +176,44 @@ void Simulation::writeState(SectionWriter& out) const {
   d.u64(detection_.rebuilds());
 }
 
+// every count and index is checked against what this simulation, built from the same config
+// and sample, has: its spheres, its plates (each on its axis and side), its link count
 void Simulation::readState(SectionReader& in) {
   ByteReader t = in.next("time loop");
-  dt_ = t.f64();
+  const double dt = t.f64();
   criticalTimeStep_ = t.f64();
   time_ = t.f64();
-  steps_ = t.i64();
+  const std::int64_t steps = t.i64();
   timeStepReductions_ = std::size_t(t.u64());
-  removedLinks_ = std::size_t(t.u64());
-  initialLinks_ = std::size_t(t.u64());
+  const std::uint64_t removed = t.u64(), initial = t.u64();
   anyHeld_ = t.flag();
   loadingAxis_ = t.below(3, "loading axis");
   scaling_.maxFactor = t.f64();
   scaling_.meanFactor = t.f64();
-  if (!(dt_ > 0) || !std::isfinite(dt_) || steps_ < 0)
-    t.fail(fmt::format("dt {} at step {}: not a time step", dt_, steps_));
+  if (!(dt > 0) || !std::isfinite(dt) || steps < 0)
+    t.fail(fmt::format("dt {} at step {}: not a time step", dt, steps));
+  if (initial != initialLinks_ || removed > initial)
+    t.fail(fmt::format("{} links at the start, {} removed; this sample has {} links", initial,
+                       removed, initialLinks_));
   t.finish();
+  dt_ = dt;
+  steps_ = steps;
+  removedLinks_ = std::size_t(removed);
 
   ByteReader w = in.next("plates");
   const std::size_t plateCount = w.count(plateBytes);
+  if (plateCount != plates.size())
+    w.fail(fmt::format("{} plates; this simulation has {}", plateCount, plates.size()));
   std::vector<Plate> readPlates(plateCount);
   std::vector<PlateControl> controls(plateCount);
   for (std::size_t n = 0; n < plateCount; ++n) {
     Plate& p = readPlates[n];
     p.axis = w.below(3, "plate axis");
     p.side = w.flag() ? 1 : -1;
+    if (p.axis != plates[n].axis || p.side != plates[n].side)
+      w.fail(
+          fmt::format("plate {} on axis {} side {:+d}; this simulation's is on axis {} side {:+d}",
+                      n, p.axis, p.side, plates[n].axis, plates[n].side));
     p.position = w.f64();
     p.velocity = w.f64();
     p.friction = w.f64();
@@ -222,6 +235,7 @@ void Simulation::readState(SectionReader& in) {
   if (n != particles.size())
     s.fail(fmt::format("{} spheres; this sample has {}", n, particles.size()));
   Particles& p = particles;
+  std::uint64_t removedEnds = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (Vec3* v : {&p.position[i], &p.velocity[i], &p.spin[i], &p.force[i], &p.torque[i]})
       *v = s.vec3();
@@ -235,11 +249,18 @@ void Simulation::readState(SectionReader& in) {
       s.fail(fmt::format("sphere {} held by plate {}: no such plate", i, held));
     p.heldBy[i] = held;
     removedPerSphere_[i] = s.u32();
+    removedEnds += removedPerSphere_[i];
   }
+  if (removedEnds != 2 * removedLinks_)
+    s.fail(
+        fmt::format("{} ends of removed links; {} links were removed", removedEnds, removedLinks_));
   s.finish();
 
   ByteReader l = in.next("links");
   readPairs(l, links, n, n, true, linkStateBytes);
+  if (links.size() + removedLinks_ != initialLinks_)
+    l.fail(fmt::format("{} links and {} removed; this sample has {}", links.size(), removedLinks_,
+                       initialLinks_));
   ByteReader c = in.next("contacts");
   readPairs(c, contacts, n, n, true, tangentialBytes);
   ByteReader pc = in.next("plate contacts");

@@ -17,7 +17,7 @@ if(DEMCRETE_FUZZ)
     sim/simulation sim/simulation_state sim/motion_check sim/link_loop sim/time_step
     detect/cell_grid detect/contact_detection detect/incidence detect/plate_detection
     detect/link_detection detect/spatial_order laws/material_laws
-    protocol/protocol protocol/macro_state protocol/interior_strain protocol/snapshots
+    protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots
     protocol/runner protocol/runner_state protocol/stage_run protocol/run_checkpoint)
   list(TRANSFORM fuzz_sources PREPEND ${CMAKE_SOURCE_DIR}/src/)
   list(TRANSFORM fuzz_sources APPEND .cpp)

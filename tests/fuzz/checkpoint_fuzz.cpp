@@ -1,13 +1,15 @@
 // Fuzz target: the checkpoint reader (protocol/run_checkpoint.hpp) on a small lab test, with
 // the sections' checksums checked (what resuming does) and without them (so that mutations
-// reach what reads the payloads). Only FormatError may come out; nothing may be allocated
-// beyond the input's size. DEMCRETE_FUZZ_WRITE_SEED=FILE writes a real checkpoint of the
-// test to FILE and exits (the fuzzing's seed).
+// reach what reads the payloads), then a few steps of what it restored. Only FormatError may
+// come out of the reader, and nothing may be allocated beyond the input's size.
+// DEMCRETE_FUZZ_WRITE_SEED=FILE writes a real checkpoint of the test to FILE and exits (the
+// fuzzing's seed).
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
 #include "fuzz_input.hpp"
+#include "protocol/analysis.hpp"
 #include "protocol/run_checkpoint.hpp"
 #include "setup/protocol_config.hpp"
 
@@ -56,6 +58,8 @@ const Fixture& fixture() {
   return f;
 }
 
+// a checkpoint restored must run: a few steps (a count or an index taken without a check
+// against the simulation shows here, under ASan), the analysis of its log, a checkpoint again
 void restore(std::string_view bytes, bool checksums) {
   const Fixture& f = fixture();
   Simulation sim = *f.sim;
@@ -65,6 +69,13 @@ void restore(std::string_view bytes, bool checksums) {
     CheckpointReader reader(bytes, checksums);
     reader.restore(sim, runner, outputs);
   } catch (const FormatError&) {
+    return;
+  }
+  try {
+    for (int s = 0; s < 3 && !runner.done(); ++s) runner.advance();
+    analyse(f.protocol, runner.log());
+    checkpointBytes({1, 2, 3}, sim, runner, outputs);
+  } catch (const std::runtime_error&) {  // a blow-up of made-up values, say
   }
 }
 

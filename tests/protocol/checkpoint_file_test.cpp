@@ -35,25 +35,6 @@ const std::string& checkpointAt150() {
   return bytes;
 }
 
-// where each section of a checkpoint lies: [begin, end) and its name
-struct Span {
-  std::size_t begin, end;
-  std::string name;
-};
-std::vector<Span> sectionsOf(const std::string& file) {
-  std::vector<Span> spans;
-  std::size_t at = 20;
-  while (at < file.size()) {
-    const std::size_t nameLength = std::uint8_t(file[at]);
-    std::uint64_t length = 0;
-    std::memcpy(&length, file.data() + at + 1 + nameLength, 8);
-    const std::size_t end = at + 1 + nameLength + 8 + std::size_t(length) + 4;
-    spans.push_back({at, end, file.substr(at + 1, nameLength)});
-    at = end;
-  }
-  return spans;
-}
-
 std::string refusal(const std::string& bytes) {
   try {
     CheckpointReader reader(bytes);
@@ -131,28 +112,39 @@ TEST(CheckpointFile, AForeignFileOrAnotherVersionIsRefused) {
       << refusal(other);
 }
 
-// checksums off: what reads the payloads refuses made-up values instead of using them
-TEST(CheckpointFile, ValuesOutOfRangeBehindGoodChecksumsAreRefused) {
+// every byte of a payload is under its section's checksum: each one changed (every 211th)
+// is refused, naming that section; with the checksums off, what reads the payloads refuses
+// made-up values naming the section they are in, and what it takes runs
+TEST(CheckpointFile, AnyByteChangedIsRefusedAndValuesOutOfRangeNameTheirSection) {
   const std::string& file = checkpointAt150();
   const std::vector<Span> spans = sectionsOf(file);
   std::size_t refused = 0, flips = 0;
   LabInMemory lab(tensionTest(), Material{}, tinyPack());
   CheckpointOutputs outputs;
-  for (const Span& s : spans)
-    for (std::size_t at = s.begin + 1 + s.name.size() + 8; at + 4 < s.end; at += 211) {
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    const Span& s = spans[k];
+    const std::string name = "section " + std::to_string(k + 1) + " \"" + s.name + "\"";
+    for (std::size_t at = s.payload(); at + 4 < s.end; at += 211) {
       std::string bad = file;
       bad[at] = char(~bad[at]);
       ++flips;
+      EXPECT_EQ(refusal(bad).rfind(name + ": checksum mismatch", 0), 0u) << at << refusal(bad);
       try {
         CheckpointReader reader(bad, false);
         reader.restore(lab.sim(), lab.runner(), outputs);
       } catch (const FormatError& e) {
         ++refused;
-        EXPECT_EQ(std::string(e.what()).rfind("section ", 0), 0u) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind(name, 0), 0u) << "byte " << at << ": " << e.what();
+        continue;
+      }
+      try {
+        for (int step = 0; step < 3 && !lab.runner().done(); ++step) lab.runner().advance();
+      } catch (const std::runtime_error&) {  // the blow-up guard, on made-up values
       }
     }
-  std::printf("%zu of %zu flipped bytes refused without checksums\n", refused, flips);
-  EXPECT_GT(refused, 0u);
+  }
+  std::printf("%zu of %zu changed bytes refused without checksums\n", refused, flips);
+  EXPECT_GT(flips, 100u);
 }
 
 class CheckpointFolder : public ::testing::Test {
@@ -172,6 +164,7 @@ class CheckpointFolder : public ::testing::Test {
 
 TEST_F(CheckpointFolder, ThePreviousStandsInForADamagedOne) {
   const RunIdentity identity{1, 2, 3};  // the fixture's
+  std::ofstream(dir / "curve.csv");     // as its checkpoints say: empty
   LabInMemory a(tensionTest(), Material{}, tinyPack());
   stoppedAt(a, 100);
   replaceKeepingPrevious(checkpointFile(dir), a.checkpoint());

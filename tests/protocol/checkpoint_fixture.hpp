@@ -2,9 +2,12 @@
 // A lab test in memory, set up as runLabTest sets one up (protocol/lab_test.cpp) but with
 // no files: a simulation in its six plates and a runner, which can be stepped to any step,
 // checkpointed to bytes and restored from them in a fresh object, as a new process would.
+#include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "core/hash.hpp"
 #include "lab_test_fixture.hpp"
 #include "protocol/run_checkpoint.hpp"
 #include "protocol/run_outputs.hpp"
@@ -51,6 +54,8 @@ class LabInMemory {
     reader.restore(sim_, *runner_, outputs_);
   }
 
+  // what its checkpoints say of the outputs (curve.csv: no bytes)
+  CheckpointOutputs& outputs() { return outputs_; }
   std::uint64_t hash() const { return stateHash(sim_); }
   std::string curve() const { return curveCsv(protocol_, runner_->log()); }
 
@@ -60,8 +65,37 @@ class LabInMemory {
   RunSettings settings_;
   std::unique_ptr<ProtocolRunner> runner_;
   RunIdentity identity_{1, 2, 3};
-  CheckpointOutputs outputs_;
+  CheckpointOutputs outputs_{0, fnvOffset, {}, {}, 0, 0};
 };
+
+// where each section of a checkpoint lies: [begin, end), its name, where its payload starts
+struct Span {
+  std::size_t begin, end;
+  std::string name;
+  std::size_t payload() const { return begin + 1 + name.size() + 8; }
+};
+inline std::vector<Span> sectionsOf(const std::string& file) {
+  std::vector<Span> spans;
+  std::size_t at = 20;
+  while (at < file.size()) {
+    const std::size_t nameLength = std::uint8_t(file[at]);
+    std::uint64_t length = 0;
+    std::memcpy(&length, file.data() + at + 1 + nameLength, 8);
+    const std::size_t end = at + 1 + nameLength + 8 + std::size_t(length) + 4;
+    spans.push_back({at, end, file.substr(at + 1, nameLength)});
+    at = end;
+  }
+  return spans;
+}
+
+// the file with every section's checksum made to fit its bytes (a value changed behind them)
+inline std::string withChecksums(std::string file) {
+  for (const Span& s : sectionsOf(file)) {
+    const std::uint32_t crc = crc32(std::string_view(file).substr(s.begin, s.end - 4 - s.begin));
+    std::memcpy(file.data() + s.end - 4, &crc, 4);
+  }
+  return file;
+}
 
 inline ProtocolConfig protocolFromToml(const std::string& text) {
   const toml::table t = toml::parse(text);
