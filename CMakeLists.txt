@@ -43,6 +43,7 @@ add_library(demcrete_lib
   src/record/atomic_file.cpp
   src/record/binary_sections.cpp
   src/record/durable_file.cpp
+  src/record/folder_lock.cpp
   src/record/pair_csv.cpp
   src/record/sample_report.cpp
   src/setup/config_reader.cpp

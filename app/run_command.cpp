@@ -79,10 +79,9 @@ int runCommand(const std::string& config, const std::string& out, int threads, b
     std::fprintf(stderr, "\ndemcrete: %s\n", interruptedMessage(test).c_str());
     return exitInterrupted;
   }
+  // (its warnings were told as they came, through options.log)
   fmt::print("{}\n", test.summary.dump(2));
   std::fflush(stdout);
-  for (const std::string& w : test.warnings)
-    std::fprintf(stderr, "demcrete: warning: %s\n", w.c_str());
   if (!test.finished()) {
     std::fprintf(stderr, "demcrete: error: %s\n", maxStepsMessage(test).c_str());
     return exitMaxSteps;

@@ -47,7 +47,7 @@ demcrete_test(calibrate_tests unit
 demcrete_test(examples_tests unit unit/examples_test.cpp)
 target_compile_definitions(examples_tests PRIVATE DEMCRETE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 demcrete_test(checkpoint_tests unit protocol/checkpoint_file_test.cpp
-              protocol/checkpoint_values_test.cpp)
+              protocol/checkpoint_values_test.cpp protocol/run_folder_test.cpp)
 add_subdirectory(fuzz)
 
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only

@@ -18,6 +18,7 @@
 #include "protocol/stop_request.hpp"
 #include "record/atomic_file.hpp"
 #include "record/durable_file.hpp"
+#include "record/folder_lock.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
@@ -97,9 +98,18 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   auto say = [&](const std::string& line) {
     if (options.log) options.log(line);
   };
-  // an output folder that cannot be written is refused before anything is made
+  LabTest test;
+  // each warning told once, as it comes, and kept with the results
+  auto warn = [&](const std::string& w) {
+    test.warnings.push_back(w);
+    say("warning: " + w);
+  };
+  // an output folder that cannot be written, or that another run writes, is refused before
+  // anything is made; the lock holds until the run returns
+  std::optional<FolderLock> lock;
   try {
     checkWritableFolder(dir);
+    lock.emplace(dir);
   } catch (const std::runtime_error& e) {
     throw ConfigError(fmt::format("run --out: {}", e.what()));
   }
@@ -112,7 +122,6 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   Simulation sim(sample, material, c.simulation);
   sim.servo = c.servo;
   sim.addBoxPlates(sample.box, 0.0, material.platen_friction, 1);
-  LabTest test;
   test.protocol = buildProtocol(c.protocol);
   const double rMax = largestRadius(sample);
   RunSettings settings;
@@ -142,10 +151,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     const auto begin = Clock::now();
     const Resumed resumed = resumeCheckpoint(dir, identity, sim, runner, saved);
     const double restoring = std::chrono::duration<double>(Clock::now() - begin).count();
-    for (const std::string& w : resumed.warnings) {
-      test.warnings.push_back(w);
-      say("warning: " + w);
-    }
+    for (const std::string& w : resumed.warnings) warn(w);
     // a damaged checkpoint goes, so that the next one does not push the good previous out
     if (resumed.file != checkpointFile(dir)) std::filesystem::remove(checkpointFile(dir), ignored);
     curve = AppendFile::resume(curvePath, saved.curveLength, saved.curveHash);
@@ -188,8 +194,15 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     const auto begin = Clock::now();
     const std::string bytes = checkpointBytes(identity, sim, runner, now);
     try {
+      // the snapshots it lists are on disk before it is
+      if (snapshots) snapshots->sync();
       replaceKeepingPrevious(checkpointFile(dir), bytes);
     } catch (const std::runtime_error& e) {
+      // a failure between the two renames leaves the last one as DIR/checkpoint.previous
+      const std::filesystem::path previous = previousOf(checkpointFile(dir));
+      if (!test.checkpoint.empty() && !std::filesystem::exists(checkpointFile(dir), ignored) &&
+          std::filesystem::exists(previous, ignored))
+        test.checkpoint = previous;
       throw std::runtime_error(
           fmt::format("the checkpoint at step {} was not written ({})", sim.steps(), e.what()));
     }
@@ -275,7 +288,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   if (options.plot) try {
       plotRun(dir.string());
     } catch (const std::exception& e) {
-      test.warnings.push_back(e.what());
+      warn(e.what());
     }
   return test;
 }

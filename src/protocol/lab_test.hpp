@@ -8,7 +8,8 @@
 // protocol/run_checkpoint.hpp) go to DIR/checkpoint every [output] checkpoint_interval of
 // wall time, and at the end of the step where a SIGINT or SIGTERM arrived (then the test
 // stops); `resume` continues from one, to the same bits as a run never stopped. Front ends
-// (the CLI, the Python module) call it and print or return what it gives.
+// (the CLI, the Python module) call it and print or return what it gives. While it runs it
+// holds DIR's lock (record/folder_lock.hpp): a second run into the same folder is refused.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -33,7 +34,7 @@ struct LabTestOptions {
   bool resume = false;          // continue from DIR/checkpoint (or DIR/checkpoint.previous)
   std::int64_t stopAtStep = 0;  // a checkpoint at the end of this step, then stop (0: never)
   bool handleSignals = true;    // SIGINT, SIGTERM: a checkpoint at the end of the step, stop
-  MessageLog log;               // a line per checkpoint written or resumed from (optional)
+  MessageLog log;  // a line per checkpoint written or resumed from, and each warning (optional)
 };
 
 struct LabTest {
@@ -41,7 +42,8 @@ struct LabTest {
   RunLog log;
   TestResults results;
   nlohmann::ordered_json summary;     // what summary.json holds
-  std::vector<std::string> warnings;  // what went wrong without spoiling the results
+  std::vector<std::string> warnings;  // what went wrong without spoiling the results (each
+                                      // also told to options.log as it came)
   // stopped by SIGINT, SIGTERM (`signal`) or stopAtStep, a checkpoint written: no results
   // yet, `resume` continues
   bool interrupted = false;

@@ -1,7 +1,10 @@
 #include "protocol/run_checkpoint.hpp"
 
 #include <link.h>
+#include <signal.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <regex>
@@ -151,6 +154,12 @@ CheckpointReader::CheckpointReader(std::string_view bytes, bool checksums)
   id.finish();
 }
 
+std::pair<std::uint64_t, std::uint64_t> CheckpointReader::curve() const {
+  ByteReader out = sections_.section("outputs");
+  const std::uint64_t length = out.u64();
+  return {length, out.u64()};
+}
+
 void CheckpointReader::restore(Simulation& sim, ProtocolRunner& runner,
                                CheckpointOutputs& outputs) {
   sim.readState(sections_);
@@ -220,9 +229,17 @@ CheckpointInfo inspectCheckpoint(const fs::path& dir, const RunIdentity& identit
       const std::string bytes = readWholeFile(file);
       const CheckpointReader reader(bytes);
       info.problem = mismatch(reader.identity(), identity);
-      info.usable = info.problem.empty();
       info.step = reader.step();
-      return info;  // whole: the run would resume from it, or refuse it
+      // whole: the run would resume from it, or refuse it; with curve.csv gone or changed
+      // since, the resume would fail
+      if (info.problem.empty()) try {
+          const auto [length, hash] = reader.curve();
+          AppendFile::check(dir / "curve.csv", length, hash);
+        } catch (const std::runtime_error& e) {
+          info.problem = e.what();
+        }
+      info.usable = info.problem.empty();
+      return info;
     } catch (const std::runtime_error& e) {
       info.problem = e.what();
     }
@@ -237,13 +254,17 @@ void removeCheckpoints(const fs::path& dir) {
 }
 
 void removeStaleTemporaries(const fs::path& dir) {
-  static const std::regex temporary(R"(.*\.tmp[0-9]+)");
+  static const std::regex temporary(R"(.*\.tmp([0-9]{1,9}))");
   for (const fs::path& folder : {dir, dir / "snapshots"}) {
     std::error_code error;
     for (const auto& entry : fs::directory_iterator(folder, error)) {
       const std::string name = entry.path().filename().string();
-      if (entry.is_regular_file(error) && std::regex_match(name, temporary))
-        fs::remove(entry.path(), error);
+      std::smatch match;
+      if (!entry.is_regular_file(error) || !std::regex_match(name, match, temporary)) continue;
+      // a live process's (not this one's) may be being written
+      const auto pid = ::pid_t(std::stol(match[1].str()));
+      if (pid > 0 && pid != ::getpid() && (::kill(pid, 0) == 0 || errno == EPERM)) continue;
+      fs::remove(entry.path(), error);
     }
   }
 }

@@ -71,6 +71,8 @@ class CheckpointReader {
   explicit CheckpointReader(std::string_view bytes, bool checksums = true);
   const RunIdentity& identity() const { return identity_; }
   std::int64_t step() const { return step_; }
+  // curve.csv's length and hash at the checkpoint (the start of section 11 "outputs")
+  std::pair<std::uint64_t, std::uint64_t> curve() const;
   // onto a simulation and a runner built from the same config and sample
   void restore(Simulation& sim, ProtocolRunner& runner, CheckpointOutputs& outputs);
 
@@ -95,14 +97,15 @@ Resumed resumeCheckpoint(const std::filesystem::path& dir, const RunIdentity& id
 // whether `demcrete run --resume` would resume from DIR's checkpoint (campaign, calibrate)
 struct CheckpointInfo {
   bool found = false;   // DIR/checkpoint or DIR/checkpoint.previous is there
-  bool usable = false;  // one of them whole and of this identity
+  bool usable = false;  // one of them whole, of this identity, and DIR/curve.csv starts with
+                        // the bytes it saw
   std::int64_t step = 0;
   std::string problem;  // why not, in one line
 };
 CheckpointInfo inspectCheckpoint(const std::filesystem::path& dir, const RunIdentity& identity);
 
 // DIR/checkpoint and DIR/checkpoint.previous, and what killed runs left half-written in DIR
-// and DIR/snapshots (FILE.tmpPID)
+// and DIR/snapshots (FILE.tmpPID; those of a process still alive are left)
 void removeCheckpoints(const std::filesystem::path& dir);
 void removeStaleTemporaries(const std::filesystem::path& dir);
 

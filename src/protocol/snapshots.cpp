@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "record/durable_file.hpp"
 #include "record/vtk_polydata.hpp"
 
 namespace demcrete {
@@ -86,6 +87,8 @@ void Snapshots::take(const Simulation& sim, const MacroReference& ref) {
   const std::string interactionFile = "snapshots/interactions_" + step + ".vtp";
   spheres.write(dir_ / sphereFile);
   interactions.write(dir_ / interactionFile);
+  unsynced_.push_back(dir_ / sphereFile);
+  unsynced_.push_back(dir_ / interactionFile);
   spheres_.emplace_back(sim.time(), sphereFile);
   interactions_.emplace_back(sim.time(), interactionFile);
   writePvd(dir_ / "spheres.pvd", spheres_);
@@ -98,6 +101,14 @@ void Snapshots::restore(Entries spheres, Entries interactions) {
   if (spheres_.empty()) return;
   writePvd(dir_ / "spheres.pvd", spheres_);
   writePvd(dir_ / "interactions.pvd", interactions_);
+}
+
+void Snapshots::sync() {
+  if (unsynced_.empty()) return;
+  for (const std::filesystem::path& file : unsynced_) syncFile(file);
+  syncFolder(dir_ / "snapshots");
+  syncFolder(dir_);  // where the snapshots folder itself is listed
+  unsynced_.clear();
 }
 
 }  // namespace demcrete

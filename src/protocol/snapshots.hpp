@@ -41,11 +41,16 @@ class Snapshots {
   // back to a checkpoint's entries, both collections rewritten with them (so that they list
   // no snapshot taken after it)
   void restore(Entries spheres, Entries interactions);
+  // fsync of the snapshot files written since the last sync, DIR/snapshots and DIR, before a
+  // checkpoint lists them: they survive a power cut after it (the collections need not: a
+  // resume rewrites them); std::runtime_error naming the file
+  void sync();
 
  private:
   std::filesystem::path dir_;
   SliceSettings slice_;
   std::vector<std::pair<double, std::string>> spheres_, interactions_;
+  std::vector<std::filesystem::path> unsynced_;
 };
 
 }  // namespace demcrete

@@ -8,7 +8,20 @@ namespace {
 
 volatile std::sig_atomic_t caught = 0;
 
-extern "C" void noteStop(int signal) { caught = signal; }
+// the first signal is kept, and both get their default action back at once, so that a second
+// one of either kills (sigaction is async-signal-safe)
+extern "C" void noteStop(int signal) {
+  if (caught == 0) caught = signal;
+  struct sigaction fallback {};
+  fallback.sa_handler = SIG_DFL;
+  sigemptyset(&fallback.sa_mask);
+  for (int s : {SIGINT, SIGTERM}) {
+    struct sigaction now {};
+    // one ignored when the process started stays ignored
+    if (sigaction(s, nullptr, &now) == 0 && now.sa_handler == noteStop)
+      sigaction(s, &fallback, nullptr);
+  }
+}
 
 }  // namespace
 
@@ -19,12 +32,14 @@ StopRequest::StopRequest(bool handleSignals) : handling_(handleSignals) {
   sigemptyset(&ignore.sa_mask);
   sigaction(SIGXFSZ, &ignore, &oldFileSize_);
   if (!handling_) return;
-  // SA_RESETHAND: the default action is back for the next one; a signal ignored when the
+  // noteStop brings the default actions back for the next one; a signal ignored when the
   // process started (a background job of a script) stays ignored
   struct sigaction note {};
   note.sa_handler = noteStop;
-  note.sa_flags = SA_RESETHAND;
   sigemptyset(&note.sa_mask);
+  // the other one waits while it runs, then meets the default action
+  sigaddset(&note.sa_mask, SIGINT);
+  sigaddset(&note.sa_mask, SIGTERM);
   for (auto [signal, old] : {std::pair{SIGINT, &oldInt_}, std::pair{SIGTERM, &oldTerm_}}) {
     sigaction(signal, nullptr, old);
     if (old->sa_handler != SIG_IGN) sigaction(signal, &note, nullptr);

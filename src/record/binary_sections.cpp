@@ -190,6 +190,12 @@ SectionReader::SectionReader(std::string_view file, std::string_view magic, std:
                                   file.size() - offset));
 }
 
+ByteReader SectionReader::section(std::string_view name) const {
+  for (std::size_t k = 0; k < names_.size(); ++k)
+    if (names_[k] == name) return ByteReader(payloads_[k], sectionName(k, names_[k]));
+  throw std::logic_error(fmt::format("SectionReader: no section \"{}\"", name));
+}
+
 ByteReader SectionReader::next(std::string_view name) {
   if (next_ >= names_.size() || names_[next_] != name)
     throw std::logic_error(fmt::format("SectionReader: section \"{}\" read out of order", name));

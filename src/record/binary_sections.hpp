@@ -119,6 +119,8 @@ class SectionReader {
                 std::vector<std::string> names, bool checksums = true);
   // the next section's payload; `name` must be the next of `names`
   ByteReader next(std::string_view name);
+  // any section's payload, out of order (what a look at one field needs)
+  ByteReader section(std::string_view name) const;
 
  private:
   std::vector<std::string> names_;

@@ -27,10 +27,14 @@ std::string reason() { return std::error_code(errno, std::generic_category()).me
   throw std::runtime_error(fmt::format("{}: {}", file.string(), what));
 }
 
+bool faultAt(const char* point) {
+  const char* fault = std::getenv("DEMCRETE_CHECKPOINT_FAULT");
+  return fault && std::strcmp(fault, point) == 0;
+}
+
 // DEMCRETE_CHECKPOINT_FAULT=point: the process dies here, as under kill -9
 void faultPoint(const char* point) {
-  const char* fault = std::getenv("DEMCRETE_CHECKPOINT_FAULT");
-  if (fault && std::strcmp(fault, point) == 0) ::raise(SIGKILL);
+  if (faultAt(point)) ::raise(SIGKILL);
 }
 
 void writeAll(int fd, std::string_view bytes, const fs::path& file) {
@@ -44,6 +48,8 @@ void writeAll(int fd, std::string_view bytes, const fs::path& file) {
   }
 }
 
+}  // namespace
+
 void syncFolder(const fs::path& folder) {
   const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) fail(folder, fmt::format("cannot open the folder to sync it: {}", reason()));
@@ -53,7 +59,14 @@ void syncFolder(const fs::path& folder) {
   if (rc != 0) fail(folder, fmt::format("fsync of the folder failed: {}", why));
 }
 
-}  // namespace
+void syncFile(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(file, fmt::format("cannot open it to sync it: {}", reason()));
+  const int rc = ::fsync(fd);
+  const std::string why = rc != 0 ? reason() : "";
+  ::close(fd);
+  if (rc != 0) fail(file, fmt::format("fsync failed: {}", why));
+}
 
 fs::path previousOf(const fs::path& target) {
   fs::path p = target;
@@ -93,11 +106,19 @@ void replaceKeepingPrevious(const fs::path& target, std::string_view bytes) {
     }
   }
   faultPoint("rename");
-  fs::rename(temporary, target, error);
+  // (rename-fails: a failure injected here, for the tests)
+  if (faultAt("rename-fails"))
+    error = std::make_error_code(std::errc::io_error);
+  else
+    fs::rename(temporary, target, error);
   if (error) {
     ::unlink(temporary.c_str());
+    const bool moved = fs::exists(previousOf(target));
     fail(target,
-         fmt::format("cannot rename {} to it: {}", temporary.filename().string(), error.message()));
+         fmt::format("cannot rename {} to it: {}{}", temporary.filename().string(), error.message(),
+                     moved ? fmt::format("; the one before is now {}",
+                                         previousOf(target).filename().string())
+                           : ""));
   }
   faultPoint("folder");
   syncFolder(target.parent_path());
@@ -165,13 +186,12 @@ AppendFile AppendFile::create(const fs::path& file) {
   return f;
 }
 
-AppendFile AppendFile::resume(const fs::path& file, std::uint64_t length, std::uint64_t hash) {
-  AppendFile f;
-  f.path_ = file;
-  f.fd_ = ::open(file.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
-  if (f.fd_ < 0) fail(file, fmt::format("cannot open it to continue it: {}", reason()));
+namespace {
+
+// the file's first `length` bytes must hash to `hash`
+void checkStart(int fd, const fs::path& file, std::uint64_t length, std::uint64_t hash) {
   struct stat st {};
-  if (::fstat(f.fd_, &st) != 0) fail(file, fmt::format("cannot stat it: {}", reason()));
+  if (::fstat(fd, &st) != 0) fail(file, fmt::format("cannot stat it: {}", reason()));
   if (std::uint64_t(st.st_size) < length)
     fail(file, fmt::format("{} bytes, fewer than the {} it had at the checkpoint: it was cut since",
                            st.st_size, length));
@@ -180,7 +200,7 @@ AppendFile AppendFile::resume(const fs::path& file, std::uint64_t length, std::u
   char buffer[1 << 16];
   while (done < length) {
     const std::size_t want = std::size_t(std::min<std::uint64_t>(sizeof buffer, length - done));
-    const ssize_t n = ::pread(f.fd_, buffer, want, off_t(done));
+    const ssize_t n = ::pread(fd, buffer, want, off_t(done));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) fail(file, fmt::format("read failed: {}", n < 0 ? reason() : "end of file"));
     h = fnv1a(std::string_view(buffer, std::size_t(n)), h);
@@ -190,6 +210,28 @@ AppendFile AppendFile::resume(const fs::path& file, std::uint64_t length, std::u
     fail(file,
          fmt::format("its first {} bytes are not those of the checkpoint: it was changed since",
                      length));
+}
+
+}  // namespace
+
+void AppendFile::check(const fs::path& file, std::uint64_t length, std::uint64_t hash) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(file, fmt::format("cannot open it: {}", reason()));
+  try {
+    checkStart(fd, file, length, hash);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+}
+
+AppendFile AppendFile::resume(const fs::path& file, std::uint64_t length, std::uint64_t hash) {
+  AppendFile f;
+  f.path_ = file;
+  f.fd_ = ::open(file.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (f.fd_ < 0) fail(file, fmt::format("cannot open it to continue it: {}", reason()));
+  checkStart(f.fd_, file, length, hash);
   if (::ftruncate(f.fd_, off_t(length)) != 0)
     fail(file, fmt::format("cannot cut it back to {} bytes: {}", length, reason()));
   f.length_ = length;

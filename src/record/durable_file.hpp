@@ -14,7 +14,8 @@
 // SIGKILL at that point of replaceKeepingPrevious: `open` (the temporary created, empty),
 // `write` (half of it written), `fsync` (all written, not synced), `rename-previous` (synced,
 // nothing renamed), `rename` (the target moved to .previous, the new one not yet in place),
-// `folder` (both renamed, the folder not synced).
+// `folder` (both renamed, the folder not synced). `rename-fails` makes the second rename fail
+// with an I/O error instead (the target moved to .previous, the error says so).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -26,6 +27,11 @@ std::filesystem::path previousOf(const std::filesystem::path& target);
 
 // throws std::runtime_error naming the file and the system's reason
 void replaceKeepingPrevious(const std::filesystem::path& target, std::string_view bytes);
+
+// fsync of a file already written (its bytes survive a power cut) and of a folder (its
+// entries do); std::runtime_error naming it
+void syncFile(const std::filesystem::path& file);
+void syncFolder(const std::filesystem::path& folder);
 
 // the whole file's bytes; throws std::runtime_error when it cannot be read
 std::string readWholeFile(const std::filesystem::path& file);
@@ -52,6 +58,8 @@ class AppendFile {
   // error says when it is shorter or when those bytes changed
   static AppendFile resume(const std::filesystem::path& file, std::uint64_t length,
                            std::uint64_t hash);
+  // whether resume would take it, the file left as it is: the same errors
+  static void check(const std::filesystem::path& file, std::uint64_t length, std::uint64_t hash);
 
   void append(std::string_view bytes);  // throws std::runtime_error naming the file
   void sync();                          // fsync: what was appended survives a power cut

@@ -83,9 +83,15 @@ images=$(report_images "$report") || fail "$images"
 [ "$images" -eq 23 ] || fail "report has $images images, 23 expected (sample, limit states, 4 x 5, reference)"
 
 # run again after an interruption: a killed run resumes from its checkpoint, to the same
-# curve; one whose checkpoint belongs to another config starts again
+# curve; one whose checkpoint belongs to another config starts again, and so does one whose
+# curve.csv went since its checkpoint (its resume would fail)
 cp "$work/out/tension/curve.csv" "$work/tension.curve"
 cp "$work/out/hydrostatic/curve.csv" "$work/hydrostatic.curve"
+cp "$work/out/triaxial_10/curve.csv" "$work/triaxial.curve"
+"$bin" run "$work/out/triaxial_10/config.toml" --out "$work/out/triaxial_10" --no-plot \
+  --stop-at-step 300 > /dev/null 2>&1
+[ $? -eq 4 ] || fail "no planned stop in triaxial_10"
+rm "$work/out/triaxial_10/curve.csv"
 "$bin" run "$work/out/tension/config.toml" --out "$work/out/tension" --no-plot \
   --stop-at-step 700 > /dev/null 2>&1
 [ $? -eq 4 ] || fail "no planned stop in tension"
@@ -99,6 +105,9 @@ grep -q 'campaign: hydrostatic starts again: its checkpoint is of no use (.*writ
   "$work/again.log" || fail "hydrostatic: $(grep hydrostatic "$work/again.log")"
 cmp -s "$work/tension.curve" "$work/out/tension/curve.csv" || fail "resumed tension: another curve"
 cmp -s "$work/hydrostatic.curve" "$work/out/hydrostatic/curve.csv" || fail "hydrostatic: another curve"
+grep -q 'campaign: triaxial_10 starts again: its checkpoint is of no use (.*curve.csv: cannot open it' \
+  "$work/again.log" || fail "triaxial_10: $(grep triaxial_10 "$work/again.log")"
+cmp -s "$work/triaxial.curve" "$work/out/triaxial_10/curve.csv" || fail "triaxial_10: another curve"
 
 # refused before anything runs: a bad protocol key names the test
 sed 's/^confinement = .*/confinement = "10 mm"/' "$work/c.toml" > "$work/bad.toml"

@@ -12,7 +12,8 @@
 # - another config, sample or build: refused;
 # - a file size limit (ulimit -f) during a checkpoint and during a row: a clear error, the
 #   previous checkpoint intact, then resumed;
-# - an output folder that cannot be written: refused at the start;
+# - an output folder that cannot be written, or that another run writes: refused at the start;
+# - the second rename of a checkpoint failing: the error names the previous one, resumed;
 # - the blow-up guard: the step, the sphere, the likely cause and the last checkpoint.
 set -u
 bin=$1
@@ -67,6 +68,19 @@ same_as() {
   ! ls "$dir" "$dir/snapshots" | grep -q '\.tmp' || fail "$dir: temporary file left"
 }
 
+# wait_until PID TEST...: TEST run every 0.02 s until it holds; fails when the process PID
+# ended first or after 120 s, so that a run that died makes the script fail, not hang
+wait_until() {
+  local pid=$1 deadline=$((SECONDS + 120))
+  shift
+  until "$@"; do
+    kill -0 "$pid" 2> /dev/null || fail "run $pid ended before: $*"
+    [ $SECONDS -lt $deadline ] || fail "run $pid: no $* after 120 s"
+    sleep 0.02
+  done
+}
+rows_at_least() { [ "$(wc -l 2> /dev/null < "$2" || echo 0)" -ge "$1" ]; }
+
 # whole_rows DIR: every line of curve.csv complete (the header's fields, a line end), no step twice
 whole_rows() {
   local curve=$1/curve.csv
@@ -114,7 +128,13 @@ for signal in TERM INT; do
   "$bin" run "$work/long.toml" --out "$work/sig" --no-plot > /dev/null 2> "$work/sig.err" &
   pid=$!
   set +m
-  while [ "$(wc -l 2> /dev/null < "$work/sig/curve.csv" || echo 0)" -lt 60 ]; do sleep 0.05; done
+  wait_until $pid rows_at_least 60 "$work/sig/curve.csv"
+  # a second run into the same folder meanwhile: refused, the first one untouched
+  if [ $signal = TERM ]; then
+    expect_refused "$work/long/curve.csv" \
+      "run --out: $work/sig: another demcrete run is writing there (pid $pid)" -- \
+      "$bin" run "$work/long.toml" --out "$work/sig" --no-plot
+  fi
   kill -s $signal $pid
   wait $pid
   status=$?
@@ -134,7 +154,7 @@ for seed in 1 2 3; do
     "$bin" run "$work/long.toml" --out "$work/kill" --no-plot $resume > /dev/null 2>> "$work/log" &
     pid=$!
     if [ $round = 1 ]; then
-      while [ ! -e "$work/kill/checkpoint" ]; do sleep 0.02; done
+      wait_until $pid test -e "$work/kill/checkpoint"
     else
       sleep 0.5
     fi
@@ -164,6 +184,17 @@ for point in open write fsync rename-previous rename folder; do
 done
 grep -q 'checkpoint: missing; resumed from .*checkpoint.previous (step 900)' "$work/log" ||
   fail "after a kill between the renames: no warning of the previous checkpoint"
+
+# the second rename failing: the error names the previous checkpoint, which is what is left
+rm -rf "$work/fault"
+"$bin" run "$work/tension.toml" --out "$work/fault" --no-plot --stop-at-step 900 > /dev/null 2>&1
+DEMCRETE_CHECKPOINT_FAULT=rename-fails "$bin" run "$work/tension.toml" --out "$work/fault" \
+  --no-plot --resume --stop-at-step 1500 > /dev/null 2> "$work/fault.err"
+[ $? -eq 2 ] || fail "a failed rename: not exit status 2: $(tail -1 "$work/fault.err")"
+grep -q "error: the checkpoint at step 1500 was not written (.*the one before is now checkpoint.previous); the last checkpoint is $work/fault/checkpoint.previous (step 900)" \
+  "$work/fault.err" || fail "a failed rename: $(grep error "$work/fault.err")"
+run "$work/tension.toml" --out "$work/fault" --resume || fail "after a failed rename: $(tail -1 "$work/log")"
+same_as "$work/ref" "$work/fault"
 
 # a damaged checkpoint, nothing beside it: one line naming the section, nothing run
 rm -rf "$work/bad"
@@ -249,6 +280,7 @@ damage "$work/bad/checkpoint" "flip:5"
   fail "fallback: $(tail -1 "$work/fallback.err")"
 grep -q 'warning: .*section 5 "links": checksum mismatch (damaged); resumed from .*checkpoint.previous (step 900)' \
   "$work/fallback.err" || fail "fallback: no warning: $(cat "$work/fallback.err")"
+[ "$(grep -c 'warning' "$work/fallback.err")" -eq 1 ] || fail "fallback: not one warning: $(grep warning "$work/fallback.err")"
 same_as "$work/ref" "$work/bad"
 
 # a file size limit while the checkpoint is written: a clear error, the previous one intact
