@@ -14,7 +14,9 @@ if(DEMCRETE_FUZZ)
     setup/packing setup/overlap_relaxation
     record/atomic_file record/binary_sections record/durable_file record/vtk_polydata
     calibrate/target_curves
-    sim/simulation sim/simulation_state sim/motion_check sim/link_loop sim/time_step
+    core/simd_path
+    sim/simulation sim/simulation_state sim/motion_check sim/link_loop sim/lanes_avx2
+    sim/lanes_avx512 sim/integrator sim/time_step
     detect/cell_grid detect/contact_detection detect/incidence detect/plate_detection
     detect/link_detection detect/spatial_order laws/material_laws
     protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots
