@@ -68,13 +68,16 @@ endfunction()
 add_test(NAME architecture.floors COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/floors_check.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(architecture.floors PROPERTIES LABELS unit)
-foreach(name law pack bench run paths golden campaign)
+foreach(name law pack bench run paths)
   demcrete_cli_test(${name})
 endforeach()
-# checkpoints end to end: dozens of runs, too slow under ASan (the Debug build runs the
-# checkpoint file's tests and the fuzz regression inputs instead)
+# the golden curves (five lab tests), the campaigns and the checkpoints end to end (dozens
+# of runs): minutes under ASan, so optimized builds only (the Debug build runs the
+# checkpoint file's tests, the launcher's and the fuzz regression inputs instead)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  demcrete_cli_test(checkpoint)
+  foreach(name golden campaign checkpoint)
+    demcrete_cli_test(${name})
+  endforeach()
 endif()
 
 # the identifiability calibration runs about a hundred lab tests (a few minutes): once, in
