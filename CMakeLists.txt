@@ -70,6 +70,7 @@ add_library(demcrete_lib
   src/setup/stage_table.cpp
   src/protocol/runner.cpp
   src/protocol/runner_state.cpp
+  src/protocol/quasistatic.cpp
   src/protocol/stage_run.cpp
   src/protocol/run_checkpoint.cpp
   src/protocol/stop_request.cpp

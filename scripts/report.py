@@ -33,7 +33,8 @@ RESULTS = [("young", "E [GPa]", 1e-9), ("poisson", "nu [-]", 1), ("sigma_c", "si
            ("peak_q", "peak q [MPa]", 1e-6), ("eps1_at_peak", "eps1 at peak [%]", 100),
            ("transition_p", "transition p [MPa]", 1e-6), ("transition_q", "transition q [MPa]", 1e-6),
            ("p_reached", "p reached [MPa]", 1e-6), ("ev_at_p_reached", "ev there [%]", 100),
-           ("steps", "steps", 1), ("wall_s", "wall [s]", 1)]
+           ("inertial_number", "inertial number [-]", 1), ("steps", "steps", 1),
+           ("wall_s", "wall [s]", 1)]
 
 
 # the campaign's [[test]] roles, in the order the report shows them
@@ -139,6 +140,44 @@ def limit_state_figure(tests, root):
     return figure_uri(fig)
 
 
+def stage_start_step(s, name):
+    """The step at which the stage `name` of a summary starts (the previous stage's end)."""
+    start = 0
+    for st in s.get("stages", []):
+        if st["name"] == name:
+            return start
+        start = st.get("end", {}).get("step", start)
+    return None
+
+
+def triaxial_figures(tests, root):
+    """All triaxial tests overlaid, as the paper's figs. 15-16: q against the axial strain of
+    the deviatoric stage (counted from its start), and p against ev over the whole test."""
+    triaxial = [t for t in tests if t.get("summary", {}).get("protocol") == "triaxial"]
+    if not triaxial:
+        return []
+    triaxial.sort(key=lambda t: t["summary"].get("confinement", 0))
+    fig_q, ax_q = plt.subplots(figsize=(6, 4.5))
+    fig_p, ax_p = plt.subplots(figsize=(6, 4.5))
+    for k, t in enumerate(triaxial):
+        s = t["summary"]
+        curve = read_csv(os.path.join(root, t["folder"], "curve.csv"))
+        label = f"{t['name']} ({s.get('confinement', 0) / 1e6:g} MPa)"
+        start = stage_start_step(s, "deviatoric")
+        rows = curve["step"] >= (start if start is not None else 0)
+        eps1 = curve["eps1"][rows] - curve["eps1"][rows][0]
+        ax_q.plot(100 * eps1, curve["q"][rows] / 1e6, color=f"C{k % 10}", label=label)
+        ax_p.plot(100 * curve["ev"], curve["p"] / 1e6, color=f"C{k % 10}", label=label)
+    ax_q.set(xlabel="eps1 from the deviatoric stage's start [%]", ylabel="q [MPa]",
+             title="triaxial tests: deviatoric stress (paper fig. 15)")
+    ax_p.set(xlabel="ev [%]", ylabel="p [MPa]",
+             title="triaxial tests: mean stress and volume (paper fig. 16)")
+    for ax in (ax_q, ax_p):
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    return [("triaxial q-eps1", figure_uri(fig_q)), ("triaxial p-ev", figure_uri(fig_p))]
+
+
 def stages_table(s):
     rows = ["<table><tr><th>stage</th><th>steps</th><th>stopped by</th><th>p at its end [MPa]</th>"
             "<th>q [MPa]</th><th>eps1 [%]</th><th>ev [%]</th></tr>"]
@@ -169,6 +208,12 @@ def where(campaign):
     return f"{campaign['jobs']} runs at a time"
 
 
+def grown(tests):
+    """The tests that got the cores of ended ones (campaign.json's threads_at_end)."""
+    more = [f"{html.escape(t['name'])} on {t['threads_at_end']}" for t in tests if "threads_at_end" in t]
+    return f"; as cores came free, these went on with more: {', '.join(more)}" if more else ""
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -193,10 +238,12 @@ def main():
            "<style>body{font-family:sans-serif;margin:2em;max-width:1300px}"
            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;"
            "padding:2px 8px;text-align:right}th{background:#eee}img{width:420px;margin:4px}"
+           ".results{overflow-x:auto}.results table{font-size:12px}"
+           ".results td,.results th{padding:2px 4px}.results th{max-width:6em}"
            ".failed{color:#b00}</style></head><body>",
            "<h1>demcrete campaign</h1>",
            f"<p>{html.escape(campaign['campaign'])}; sample {html.escape(campaign['sample'])}; "
-           f"{where(campaign)}, {campaign['threads_per_run']} thread(s) each.</p>",
+           f"{where(campaign)}, {campaign['threads_per_run']} thread(s) each{grown(tests)}.</p>",
            "<h2>Local parameters</h2>"]
     if campaign.get("material_file"):
         out.append(f"<p>From {html.escape(campaign['material_file'])} (a demcrete calibrate "
@@ -208,8 +255,8 @@ def main():
     groups = [(title, [t for t in tests if t.get("role", "") == role]) for role, title in ROLES]
     groups = [(title, members) for title, members in groups if members]
     for title, members in groups:
-        out.append(f"<h2>Results: {html.escape(title)}</h2><table><tr><th>test</th>"
-                   "<th>protocol</th><th>status</th>")
+        out.append(f"<h2>Results: {html.escape(title)}</h2><div class='results'><table><tr>"
+                   "<th>test</th><th>protocol</th><th>status</th>")
         out += [f"<th>{html.escape(label)}</th>" for _, label, _ in RESULTS]
         out.append("</tr>")
         for t in members:
@@ -222,7 +269,7 @@ def main():
                        f"</td><td>{status}</td>")
             out += [f"<td>{cell(s.get(key), scale)}</td>" for key, _, scale in RESULTS]
             out.append("</tr>")
-        out.append("</table>")
+        out.append("</table></div>")
     sample_json = os.path.join(root, "sample.json")
     if os.path.exists(sample_json):
         sample = json.load(open(sample_json))
@@ -236,6 +283,10 @@ def main():
     limit = limit_state_figure(tests, root)
     if limit:
         out.append(f"<h2>Limit states and loading paths</h2><img alt='limit states' src='{limit}'>")
+    overlays = triaxial_figures(tests, root)
+    if overlays:
+        out.append("<h2>Triaxial tests together</h2>")
+        out += [f"<img alt='{alt}' src='{uri}'>" for alt, uri in overlays]
     for t in [t for _, members in groups for t in members]:
         out.append(f"<h2>{html.escape(t['name'])} ({html.escape(t.get('role') or 'test')})</h2>")
         if "summary" not in t:

@@ -211,16 +211,20 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
   const LaunchPlan plan = planRuns(launcher, list.size(), jobs, usableCores());
   const int threads = plan.threads;
   const std::string self = demcreteProgram();
+  auto runArgs = [&](const CampaignTest& t, int n) {
+    return std::vector<std::string>{self,
+                                    "run",
+                                    (t.folder / "config.toml").string(),
+                                    "--out",
+                                    t.folder.string(),
+                                    "--threads",
+                                    std::to_string(n)};
+  };
   std::vector<ChildRun> runs;
   for (const CampaignTest& t : list) {
     ChildRun run;
-    run.args = {self,
-                "run",
-                (t.folder / "config.toml").string(),
-                "--out",
-                t.folder.string(),
-                "--threads",
-                std::to_string(threads)};
+    run.args = runArgs(t, threads);
+    run.threads = threads;
     run.stdoutFile = t.folder / "run.json";
     run.stderrFile = t.folder / "run.log";
     runs.push_back(run);
@@ -264,7 +268,25 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
       options.log(fmt::format("campaign: {} FAILED in {:.1f} s ({})", t.name, t.wall,
                               failureText(runs[i])));
   };
-  launchChildren(launcher, runs, plan, dir / "slurm", events);
+  // threads follow the free cores: once no test waits, the cores of those that ended go to
+  // those still running, each stopped at a checkpoint and resumed on more threads (the same
+  // bits on any thread count)
+  GrowOnFreeCores grow;
+  grow.cores = plan.parallel * threads;
+  grow.stoppedStatus = exitInterrupted;
+  grow.restartArgs = [&](std::size_t i, int more) {
+    std::vector<std::string> args = runArgs(list[i], more);
+    if (fs::exists(checkpointFile(list[i].folder)) ||
+        fs::exists(previousOf(checkpointFile(list[i].folder))))
+      args.push_back("--resume");
+    return args;
+  };
+  grow.grows = [&](std::size_t i, int more) {
+    options.log(fmt::format(
+        "campaign: {} {} on {} threads (cores freed)", list[i].name,
+        runs[i].args.back() == "--resume" ? "goes on from its checkpoint" : "starts again", more));
+  };
+  launchChildren(launcher, runs, plan, dir / "slurm", events, grow);
 
   // what the report reads
   nlohmann::ordered_json j;
@@ -279,13 +301,15 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
   j["threads_per_run"] = threads;
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   std::size_t failed = 0;
-  for (const CampaignTest& t : list) {
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const CampaignTest& t = list[i];
     entries.push_back({{"name", t.name},
                        {"folder", t.name},
                        {"reference", t.reference.string()},
                        {"role", t.role},
                        {"status", t.status},
                        {"wall_s", t.wall}});
+    if (runs[i].segments > 1) entries.back()["threads_at_end"] = runs[i].threads;
     if (!t.job.empty()) {
       entries.back()["job"] = t.job;
       entries.back()["job_state"] = t.jobState;

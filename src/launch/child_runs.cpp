@@ -26,11 +26,14 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+// `again`: a run started once more keeps what its earlier segments wrote to stderr
+pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err,
+            bool again = false) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(),
+                                   O_WRONLY | O_CREAT | (again ? O_APPEND : O_TRUNC), 0644);
   std::vector<std::string> copy = args;
   std::vector<char*> argv;
   for (std::string& a : copy) argv.push_back(a.data());
@@ -55,11 +58,48 @@ std::string demcreteProgram() {
   return fs::read_symlink("/proc/self/exe").string();
 }
 
+namespace {
+
+struct Running {
+  std::size_t index;
+  Clock::time_point since;
+  int growTo = 0;  // > 0: stopped to start again on this many threads
+  bool signalled = false;
+};
+
+// the free cores to the runs with the fewest threads (the one started last first), each
+// stopped once to start again (GrowOnFreeCores)
+void growRuns(std::map<pid_t, Running>& running, const std::vector<ChildRun>& runs, int cores) {
+  auto threadsOf = [&](const Running& c) {
+    return c.growTo > 0 ? c.growTo : runs[c.index].threads;
+  };
+  int free = cores;
+  for (const auto& child : running) free -= threadsOf(child.second);
+  for (; free > 0; --free) {
+    Running* pick = nullptr;
+    for (auto& child : running) {
+      Running& c = child.second;
+      if (!pick || threadsOf(c) < threadsOf(*pick) ||
+          (threadsOf(c) == threadsOf(*pick) && c.since > pick->since))
+        pick = &c;
+    }
+    if (!pick) return;
+    pick->growTo = threadsOf(*pick) + 1;
+  }
+  for (auto& child : running)
+    if (child.second.growTo > 0 && !child.second.signalled) {
+      kill(child.first, SIGTERM);
+      child.second.signalled = true;
+    }
+}
+
+}  // namespace
+
 void runChildren(std::vector<ChildRun>& runs, int parallel,
                  const std::function<void(std::size_t)>& started,
-                 const std::function<void(std::size_t)>& finished) {
+                 const std::function<void(std::size_t)>& finished, const GrowOnFreeCores& grow) {
   parallel = std::max(1, parallel);
-  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::map<pid_t, Running> running;
   std::size_t next = 0;
   try {
     while (next < runs.size() || !running.empty()) {
@@ -76,6 +116,7 @@ void runChildren(std::vector<ChildRun>& runs, int parallel,
         running[pid] = {next, Clock::now()};
         started(next++);
       }
+      if (grow.cores > 0 && next == runs.size()) growRuns(running, runs, grow.cores);
       if (running.empty()) continue;
       int status = 0;
       const pid_t done = waitpid(-1, &status, 0);
@@ -85,12 +126,25 @@ void runChildren(std::vector<ChildRun>& runs, int parallel,
       }
       const auto it = running.find(done);
       if (it == running.end()) continue;
-      ChildRun& r = runs[it->second.first];
-      r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      r.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
-      const std::size_t index = it->second.first;
+      const Running was = it->second;
       running.erase(it);
-      finished(index);
+      ChildRun& r = runs[was.index];
+      r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      r.wall += std::chrono::duration<double>(Clock::now() - was.since).count();
+      // stopped to grow (or killed by that signal before it could stop): on more threads
+      if (was.growTo > 0 && (r.status == grow.stoppedStatus || r.status == 128 + SIGTERM)) {
+        r.threads = was.growTo;
+        ++r.segments;
+        r.args = grow.restartArgs(was.index, r.threads);
+        if (grow.grows) grow.grows(was.index, r.threads);
+        try {
+          running[spawn(r.args, r.stdoutFile, r.stderrFile, true)] = {was.index, Clock::now()};
+          continue;
+        } catch (const std::exception&) {
+          r.status = 127;
+        }
+      }
+      finished(was.index);
     }
   } catch (...) {
     // a callback (a front end's log) threw: what it threw passes unchanged, and the children

@@ -18,6 +18,21 @@ struct ChildRun {
   // where Slurm itself writes about the job (a time limit, a cancellation); empty locally
   std::string job, jobState;
   std::filesystem::path jobLog;
+  int threads = 1;   // the cores it uses (locally: what its --threads says)
+  int segments = 1;  // how many times it was started (more when it grew, below)
+};
+
+// Threads follow the free cores: once no run waits to start, the cores of the runs that
+// ended go to those still running. A run that gets more is stopped (SIGTERM: it writes its
+// checkpoint and exits with `stoppedStatus`) and started again on more threads, from that
+// checkpoint (a run's bits do not depend on its thread count: docs/RELIABILITY.md).
+struct GrowOnFreeCores {
+  int cores = 0;          // the cores the runs share (0: off)
+  int stoppedStatus = 4;  // a run's exit status once a signal stopped it at a checkpoint
+  // the args that start run i again on `threads` threads (it was stopped, or killed by the
+  // signal before it could write a checkpoint)
+  std::function<std::vector<std::string>(std::size_t i, int threads)> restartArgs;
+  std::function<void(std::size_t i, int threads)> grows;  // told as it starts again
 };
 
 // the cores this process may run on (its affinity), at least 1
@@ -29,10 +44,12 @@ int usableCores();
 std::string demcreteProgram();
 
 // runs every child, `parallel` at a time; `started(i)` and `finished(i)` are told of each
-// (finished alone, status 127, for one that could not be started). What started or finished
+// (finished alone, status 127, for one that could not be started; a run started again to
+// grow is told of once, its wall time the sum of its segments'). What started or finished
 // throws passes unchanged, once the children still running are stopped (SIGTERM) and waited
 void runChildren(std::vector<ChildRun>& runs, int parallel,
                  const std::function<void(std::size_t)>& started,
-                 const std::function<void(std::size_t)>& finished);
+                 const std::function<void(std::size_t)>& finished,
+                 const GrowOnFreeCores& grow = {});
 
 }  // namespace demcrete

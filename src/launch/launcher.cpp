@@ -22,7 +22,8 @@ void checkLauncher(const LauncherSettings& l) {
 }
 
 void launchChildren(const LauncherSettings& l, std::vector<ChildRun>& runs, const LaunchPlan& plan,
-                    const std::filesystem::path& jobFolder, const ChildEvents& given) {
+                    const std::filesystem::path& jobFolder, const ChildEvents& given,
+                    const GrowOnFreeCores& grow) {
   // an event nobody listens to is a no-op
   ChildEvents events = given;
   if (!events.log) events.log = [](const std::string&) {};
@@ -31,7 +32,7 @@ void launchChildren(const LauncherSettings& l, std::vector<ChildRun>& runs, cons
   if (l.kind == LauncherKind::slurm)
     runSlurmJobs(l.slurm, runs, plan.parallel, jobFolder, events);
   else
-    runChildren(runs, plan.parallel, events.started, events.finished);
+    runChildren(runs, plan.parallel, events.started, events.finished, grow);
 }
 
 std::string failureText(const ChildRun& r) {

@@ -71,9 +71,12 @@ struct ChildEvents {
 
 // runs every child with the launcher and the plan; for Slurm the job script and Slurm's own
 // log of each job go to `jobFolder`. A SIGINT or SIGTERM while Slurm jobs run cancels them
-// (scancel) and throws Interrupted; any other exception cancels them too.
+// (scancel) and throws Interrupted; any other exception cancels them too. Locally, `grow`
+// gives the cores of ended runs to those still running (launch/child_runs.hpp); a Slurm job
+// keeps the CPUs it asked for.
 void launchChildren(const LauncherSettings& l, std::vector<ChildRun>& runs, const LaunchPlan& plan,
-                    const std::filesystem::path& jobFolder, const ChildEvents& events);
+                    const std::filesystem::path& jobFolder, const ChildEvents& events,
+                    const GrowOnFreeCores& grow = {});
 
 // why a child failed, in one line: its exit status, for a Slurm job its id and state, and
 // the last line of its stderr and of Slurm's log of the job

@@ -13,6 +13,7 @@
 #include "core/hash.hpp"
 #include "detect/link_detection.hpp"
 #include "launch/python_scripts.hpp"
+#include "protocol/quasistatic.hpp"
 #include "protocol/run_outputs.hpp"
 #include "protocol/snapshots.hpp"
 #include "protocol/stop_request.hpp"
@@ -128,6 +129,11 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   settings.recordInterval = c.recordInterval;
   settings.interiorMargin = c.interiorMargin * rMax;
   settings.heldLayer = c.protocol.held_layer > 0 ? c.protocol.held_layer : 2 * meanRadius(sample);
+  const Vec3 size = sample.box.size();
+  settings.speedRamp =
+      c.protocol.speed_ramp_transits * waveTransitTime(material, sim.loadingAxis() == 0   ? size.x
+                                                                 : sim.loadingAxis() == 1 ? size.y
+                                                                                          : size.z);
 
   // snapshots go straight to DIR as the test runs (each file atomically)
   const SliceSettings slice = sliceOf(c, sample, rMax);
@@ -253,6 +259,16 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["critical_dt"] = sim.criticalTimeStep();
   summary["time_step_reductions"] = sim.timeStepReductions();
   summary["density_scaling"] = c.simulation.densityScaling;
+  // how quasi-static each stage was (docs/QUASISTATIC.md), and the run's largest
+  const std::vector<std::optional<double>> inertial = stageInertialNumbers(
+      test.log, 2 * meanRadius(sample), material.density * sim.densityScaling().meanFactor);
+  double inertialMax = 0;
+  for (std::size_t k = 0; k < inertial.size() && k < summary["stages"].size(); ++k)
+    if (inertial[k]) {
+      summary["stages"][k]["inertial_number"] = *inertial[k];
+      inertialMax = std::max(inertialMax, *inertial[k]);
+    }
+  summary["inertial_number"] = inertialMax;
   summary["steps"] = sim.steps();
   summary["time"] = sim.time();
   summary["wall_s"] = wall;

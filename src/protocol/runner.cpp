@@ -58,7 +58,7 @@ void ProtocolRunner::startStage() {
   stageLog_.firstStep = sim_.steps();
   stageLog_.firstRow = log_.rows.size();
   stageLog_.start = readPlates(sim_, log_.reference);
-  run_ = std::make_unique<StageRun>(stage, stageLog_.start, sim_.steps());
+  run_ = std::make_unique<StageRun>(stage, stageLog_.start, sim_.steps(), settings_.speedRamp);
   stageLog_.sense = run_->sense();
   if (log_.rows.empty() || log_.rows.back().step != sim_.steps()) record();
   if (progress_)

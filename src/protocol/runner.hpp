@@ -23,6 +23,8 @@ struct RunSettings {
   double heldLayer = 0;               // [m]: glued end layers (with protocol.glueEnds)
   Snapshots* snapshots = nullptr;     // when given: at the start, at each stage's end and
   std::int64_t snapshotInterval = 0;  // every this many steps (0: no others)
+  double speedRamp = 0;  // [s]: a strain-rate goal reaches full speed this long after its
+                         // stage's start, linearly from 0 (0: at once)
 };
 
 struct Progress {

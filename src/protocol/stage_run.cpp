@@ -58,11 +58,13 @@ void controlPlates(Simulation& sim, const AxisGoal& goal, double servoTarget, in
   controlAxis(sim.plates, sim.plateControls, goal, servoTarget, axis, length0, factor);
 }
 
-StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep)
+StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep,
+                   double speedRamp)
     : stage_(stage),
       start_(start),
       last_(start),
       firstStep_(firstStep),
+      speedRamp_(speedRamp),
       shared_(stage.lateralShared && stage.lateral[0].drive != Drive::hold) {
   ramps_[0].start(stage.axial, start.stress[0]);
   if (shared_) {
@@ -85,11 +87,16 @@ void StageRun::control(Simulation& sim, const MacroReference& ref, double factor
   for (int d = 0; d < 3; ++d)
     if (goal(d).drive == Drive::stress && !(shared_ && d == 2))
       ramps_[d].advance(goal(d), factor, dt);
+  // the speed ramp: the fraction of full speed for the coming step, by the time elapsed at
+  // its end (a shortened dt counts from then on)
+  const double elapsed = double(sim.steps() - firstStep_ + 1) * dt;
+  const double speed = speedRamp_ > 0 ? std::min(1.0, elapsed / speedRamp_) : 1.0;
   for (int d = 0; d < 3; ++d) {
     const AxisGoal& g = goal(d);
     // a ratio follows the axial stress measured at the last step
     const double target = g.drive == Drive::ratio ? g.ratio * last_.stress[0] : ramp(d).target;
-    controlPlates(sim, g, target, ref.axes[d], ref.length0[d], factor);
+    controlPlates(sim, g, target, ref.axes[d], ref.length0[d],
+                  g.drive == Drive::strainRate ? factor * speed : factor);
   }
 }
 

@@ -39,7 +39,9 @@ constexpr std::size_t readingBytes = 8 * 8;
 // direction 0 axial, 1 and 2 lateral; a shared lateral goal keeps one ramp, in slot 1
 class StageRun {
  public:
-  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep);
+  // speedRamp [s]: strain-rate goals reach full speed this long after the stage's start
+  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep,
+           double speedRamp = 0);
 
   const AxisGoal& goal(int d) const { return d == 0 ? stage_.axial : stage_.lateral[d - 1]; }
   const Ramp& ramp(int d) const { return ramps_[shared_ && d == 2 ? 1 : d]; }
@@ -62,6 +64,7 @@ class StageRun {
   const Stage& stage_;
   PlateReading start_, last_;
   std::int64_t firstStep_;
+  double speedRamp_;
   // one ramp for the four lateral plates (a shared goal that is not a hold: a held stress
   // is each direction's own)
   bool shared_;

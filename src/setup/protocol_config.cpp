@@ -41,6 +41,8 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
                                  halfOpen(1e-6, 1.0 + 1e-12));
   c.rate_factor_max = r.quantity("rate_factor_max", Dimension::none, c.rate_factor_max, atLeast(1));
   c.max_steps = r.positiveInteger("max_steps", c.max_steps);
+  c.speed_ramp_transits =
+      r.quantity("speed_ramp_transits", Dimension::none, c.speed_ramp_transits, nonNegative());
 
   if (c.type == "path") {
     c.modulus_strain =
@@ -120,7 +122,8 @@ toml::table protocolTable(const ProtocolConfig& c) {
                 {"unbalanced_max", c.unbalanced_max},
                 {"rate_factor_min", c.rate_factor_min},
                 {"rate_factor_max", c.rate_factor_max},
-                {"max_steps", c.max_steps}};
+                {"max_steps", c.max_steps},
+                {"speed_ramp_transits", c.speed_ramp_transits}};
   if (c.type != "hydrostatic" && c.type != "path") {
     t.insert("strain_rate", c.strain_rate);
     t.insert("modulus_strain", c.modulus_strain);

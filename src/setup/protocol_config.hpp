@@ -4,7 +4,8 @@
 //   all:        type, strain_rate ("1 1/s"; tension "0.25 1/s"), modulus_strain (0.001),
 //   stress_tolerance
 //               (0.01), unbalanced_max (0: no rate control), rate_factor_min (0.1),
-//               rate_factor_max (1), max_steps (5,000,000)
+//               rate_factor_max (1), max_steps (5,000,000), speed_ramp_transits (0: the
+//               platens start at full speed)
 //   uniaxial-compression, uniaxial-tension: peak_fraction (0.5), axial_strain_limit
 //               (0.01 / 0.002); tension: held_layer (0: one mean sphere diameter)
 //   hydrostatic: p_max ("650 MPa"), pressure_rate ("100 GPa/s"), unload (false)
@@ -35,6 +36,9 @@ struct ProtocolConfig {
   double unbalanced_max = 0;  // > 0: adapt the loading rates to keep the ratio under it
   double rate_factor_min = 0.1, rate_factor_max = 1.0;
   std::int64_t max_steps = 5'000'000;
+  // a strain-rate goal's speed ramps up from 0 over this many transits of a compression wave
+  // through the sample's axial length at each stage's start (0: full speed at once)
+  double speed_ramp_transits = 0;
   double peak_fraction = 0.5;
   double axial_strain_limit = 0.01;
   double held_layer = 0;  // [m]; 0: one mean sphere diameter

@@ -35,7 +35,7 @@ void readSimulationTable(const toml::table& table, RunConfig& c) {
   TableReader r(table, "simulation");
   c.simulation.timeStepSafety =
       r.quantity("time_step_safety", Dimension::none, c.simulation.timeStepSafety,
-                 halfOpen(1e-3, 1.0 + 1e-12));
+                 halfOpen(1e-3, maxTimeStepSafety + 1e-12));
   c.simulation.densityScaling = r.flag("density_scaling", c.simulation.densityScaling);
   c.recordInterval = r.positiveInteger("record_interval", c.recordInterval);
   c.servo.gain =

@@ -33,6 +33,12 @@
 
 namespace demcrete {
 
+// the largest time_step_safety a config may ask for: the estimate sqrt(m / K) over the summed
+// stiffness is below the central-difference limit by at least sqrt(2) (the highest frequency
+// of a spring network is at most sqrt(2 K / m)), and the measured limit is 2-3 times the
+// estimate (docs/QUASISTATIC.md)
+inline constexpr double maxTimeStepSafety = 2.0;
+
 // the simulation settings of a lab test unless [simulation] says otherwise
 inline SimulationSettings labTestSimulation() {
   SimulationSettings s;

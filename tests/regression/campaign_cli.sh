@@ -80,7 +80,11 @@ for group in "Results: calibration" "Results: prediction" "Results: tests" "cali
   grep -q "$group" "$report" || fail "report lacks '$group'"
 done
 images=$(report_images "$report") || fail "$images"
-[ "$images" -eq 23 ] || fail "report has $images images, 23 expected (sample, limit states, 4 x 5, reference)"
+[ "$images" -eq 25 ] ||
+  fail "report has $images images, 25 expected (sample, limit states, 2 triaxial overlays, 4 x 5, reference)"
+for alt in "triaxial q-eps1" "triaxial p-ev"; do
+  grep -q "alt='$alt'" "$report" || fail "report lacks the overlay '$alt'"
+done
 
 # run again after an interruption: a killed run resumes from its checkpoint, to the same
 # curve; one whose checkpoint belongs to another config starts again, and so does one whose
@@ -108,6 +112,43 @@ cmp -s "$work/hydrostatic.curve" "$work/out/hydrostatic/curve.csv" || fail "hydr
 grep -q 'campaign: triaxial_10 starts again: its checkpoint is of no use (.*curve.csv: cannot open it' \
   "$work/again.log" || fail "triaxial_10: $(grep triaxial_10 "$work/again.log")"
 cmp -s "$work/triaxial.curve" "$work/out/triaxial_10/curve.csv" || fail "triaxial_10: another curve"
+
+# threads follow the free cores: once a and b end, c (still running) is stopped at a
+# checkpoint and goes on with both cores, to the bits of a run on one thread throughout
+{ tiny_pack; cat <<'TOML'; } > "$work/grow.toml"
+[output]
+snapshots = false
+[[test]]
+name = "a"
+[test.protocol]
+type = "hydrostatic"
+p_max = "5 MPa"
+[[test]]
+name = "b"
+[test.protocol]
+type = "hydrostatic"
+p_max = "40 MPa"
+pressure_rate = "20 GPa/s"
+[[test]]
+name = "c"
+[test.protocol]
+type = "triaxial"
+confinement = "10 MPa"
+strain_rate = "0.1 1/s"
+axial_strain_limit = 0.01
+TOML
+"$bin" campaign "$work/grow.toml" --out "$work/grow" --jobs 2 > /dev/null 2> "$work/grow.log" ||
+  fail "campaign grow: $(tail -3 "$work/grow.log")"
+if [ "$(nproc)" -ge 2 ]; then
+  grep -Eq 'campaign: c (goes on from its checkpoint|starts again) on 2 threads' "$work/grow.log" ||
+    fail "c did not get the freed core: $(grep 'campaign: ' "$work/grow.log")"
+  grep -q '"threads_at_end": 2' "$work/grow/campaign.json" || fail "campaign.json: no threads_at_end"
+fi
+OMP_NUM_THREADS=1 "$bin" run "$work/grow/c/config.toml" --out "$work/c_alone" --threads 1 \
+  --no-plot > /dev/null 2>&1 || fail "c alone failed"
+cmp -s "$work/grow/c/curve.csv" "$work/c_alone/curve.csv" || fail "c grown: another curve"
+[ "$(hash_of "$work/grow/c/summary.json")" = "$(hash_of "$work/c_alone/summary.json")" ] ||
+  fail "c grown: another state_hash"
 
 # refused before anything runs: a bad protocol key names the test
 sed 's/^confinement = .*/confinement = "10 mm"/' "$work/c.toml" > "$work/bad.toml"

@@ -38,3 +38,8 @@ report_images() {
   fi
   echo "$images"
 }
+
+# hash_of SUMMARY: the state_hash a summary.json gives
+hash_of() {
+  grep -o '"state_hash": "[0-9a-f]*"' "$1"
+}

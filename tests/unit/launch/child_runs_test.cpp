@@ -2,6 +2,7 @@
 // what it threw passes unchanged, with no child left running or unwaited.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <stdexcept>
@@ -36,6 +37,48 @@ TEST(ChildRuns, ACallbackThatThrowsStopsTheChildrenAndPassesUnchanged) {
   EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1);  // every child waited for
   EXPECT_EQ(errno, ECHILD);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(4));  // stopped
+}
+
+TEST(ChildRuns, OnceNoneWaitsTheFreedCoresGoToARunStillGoing) {
+  // run 0 ends at once; run 1 stops at a SIGTERM as a lab test does (exit status 4) and is
+  // started again on both cores, where it ends; each is told finished once
+  std::vector<ChildRun> runs(2);
+  runs[0].args = {"/bin/sh", "-c", "exit 0"};
+  runs[1].args = {"/bin/sh", "-c", "trap 'exit 4' TERM; sleep 20 & wait"};
+  for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
+  GrowOnFreeCores grow;
+  grow.cores = 2;
+  std::vector<std::pair<std::size_t, int>> restarted, told;
+  grow.restartArgs = [&](std::size_t i, int threads) {
+    restarted.emplace_back(i, threads);
+    return std::vector<std::string>{"/bin/sh", "-c", "exit 0"};
+  };
+  grow.grows = [&](std::size_t i, int threads) { told.emplace_back(i, threads); };
+  std::vector<std::size_t> finished;
+  const auto start = std::chrono::steady_clock::now();
+  runChildren(
+      runs, 2, [](std::size_t) {}, [&](std::size_t i) { finished.push_back(i); }, grow);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));  // not the sleep
+  ASSERT_EQ(restarted.size(), 1u);
+  EXPECT_EQ(restarted[0], std::make_pair(std::size_t(1), 2));
+  EXPECT_EQ(told, restarted);
+  EXPECT_EQ(runs[1].threads, 2);
+  EXPECT_EQ(runs[1].segments, 2);
+  EXPECT_EQ(runs[1].status, 0);
+  EXPECT_EQ(runs[0].segments, 1);
+  std::sort(finished.begin(), finished.end());
+  EXPECT_EQ(finished, (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(ChildRuns, WithoutGrowingARunKeepsItsThreads) {
+  std::vector<ChildRun> runs(2);
+  runs[0].args = {"/bin/sh", "-c", "exit 0"};
+  runs[1].args = {"/bin/sh", "-c", "sleep 0.3"};
+  for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
+  runChildren(
+      runs, 2, [](std::size_t) {}, [](std::size_t) {});
+  EXPECT_EQ(runs[1].segments, 1);
+  EXPECT_EQ(runs[1].status, 0);
 }
 
 }  // namespace
