@@ -42,8 +42,25 @@ SETTINGS = [
     ("rate4_safety1.6_damping0.15", 4, 1.6, {"material": {"damping": 0.15}}),
     ("rate4_density_scaling", 4, 0.8, {"simulation": {"density_scaling": True}}),
     ("rate8_safety1.6_rate_control", 8, 1.6, {"protocol": {"unbalanced_max": 0.01}}),
+    ("safety1.4", 1, 1.4, {}),
+    ("rate2_safety1.4", 2, 1.4, {}),
+    ("rate2_ramp", 2, 0.8, {"protocol": {"speed_ramp_transits": 5}}),
+    ("rate2_safety1.6_ramp", 2, 1.6, {"protocol": {"speed_ramp_transits": 5}}),
     ("rate4_safety1.6_ramp", 4, 1.6, {"protocol": {"speed_ramp_transits": 5}}),
     ("rate8_safety1.6_ramp", 8, 1.6, {"protocol": {"speed_ramp_transits": 5}}),
+    # the slow tests (uniaxial compression, the hydrostatic unloading) at a longer step, and
+    # the reference's own convergence at half its rate
+    ("rate0.25_safety1.6", 0.25, 1.6, {"tests": ["uniaxial_compression", "uniaxial_tension",
+                                                 "hydrostatic_650"]}),
+    ("rate0.25_safety1.2", 0.25, 1.2, {"tests": ["uniaxial_compression", "hydrostatic_650"]}),
+    ("rate0.125", 0.125, 0.8, {"tests": ["uniaxial_compression", "hydrostatic_650"]}),
+    ("rate0.5_safety1.6", 0.5, 1.6, {"tests": ["uniaxial_compression", "hydrostatic_650"]}),
+    # per test: the confirmation on 10,000 spheres (docs/QUASISTATIC.md), where a reference
+    # at 0.25 for the triaxial tests would take hours: today's rates for those (within 0.1 %
+    # of the reference on the quick set), the reference's for the others
+    ("reference_10k", 1, 0.8, {"rate_of": {"uniaxial_compression": 0.25,
+                                           "hydrostatic_650": 0.25}}),
+    ("new_defaults", 2, 1.6, {"rate_of": {"uniaxial_compression": 0.5}}),
 ]
 
 # (test, protocol keys at multiplier 1); tension keeps its rate (it is the rate-sensitive
@@ -91,7 +108,8 @@ def toml_value(v):
     return repr(v)
 
 
-def config_text(sample, material, rate, safety, extra, test):
+def config_text(sample, material, rate, safety, extra, name, test):
+    rate = extra.get("rate_of", {}).get(name, rate)
     protocol = dict(test)
     if protocol.get("strain_rate", 0) is None:
         protocol.pop("strain_rate")  # the preset's own (tension: 0.25 1/s)
@@ -136,23 +154,28 @@ def main():
     a.add_argument("--out", required=True)
     a.add_argument("--only", action="append", default=[])
     a.add_argument("--jobs", type=int, default=2)
+    a.add_argument("--reference", default="reference",
+                   help="the setting the others are compared with (run on every sample)")
     o = a.parse_args()
     out = pathlib.Path(o.out)
     samples = [pathlib.Path(s).resolve() for s in o.sample]
     material = pathlib.Path(o.material).resolve()
     work = []
     for name, rate, safety, extra in SETTINGS:
-        if o.only and name not in o.only and name != "reference":
+        if o.only and name not in o.only and name != o.reference:
             continue
         for k, sample in enumerate(samples):
-            if k > 0 and name != "reference":
+            if k > 0 and name != o.reference:
                 continue
             for test, protocol in TESTS:
+                if "tests" in extra and test not in extra["tests"]:
+                    continue
                 folder = out / name / sample.stem / test
                 work.append(((name, sample.stem, test), folder,
-                             config_text(sample, material, rate, safety, extra, protocol)))
+                             config_text(sample, material, rate, safety, extra, test,
+                                         protocol)))
     # the longest first (the reference's triaxial tests), for a short tail
-    work.sort(key=lambda w: (w[0][0] != "reference", "triaxial" not in w[0][2]))
+    work.sort(key=lambda w: (w[0][0] != o.reference, "triaxial" not in w[0][2]))
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=o.jobs) as pool:
         futures = {pool.submit(run_one, o.demcrete, f, t): key for key, f, t in work}
@@ -166,7 +189,7 @@ def main():
     (out / "study.json").write_text(json.dumps(
         {n: {st: {t: s for t, s in tests.items()} for st, tests in v.items()}
          for n, v in table.items()}))
-    print_table(table, samples[0].stem, [s.stem for s in samples])
+    print_table(table, samples[0].stem, [s.stem for s in samples], o.reference)
 
 
 def quantity(summaries, test, f):
@@ -179,8 +202,8 @@ def quantity(summaries, test, f):
         return float("nan")
 
 
-def print_table(table, first, stems):
-    ref = table["reference"]
+def print_table(table, first, stems, reference="reference"):
+    ref = table[reference]
     scatter = {}
     for label, test, f in QUANTITIES:
         values = [quantity(ref[st], test, f) for st in stems if st in ref]
@@ -196,19 +219,24 @@ def print_table(table, first, stems):
         wall = sum(s.get("wall_s", 0) for s in runs.values())
         cells, worst, ok = [], 0.0, True
         for label, test, f in QUANTITIES:
+            if test not in runs:  # a setting of some tests only
+                cells.append("")
+                continue
             v = quantity(runs, test, f)
             r = quantity(ref[first], test, f)
             dev = (v - r) / abs(r) if r else float("nan")
-            if name == "reference":
+            if name == reference:
                 cells.append(f"{v:.4g}")
                 continue
-            within = abs(dev) <= 0.01 and abs(v - r) <= 0.5 * scatter[label]
+            # one sample: no seed scatter here, the 1 % alone
+            half = 0.5 * scatter[label]
+            within = abs(dev) <= 0.01 and (half != half or abs(v - r) <= half)
             ok = ok and within
             worst = max(worst, abs(dev)) if dev == dev else float("inf")
             cells.append(f"{100 * dev:+.2f}%" + ("" if within else " x"))
-        verdict = "reference" if name == "reference" else ("pass" if ok else "fail")
+        verdict = "pass" if ok else "fail"
         print(f"| {name} | {steps} | {wall:.0f} | " + " | ".join(cells) +
-              f" | {100 * worst:.2f}% | {verdict} |" if name != "reference" else
+              f" | {100 * worst:.2f}% | {verdict} |" if name != reference else
               f"| {name} | {steps} | {wall:.0f} | " + " | ".join(cells) + " | | reference |")
     print()
     print("| seed scatter (max - min over " + ", ".join(stems) + ") | | | " +

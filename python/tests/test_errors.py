@@ -54,7 +54,7 @@ def test_any_true_value_stops_the_run(tiny_sim):
 
 def test_a_blow_up_in_step_is_a_simulation_error(tiny_sim):
     velocities = np.zeros((len(tiny_sim), 3))
-    velocities[7] = [0, 1e5, 0]  # a sphere far faster than a step may move it
+    velocities[7] = [0, 1e7, 0]  # a sphere far faster than a step may move it, or links hold
     tiny_sim.set_velocities(velocities)
     with pytest.raises(demcrete.SimulationError, match="blow-up at step 200: sphere"):
         tiny_sim.step(1000)

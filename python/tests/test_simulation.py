@@ -158,7 +158,8 @@ def test_snapshots_as_a_run_writes_them(tiny_sim, tmp_path):
 
 def test_properties(tiny_sim, tiny_sample):
     assert len(tiny_sim) == 300 and tiny_sim.steps == 0 and tiny_sim.time == 0
-    assert tiny_sim.dt > 0 and tiny_sim.critical_dt > tiny_sim.dt
+    # the lab tests' step: time_step_safety 1.6 x the estimate (docs/QUASISTATIC.md)
+    assert tiny_sim.dt > 0 and tiny_sim.dt == pytest.approx(1.6 * tiny_sim.critical_dt, rel=1e-12)
     assert tiny_sim.interaction_range == tiny_sample.measure()["interaction_range"]
     gamma = demcrete.Simulation(tiny_sample, demcrete.Material(interaction_range=1.7))
     assert gamma.interaction_range == 1.7 and gamma.n_links > tiny_sim.n_links

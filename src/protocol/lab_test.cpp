@@ -129,11 +129,8 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   settings.recordInterval = c.recordInterval;
   settings.interiorMargin = c.interiorMargin * rMax;
   settings.heldLayer = c.protocol.held_layer > 0 ? c.protocol.held_layer : 2 * meanRadius(sample);
-  const Vec3 size = sample.box.size();
   settings.speedRamp =
-      c.protocol.speed_ramp_transits * waveTransitTime(material, sim.loadingAxis() == 0   ? size.x
-                                                                 : sim.loadingAxis() == 1 ? size.y
-                                                                                          : size.z);
+      speedRampOf(c.protocol.speed_ramp_transits, material, sample.box, sim.loadingAxis());
 
   // snapshots go straight to DIR as the test runs (each file atomically)
   const SliceSettings slice = sliceOf(c, sample, rMax);

@@ -9,6 +9,12 @@ double waveTransitTime(const Material& material, double length) {
   return length / std::sqrt(material.young / material.density);
 }
 
+double speedRampOf(double transits, const Material& material, const Box& box, int loadingAxis) {
+  const Vec3 size = box.size();
+  const double length = loadingAxis == 0 ? size.x : (loadingAxis == 1 ? size.y : size.z);
+  return transits * waveTransitTime(material, length);
+}
+
 std::vector<std::optional<double>> stageInertialNumbers(const RunLog& log, double diameter,
                                                         double density) {
   std::vector<std::optional<double>> numbers;

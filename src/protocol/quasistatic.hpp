@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/material.hpp"
+#include "model/sample.hpp"
 #include "protocol/runner.hpp"
 
 namespace demcrete {
@@ -13,6 +14,10 @@ namespace demcrete {
 // length / sqrt(young / density): a compression wave's transit through `length` [m] at the
 // speed of the local modulus (the sample's own wave is slower by about sqrt(E_macro / young))
 double waveTransitTime(const Material& material, double length);
+
+// the time over which strain-rate goals come up to speed (RunSettings::speedRamp):
+// `transits` wave transits through the box along the loading axis (0, 1, 2 for x, y, z)
+double speedRampOf(double transits, const Material& material, const Box& box, int loadingAxis);
 
 // each stage's inertial number: its fastest direction's mean strain rate (the largest
 // |strain increment| over the stage's time), the mean sphere diameter `diameter` [m], the

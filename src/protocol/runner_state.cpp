@@ -171,7 +171,8 @@ void ProtocolRunner::readState(SectionReader& in) {
           fmt::format("stage \"{}\" under way from row {} and step {}; the log has {} rows, the "
                       "simulation is at step {}",
                       stageLog_.name, stageLog_.firstRow, stageLog_.firstStep, rows, sim_.steps()));
-    run_ = std::make_unique<StageRun>(protocol_.stages[stage_], PlateReading{}, 0);
+    run_ = std::make_unique<StageRun>(protocol_.stages[stage_], PlateReading{}, 0,
+                                      settings_.speedRamp);
     run_->read(r);
   }
   r.finish();

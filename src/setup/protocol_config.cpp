@@ -13,8 +13,15 @@ namespace {
 const std::vector<std::string> protocolTypes = {"uniaxial-compression", "uniaxial-tension",
                                                 "hydrostatic", "triaxial", "path"};
 
-// tension peaks early: sigma_t changes by 0.3 % from 0.5 to 0.25 1/s (docs/PROTOCOLS.md)
+// the presets' loading rates unless given: the fastest that keep every result of the
+// convergence study within 1 % of a run at a quarter of today's rates and within half the
+// seed scatter (docs/QUASISTATIC.md). The uniaxial tests peak early and their strengths
+// are rate-sensitive (sigma_c +3 % at 1 1/s, +0.8 % at 0.5): compression 0.5 1/s, tension
+// 0.25 1/s; the triaxial tests and the hydrostatic loading take 2 1/s and 200 GPa/s.
 constexpr double tensionStrainRate = 0.25;
+constexpr double compressionStrainRate = 0.5;
+constexpr double triaxialStrainRate = 2.0;
+constexpr double presetPressureRate = 200e9;
 
 bool uniaxial(const ProtocolConfig& c) { return c.type.rfind("uniaxial", 0) == 0; }
 
@@ -60,7 +67,9 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
     return c;
   }
   if (c.type != "hydrostatic") {
-    const double rate = c.type == "uniaxial-tension" ? tensionStrainRate : c.strain_rate;
+    const double rate = c.type == "uniaxial-tension"       ? tensionStrainRate
+                        : c.type == "uniaxial-compression" ? compressionStrainRate
+                                                           : triaxialStrainRate;
     c.strain_rate = r.quantity("strain_rate", Dimension::rate, rate, positive());
     c.modulus_strain =
         r.quantity("modulus_strain", Dimension::none, c.modulus_strain, halfOpen(1e-6, 0.1));
@@ -75,13 +84,13 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
   if (c.type == "hydrostatic") {
     c.p_max = r.quantity("p_max", Dimension::stress, c.p_max, positive());
     c.pressure_rate =
-        r.quantity("pressure_rate", Dimension::stressRate, c.pressure_rate, positive());
+        r.quantity("pressure_rate", Dimension::stressRate, presetPressureRate, positive());
     c.unload = r.flag("unload", c.unload);
   }
   if (c.type == "triaxial") {
     c.confinement = r.requiredQuantity("confinement", Dimension::stress, nonNegative());
     c.pressure_rate =
-        r.quantity("pressure_rate", Dimension::stressRate, c.pressure_rate, positive());
+        r.quantity("pressure_rate", Dimension::stressRate, presetPressureRate, positive());
     c.loading = r.choice("loading", c.loading, {"strain", "stress"});
     if (c.loading == "stress")
       c.axial_stress_rate =

@@ -33,16 +33,12 @@
 
 namespace demcrete {
 
-// the largest time_step_safety a config may ask for: the estimate sqrt(m / K) over the summed
-// stiffness is below the central-difference limit by at least sqrt(2) (the highest frequency
-// of a spring network is at most sqrt(2 K / m)), and the measured limit is 2-3 times the
-// estimate (docs/QUASISTATIC.md)
-inline constexpr double maxTimeStepSafety = 2.0;
-
 // the simulation settings of a lab test unless [simulation] says otherwise
+// (1.6: the fastest step that keeps every result of the convergence study within 1 % of
+// 0.8's, docs/QUASISTATIC.md)
 inline SimulationSettings labTestSimulation() {
   SimulationSettings s;
-  s.timeStepSafety = 0.8;
+  s.timeStepSafety = 1.6;
   return s;
 }
 

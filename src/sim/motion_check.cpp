@@ -43,18 +43,20 @@ std::optional<std::string> checkMotion(const Simulation& sim) {
                          blowUpSkinFraction, sim.detection().skin());
   }
   if (what.empty()) return std::nullopt;
+  // above the largest safety a step may take on the estimate now (links stiffened faster
+  // than the step was shortened), the step is to blame; within it, the loading
   const double critical = criticalNow(sim);
   const std::string cause =
-      dt > critical
+      dt > maxTimeStepSafety * critical
           ? fmt::format(
-                "the time step (dt {:.3g} s is above the critical step estimated now, {:.3g} s: "
-                "lower [simulation] time_step_safety)",
-                dt, critical)
+                "the time step (dt {:.3g} s is above {:g} x the critical step estimated now, "
+                "{:.3g} s: lower [simulation] time_step_safety)",
+                dt, maxTimeStepSafety, critical)
           : fmt::format(
-                "the loading rate (dt {:.3g} s is within the critical step estimated now, "
-                "{:.3g} s: lower the protocol's strain_rate or stress_rate, or set "
+                "the loading rate (dt {:.3g} s is within {:g} x the critical step estimated "
+                "now, {:.3g} s: lower the protocol's strain_rate or stress_rate, or set "
                 "unbalanced_max)",
-                dt, critical);
+                dt, maxTimeStepSafety, critical);
   return fmt::format("blow-up at step {}: sphere {} (sample index {}) {}; likely cause: {}",
                      sim.steps(), sphere, p.sampleIndex[sphere], what, cause);
 }

@@ -53,6 +53,7 @@ class Simulation {
   int loadingAxis() const { return loadingAxis_; }  // of the last addBoxPlates
   double timeStep() const { return dt_; }
   double criticalTimeStep() const { return criticalTimeStep_; }
+  double timeStepSafety() const { return safety_; }  // dt = safety x the critical estimate
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   const DensityScaling& densityScaling() const { return scaling_; }

@@ -9,6 +9,7 @@
 
 #include "core/hash.hpp"
 #include "lab_test_fixture.hpp"
+#include "protocol/quasistatic.hpp"
 #include "protocol/run_checkpoint.hpp"
 #include "protocol/run_outputs.hpp"
 #include "setup/protocol_config.hpp"
@@ -32,6 +33,7 @@ class LabInMemory {
     settings_.recordInterval = recordInterval;
     settings_.interiorMargin = 2 * rMax;
     settings_.heldLayer = 2 * rMax;
+    settings_.speedRamp = speedRampOf(config.speed_ramp_transits, m, sample.box, 1);
     runner_ = std::make_unique<ProtocolRunner>(sim_, protocol_, settings_);
   }
 
@@ -114,6 +116,12 @@ inline ProtocolConfig triaxialTest() {
 }
 inline ProtocolConfig tensionTest() {
   return protocolFromToml("[protocol]\ntype = \"uniaxial-tension\"\nstrain_rate = \"2 1/s\"\n");
+}
+// uniaxial compression whose platens come up to speed over 40 wave transits
+inline ProtocolConfig rampedCompressionTest() {
+  return protocolFromToml(
+      "[protocol]\ntype = \"uniaxial-compression\"\nstrain_rate = \"4 1/s\"\n"
+      "axial_strain_limit = 0.0015\nspeed_ramp_transits = 40\n");
 }
 inline ProtocolConfig compactionTest() {
   return protocolFromToml(

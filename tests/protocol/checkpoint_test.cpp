@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -146,6 +147,20 @@ TEST(SplitRuns, CompactionWithUnloadingNextToTheStageChangeAndTheFirstRebuild) {
   expectSameAsWhole(whole, compactionTest(), Material{}, {whole.steps / 2});
   expectSplitsAround(whole, compactionTest(), Material{}, whole.stageChanges);
   expectSplitsAround(whole, compactionTest(), Material{}, {whole.firstRebuild});
+}
+
+TEST(SplitRuns, InsideAndAtTheEndOfTheSpeedRamp) {
+  const Whole whole = runWhole(rampedCompressionTest(), Material{});
+  // the ramp's end: 40 transits of the 40 mm box at sqrt(young / density)
+  const Material m;
+  const double ramp = 40 * 0.04 / std::sqrt(m.young / m.density);
+  LabInMemory probe(rampedCompressionTest(), m, tinyPack());
+  const auto rampSteps = std::int64_t(ramp / probe.sim().timeStep());
+  std::printf("ramped compression: %lld steps, ramp over %lld\n", (long long)whole.steps,
+              (long long)rampSteps);
+  ASSERT_LT(rampSteps, whole.steps);
+  expectSameAsWhole(whole, rampedCompressionTest(), m, {rampSteps / 3});
+  expectSplitsAround(whole, rampedCompressionTest(), m, {rampSteps});
 }
 
 TEST(SplitRuns, WrittenOnOneThreadResumedOnTwo) {

@@ -39,7 +39,7 @@ TEST(SpeedRamp, ThePlatensSpeedRisesLinearlyToFullSpeedThenStays) {
     sim.step();
   }
   // without a ramp: full speed at once
-  StageRun at_once(stage, readPlates(sim, ref), sim.steps());
+  StageRun at_once(stage, readPlates(sim, ref), sim.steps(), 0.0);
   at_once.control(sim, ref, 1.0);
   EXPECT_DOUBLE_EQ(sim.plateControls[2].target, full);
 }

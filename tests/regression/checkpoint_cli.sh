@@ -26,6 +26,7 @@ export OMP_NUM_THREADS=1
 type = "uniaxial-tension"
 strain_rate = "2 1/s"
 [simulation]
+time_step_safety = 0.8   # the splits and kills below are placed for its step count
 record_interval = 20
 [output]
 snapshot_interval = 500
@@ -38,6 +39,7 @@ p_max = "650 MPa"
 pressure_rate = "800 GPa/s"
 unload = true
 [simulation]
+time_step_safety = 0.8
 record_interval = 50
 [output]
 snapshot_interval = 4000

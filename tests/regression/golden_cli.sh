@@ -3,7 +3,9 @@
 # writes the very curve.csv (sha256) that the code before loading paths wrote (commit
 # 25f0f38, the gcc release build), and so does its stage list written out as a path
 # (config.resolved.toml). A change that moves any bit of a preset's run fails here;
-# when a change means to (a new default, a new law), make new values and say why.
+# when a change means to (a new default, a new law), make new values and say why. The
+# configs give the settings of 25f0f38's defaults that changed since (time_step_safety 0.8,
+# pressure_rate 100 GPa/s: docs/QUASISTATIC.md), so that they still mean that code's runs.
 set -u
 bin=$1
 root=$2
@@ -20,11 +22,11 @@ declare -A protocol=(
   [compression]='type = "uniaxial-compression"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0005'
   [tension]='type = "uniaxial-tension"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0003'
   [hydrostatic]='type = "hydrostatic"\np_max = "30 MPa"\npressure_rate = "300 GPa/s"\nunload = true'
-  [triaxial]='type = "triaxial"\nconfinement = "10 MPa"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0005\npeak_fraction = 0.9\nunload = true'
-  [triaxial_stress]='type = "triaxial"\nconfinement = "5 MPa"\nloading = "stress"\naxial_strain_limit = 0.0003'
+  [triaxial]='type = "triaxial"\nconfinement = "10 MPa"\npressure_rate = "100 GPa/s"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0005\npeak_fraction = 0.9\nunload = true'
+  [triaxial_stress]='type = "triaxial"\nconfinement = "5 MPa"\npressure_rate = "100 GPa/s"\nloading = "stress"\nstrain_rate = "1 1/s"\naxial_strain_limit = 0.0003'
 )
 for test in compression tension hydrostatic triaxial triaxial_stress; do
-  { tiny_pack; printf '[simulation]\nrecord_interval = 20\n[output]\nsnapshots = false\n[protocol]\n'
+  { tiny_pack; printf '[simulation]\ntime_step_safety = 0.8\nrecord_interval = 20\n[output]\nsnapshots = false\n[protocol]\n'
     printf "${protocol[$test]}\n"; } > "$work/$test.toml"
   "$bin" run "$work/$test.toml" --out "$work/$test" --threads 1 --no-plot > /dev/null 2>&1 ||
     fail "$test did not run"
