@@ -7,10 +7,11 @@
 
 namespace demcrete {
 
-// the largest safety factor on the critical step estimate (sim/time_step.hpp) that a step may take: the estimate
-// sqrt(m / K) over the summed stiffness lies under the central-difference limit by at least
-// sqrt(2) (the highest frequency of a spring network is at most sqrt(2 K / m)), and the
-// measured limit is 2-3 times the estimate (docs/QUASISTATIC.md)
+// the largest safety factor on the critical step estimate (sim/time_step.hpp) that a step
+// may take: the estimate sqrt(m / K) over the summed stiffness lies under the
+// central-difference limit by at least sqrt(2) (the highest frequency of a spring network is
+// at most sqrt(2 K / m)), and the measured limit is 2-3 times the estimate
+// (docs/QUASISTATIC.md)
 inline constexpr double maxTimeStepSafety = 2.0;
 
 struct SimulationSettings {

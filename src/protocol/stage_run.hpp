@@ -41,8 +41,7 @@ class StageRun {
  public:
   // speedRamp [s]: strain-rate goals reach full speed this long after the stage's start
   // (from the run's settings, not saved: a restored stage must be given the same)
-  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep,
-           double speedRamp);
+  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep, double speedRamp);
 
   const AxisGoal& goal(int d) const { return d == 0 ? stage_.axial : stage_.lateral[d - 1]; }
   const Ramp& ramp(int d) const { return ramps_[shared_ && d == 2 ? 1 : d]; }
