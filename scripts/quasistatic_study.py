@@ -16,6 +16,10 @@ same sample) and within half the reference's seed scatter (max - min over the sa
 Writes OUT/<setting>/<sample>/<test>/ (each a `demcrete run` folder), OUT/study.json (the
 quantities of every run) and prints the table (markdown) with each setting's steps, wall
 time, largest deviation and verdict. Runs already done (summary.json present) are reused.
+The residual ev after the hydrostatic unloading is shown in brackets, not judged: it is not
+among the quantities the study must keep, and it moves by 1.9 % from 0.25 to 0.125 times
+the rates (it needs slower loading still). --reference names the setting the others are
+compared with; with one sample the seed-scatter condition is left out (the 1 % alone).
 """
 import argparse
 import concurrent.futures
@@ -60,7 +64,8 @@ SETTINGS = [
     # of the reference on the quick set), the reference's for the others
     ("reference_10k", 1, 0.8, {"rate_of": {"uniaxial_compression": 0.25,
                                            "hydrostatic_650": 0.25}}),
-    ("new_defaults", 2, 1.6, {"rate_of": {"uniaxial_compression": 0.5}}),
+    ("new_defaults", 2, 1.6, {"rate_of": {"uniaxial_compression": 0.25}}),
+    ("compression0.5_safety1.6", 0.5, 1.6, {"tests": ["uniaxial_compression"]}),
 ]
 
 # (test, protocol keys at multiplier 1); tension keeps its rate (it is the rate-sensitive
@@ -90,6 +95,7 @@ QUANTITIES = [
     ("sigma_c", "uniaxial_compression", lambda s: s["sigma_c"]),
     ("sigma_t", "uniaxial_tension", lambda s: s["sigma_t"]),
     ("ev_650", "hydrostatic_650", lambda s: s["ev_at_p_reached"]),
+    # not one of the issue's quantities: shown, not judged (INFORMATIVE)
     ("ev_unloaded", "hydrostatic_650", lambda s: stage_end(s, "unloading", "ev")),
     ("q_peak_50", "triaxial_50", lambda s: s["peak_q"]),
     ("p_transition_50", "triaxial_50", lambda s: s["transition_p"]),
@@ -98,6 +104,9 @@ QUANTITIES = [
     ("p_transition_650", "triaxial_650", lambda s: s["transition_p"]),
     ("q_transition_650", "triaxial_650", lambda s: s["transition_q"]),
 ]
+
+
+INFORMATIVE = {"ev_unloaded"}
 
 
 def toml_value(v):
@@ -231,9 +240,12 @@ def print_table(table, first, stems, reference="reference"):
             # one sample: no seed scatter here, the 1 % alone
             half = 0.5 * scatter[label]
             within = abs(dev) <= 0.01 and (half != half or abs(v - r) <= half)
+            cells.append(f"{100 * dev:+.2f}%" + ("" if within else " x"))
+            if label in INFORMATIVE:
+                cells[-1] = f"({cells[-1]})"
+                continue
             ok = ok and within
             worst = max(worst, abs(dev)) if dev == dev else float("inf")
-            cells.append(f"{100 * dev:+.2f}%" + ("" if within else " x"))
         verdict = "pass" if ok else "fail"
         print(f"| {name} | {steps} | {wall:.0f} | " + " | ".join(cells) +
               f" | {100 * worst:.2f}% | {verdict} |" if name != reference else

@@ -16,10 +16,10 @@ const std::vector<std::string> protocolTypes = {"uniaxial-compression", "uniaxia
 // the presets' loading rates unless given: the fastest that keep every result of the
 // convergence study within 1 % of a run at a quarter of today's rates and within half the
 // seed scatter (docs/QUASISTATIC.md). The uniaxial tests peak early and their strengths
-// are rate-sensitive (sigma_c +3 % at 1 1/s, +0.8 % at 0.5): compression 0.5 1/s, tension
-// 0.25 1/s; the triaxial tests and the hydrostatic loading take 2 1/s and 200 GPa/s.
+// are rate-sensitive (sigma_c +3 % at 1 1/s; on 10,000 spheres +1.7 % at 0.5, +0.4 % at
+// 0.25): 0.25 1/s; the triaxial tests and the hydrostatic loading take 2 1/s and 200 GPa/s.
 constexpr double tensionStrainRate = 0.25;
-constexpr double compressionStrainRate = 0.5;
+constexpr double compressionStrainRate = 0.25;
 constexpr double triaxialStrainRate = 2.0;
 constexpr double presetPressureRate = 200e9;
 
