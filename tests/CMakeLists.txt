@@ -69,6 +69,10 @@ endfunction()
 add_test(NAME architecture.floors COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/floors_check.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(architecture.floors PROPERTIES LABELS unit)
+# the paper's findings read off a synthetic campaign folder with hand-known answers
+add_test(NAME scripts.paper_findings COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/regression/paper_findings_test.py)
+set_tests_properties(scripts.paper_findings PROPERTIES LABELS unit)
 foreach(name law pack bench run paths)
   demcrete_cli_test(${name})
 endforeach()
