@@ -11,7 +11,8 @@ Usage:
 
 CAMPAIGN_DIR holds campaign.json and a folder per test (summary.json, curve.csv,
 snapshots/). Each --run adds a `demcrete run` folder under NAME: `linear_hydrostatic` is
-the linear-law run of finding 2, triaxial runs (triaxial_5kPa=...) join the confinement
+the linear-law run of finding 2, `triaxial_650_unload` a triaxial test with unload = true
+(finding 11: the links its unloading breaks), triaxial runs (triaxial_5kPa=...) join the confinement
 tables. --window: the tangents' half-window in rows (default: a 40th of the rows).
 Prints a summary, writes CAMPAIGN_DIR/findings.json (atomically) and PNG figures in
 CAMPAIGN_DIR/findings/. A finding whose tests are missing is skipped with a message
@@ -200,8 +201,14 @@ def nonaffine_displacement(t):
     run = t.triaxial[-1]
     if "hydrostatic" not in set(run["curve"]["stage"]):
         raise Skip(f"{run['name']}: no hydrostatic stage")
-    before = read_vtp(snapshot(run, "spheres", "hydrostatic"))
-    after = read_vtp(snapshot(run, "spheres", loading_stage(run)))
+    return nonaffine(run, "hydrostatic", loading_stage(run))
+
+
+def nonaffine(run, first, last):
+    """The displacement increment from the end of stage `first` to the end of `last`, less
+    its affine fit, in the central z slice (finding 8 and 11)."""
+    before = read_vtp(snapshot(run, "spheres", first))
+    after = read_vtp(snapshot(run, "spheres", last))
     common, jb, ja = np.intersect1d(before["sample_index"], after["sample_index"],
                                     return_indices=True)
     x, radius = before["points"][jb], before["radius"][jb]
@@ -220,6 +227,43 @@ def nonaffine_displacement(t):
             "orientation_anisotropy": (vals[1] - vals[0]) / (vals[1] + vals[0]),
             "nonaffine_over_total_rms": np.sqrt((na ** 2).sum() / (du ** 2).sum()),
             "_field": (x[inside], u)}
+
+
+def unloading_cracks(t):
+    """11. (--run triaxial_650_unload=DIR) The links intact at the deviatoric stage's end
+    and broken or gone at the end of the unloading: their direction against the axis
+    (<cos^2> 1/3: isotropic, 1: along it) beside that of every intact link; and the
+    non-affine displacement increment of the unloading in the central slice."""
+    run = t.unload
+    if run is None:
+        raise Skip("no --run triaxial_650_unload=DIR")
+    stages = list(dict.fromkeys(run["curve"]["stage"]))
+    deviatoric, last = loading_stage(run), stages[-1]
+    if last == deviatoric:
+        raise Skip(f"{run['name']}: no unloading stage")
+
+    def intact(stage):
+        v = read_vtp(snapshot(run, "interactions", stage))
+        index = read_vtp(snapshot(run, "spheres", stage))["sample_index"].astype(np.int64)
+        keep = (v["link"] == 1) & (v["state"] < BROKEN)
+        a, b = index[v["lines"][keep, 0]], index[v["lines"][keep, 1]]
+        d = v["points"][v["lines"][keep, 1]] - v["points"][v["lines"][keep, 0]]
+        key = np.minimum(a, b) * (index.max() + 1) + np.maximum(a, b)
+        return key, (d[:, 1] / np.linalg.norm(d, axis=1)) ** 2
+
+    before, cos2 = intact(deviatoric)
+    after, _ = intact(last)
+    broke = ~np.isin(before, after)
+    if not broke.any():
+        raise Skip(f"{run['name']}: no link broke while unloading")
+    near = cos2 >= np.cos(np.radians(30)) ** 2  # within 30 degrees of the axis
+    field = nonaffine(run, deviatoric, last)
+    return {"test": run["name"], "confinement": run["confinement"], "stages": [deviatoric, last],
+            "n_intact_before": int(before.size), "n_broken_by_unloading": int(broke.sum()),
+            "cos2_y_broken": float(cos2[broke].mean()), "cos2_y_intact": float(cos2.mean()),
+            "share_near_axis_broken": float(near[broke].mean()),
+            "share_near_axis_intact": float(near.mean()),
+            "nonaffine": {k: v for k, v in field.items() if k not in ("test", "confinement")}}
 
 
 def peaks(t):
@@ -247,7 +291,7 @@ def uniaxial_broken(t):
 
 FINDINGS = [hydrostatic, linear_hydrostatic, tension_vs_confinement, broken_vs_confinement,
             plateau, transitions, fabric_highest_confinement, nonaffine_displacement, peaks,
-            uniaxial_broken]
+            uniaxial_broken, unloading_cracks]
 
 
 # ---------------------------------------------------------------- figures
@@ -383,14 +427,15 @@ def main(argv=None):
             parser.error(f"--run {spec}: expected NAME=RUN_DIR")
         runs[name] = load_run(name, folder, "extra")
     linear = runs.pop("linear_hydrostatic", None)
+    unload = runs.pop("triaxial_650_unload", None)
     every = sorted((r for r in runs.values() if r), key=lambda r: r["confinement"])
-    t = argparse.Namespace(every=every, linear=linear, window=args.window,
+    t = argparse.Namespace(every=every, linear=linear, unload=unload, window=args.window,
                            triaxial=[r for r in every if r["protocol"] == "triaxial"],
                            loaded=[r for r in every if r["protocol"] in
                                    ("triaxial", "uniaxial-compression")])
     findings = {"campaign_dir": os.path.abspath(top),
                 "tests": [{k: r[k] for k in ("name", "protocol", "status", "confinement")}
-                          for r in every + [linear] if r]}
+                          for r in every + [linear, unload] if r]}
     print(f"paper findings for {top} (SI units: Pa, strains as fractions)")
     for finding in FINDINGS:
         try:
