@@ -248,21 +248,25 @@ def unloading_cracks(t):
         keep = (v["link"] == 1) & (v["state"] < BROKEN)
         a, b = index[v["lines"][keep, 0]], index[v["lines"][keep, 1]]
         d = v["points"][v["lines"][keep, 1]] - v["points"][v["lines"][keep, 0]]
-        key = np.minimum(a, b) * (index.max() + 1) + np.maximum(a, b)
+        key = np.minimum(a, b) * (1 << 32) + np.maximum(a, b)  # the same in every snapshot
         return key, (d[:, 1] / np.linalg.norm(d, axis=1)) ** 2
 
-    before, cos2 = intact(deviatoric)
-    after, _ = intact(last)
-    broke = ~np.isin(before, after)
-    if not broke.any():
-        raise Skip(f"{run['name']}: no link broke while unloading")
-    near = cos2 >= np.cos(np.radians(30)) ** 2  # within 30 degrees of the axis
+    # each unloading stage apart (the axial stress back to the confinement first, then all)
+    steps = []
+    later = stages[stages.index(deviatoric):]
+    for first, then in zip(later, later[1:]):
+        before, cos2 = intact(first)
+        broke = ~np.isin(before, intact(then)[0])
+        near = cos2 >= np.cos(np.radians(30)) ** 2  # within 30 degrees of the axis
+        steps.append({"from": first, "to": then, "n_intact_before": int(before.size),
+                      "n_broken": int(broke.sum()),
+                      "cos2_y_broken": float(cos2[broke].mean()) if broke.any() else None,
+                      "cos2_y_intact": float(cos2.mean()),
+                      "share_near_axis_broken": float(near[broke].mean()) if broke.any() else None,
+                      "share_near_axis_intact": float(near.mean())})
     field = nonaffine(run, deviatoric, last)
-    return {"test": run["name"], "confinement": run["confinement"], "stages": [deviatoric, last],
-            "n_intact_before": int(before.size), "n_broken_by_unloading": int(broke.sum()),
-            "cos2_y_broken": float(cos2[broke].mean()), "cos2_y_intact": float(cos2.mean()),
-            "share_near_axis_broken": float(near[broke].mean()),
-            "share_near_axis_intact": float(near.mean()),
+    return {"test": run["name"], "confinement": run["confinement"], "stages": steps,
+            "n_broken_by_unloading": sum(s["n_broken"] for s in steps),
             "nonaffine": {k: v for k, v in field.items() if k not in ("test", "confinement")}}
 
 

@@ -140,13 +140,15 @@ def limit_state_figure(tests, root):
     return figure_uri(fig)
 
 
-def stage_start_step(s, name):
-    """The step at which the stage `name` of a summary starts (the previous stage's end)."""
+def stage_steps(s, name):
+    """The steps at which the stage `name` of a summary starts (the previous stage's end)
+    and ends, or None."""
     start = 0
     for st in s.get("stages", []):
+        end = st.get("end", {}).get("step", start)
         if st["name"] == name:
-            return start
-        start = st.get("end", {}).get("step", start)
+            return start, end
+        start = end
     return None
 
 
@@ -163,8 +165,8 @@ def triaxial_figures(tests, root):
         s = t["summary"]
         curve = read_csv(os.path.join(root, t["folder"], "curve.csv"))
         label = f"{t['name']} ({s.get('confinement', 0) / 1e6:g} MPa)"
-        start = stage_start_step(s, "deviatoric")
-        rows = curve["step"] >= (start if start is not None else 0)
+        span = stage_steps(s, "deviatoric") or (0, curve["step"][-1])
+        rows = (curve["step"] >= span[0]) & (curve["step"] <= span[1])  # not the unloading
         eps1 = curve["eps1"][rows] - curve["eps1"][rows][0]
         ax_q.plot(100 * eps1, curve["q"][rows] / 1e6, color=f"C{k % 10}", label=label)
         ax_p.plot(100 * curve["ev"], curve["p"] / 1e6, color=f"C{k % 10}", label=label)

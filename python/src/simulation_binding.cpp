@@ -99,7 +99,7 @@ the sample (the spheres are stored in Morton order).)")
 Simulation(sample, material=None, settings=None, *, mean_links=12, plates=True): built as
 `demcrete run` builds a lab test: gamma solved for mean_links unless the material gives
 interaction_range, the six plates at the sample's box (fixed until controlled), and
-`settings` the [simulation] table (time_step_safety 0.8, density_scaling, servo_gain,
+`settings` the [simulation] table (time_step_safety 1.6, density_scaling, servo_gain,
 servo_max_speed, interior_margin; record_interval: run's default `every`). The same
 controls and steps as a loading path give the same bits as `demcrete run`.)")
       .def(py::init([](const PySample& sample, py::handle material, py::handle settings,

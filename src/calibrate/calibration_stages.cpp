@@ -30,32 +30,31 @@ std::optional<double> number(const nlohmann::json& j, const char* key) {
 
 }  // namespace
 
+// every test loads at its preset's default rates (docs/QUASISTATIC.md: the fastest that keep
+// E, nu, the strengths, the peaks and transitions within 1 % of quasi-static), so that the
+// calibrated parameters give their targets in a lab test or campaign at those defaults
 toml::table testProtocol(const std::string& test, const CalibrationConfig& c) {
   toml::table p;
   if (test == "elastic") {
     p = toml::table{{"type", "uniaxial-compression"},
-                    {"strain_rate", 1.0},
                     {"modulus_strain", modulusStrain},
                     {"axial_strain_limit", elasticLength * modulusStrain}};
   } else if (test == "compression") {
     p = toml::table{{"type", "uniaxial-compression"},
-                    {"strain_rate", 1.0},
                     {"peak_fraction", 0.8},
                     {"axial_strain_limit", 0.02}};
   } else if (test == "tension") {
-    p = toml::table{{"type", "uniaxial-tension"}, {"strain_rate", 0.25}, {"peak_fraction", 0.8}};
+    p = toml::table{{"type", "uniaxial-tension"}, {"peak_fraction", 0.8}};
   } else if (test == "hydrostatic") {
     // the paper's 650 MPa unless a target curve says how far to go
     double pMax = 650e6;
     if (!c.targets.hydrostatic.p.empty())
       pMax = hydrostaticOvershoot * c.targets.hydrostatic.p.back();
-    p = toml::table{{"type", "hydrostatic"}, {"p_max", pMax}, {"pressure_rate", 100e9}};
+    p = toml::table{{"type", "hydrostatic"}, {"p_max", pMax}};
   } else if (test == "triaxial") {
     const Transition* t = c.targets.transition ? &*c.targets.transition : nullptr;
     p = toml::table{{"type", "triaxial"},
                     {"confinement", t ? t->confinement : 50e6},
-                    {"pressure_rate", 100e9},
-                    {"strain_rate", 1.0},
                     {"axial_strain_limit", t ? triaxialOvershoot * t->deviatoricStrain : 0.03}};
   }
   if (c.testOverrides.contains(test))

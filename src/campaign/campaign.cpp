@@ -1,6 +1,7 @@
 #include "campaign/campaign.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -272,12 +273,24 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
   // those still running, each stopped at a checkpoint and resumed on more threads (the same
   // bits on any thread count)
   GrowOnFreeCores grow;
-  grow.cores = plan.parallel * threads;
+  grow.cores = std::min(plan.parallel * threads, usableCores());  // not more jobs than cores
   grow.stoppedStatus = exitInterrupted;
+  const auto campaignStart = fs::file_time_type::clock::now();
   grow.restartArgs = [&](std::size_t i, int more) {
+    const fs::path folder = list[i].folder;
+    // killed by the signal after it had finished (its summary written since the campaign
+    // started, its checkpoints removed): done, nothing to start again
+    std::error_code e;
+    if (runs[i].status == 128 + SIGTERM && fs::exists(folder / "summary.json", e) &&
+        fs::last_write_time(folder / "summary.json", e) >= campaignStart &&
+        !fs::exists(checkpointFile(folder), e))
+      return std::vector<std::string>{};
     std::vector<std::string> args = runArgs(list[i], more);
-    if (fs::exists(checkpointFile(list[i].folder)) ||
-        fs::exists(previousOf(checkpointFile(list[i].folder))))
+    // from its checkpoint where it wrote one of use (one stopped before it could write one
+    // starts again: the same bits)
+    if ((fs::exists(checkpointFile(folder), e) ||
+         fs::exists(previousOf(checkpointFile(folder)), e)) &&
+        inspectCheckpoint(folder, labTestIdentity(runConfigs[i], sample, build)).usable)
       args.push_back("--resume");
     return args;
   };

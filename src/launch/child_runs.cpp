@@ -133,9 +133,15 @@ void runChildren(std::vector<ChildRun>& runs, int parallel,
       r.wall += std::chrono::duration<double>(Clock::now() - was.since).count();
       // stopped to grow (or killed by that signal before it could stop): on more threads
       if (was.growTo > 0 && (r.status == grow.stoppedStatus || r.status == 128 + SIGTERM)) {
+        std::vector<std::string> args = grow.restartArgs(was.index, was.growTo);
+        if (args.empty()) {  // it had finished when the signal came: done as it is
+          r.status = 0;
+          finished(was.index);
+          continue;
+        }
+        r.args = std::move(args);
         r.threads = was.growTo;
         ++r.segments;
-        r.args = grow.restartArgs(was.index, r.threads);
         if (grow.grows) grow.grows(was.index, r.threads);
         try {
           running[spawn(r.args, r.stdoutFile, r.stderrFile, true)] = {was.index, Clock::now()};
@@ -149,7 +155,10 @@ void runChildren(std::vector<ChildRun>& runs, int parallel,
   } catch (...) {
     // a callback (a front end's log) threw: what it threw passes unchanged, and the children
     // still running are stopped and waited for, not left behind (as Slurm jobs are cancelled)
-    for (const auto& child : running) kill(child.first, SIGTERM);
+    // (one signalled to grow already stops at its checkpoint: a second signal would kill it
+    // while it writes one)
+    for (const auto& child : running)
+      if (!child.second.signalled) kill(child.first, SIGTERM);
     for (const auto& child : running)
       while (waitpid(child.first, nullptr, 0) < 0 && errno == EINTR) {
       }

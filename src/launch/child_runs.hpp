@@ -30,7 +30,7 @@ struct GrowOnFreeCores {
   int cores = 0;          // the cores the runs share (0: off)
   int stoppedStatus = 4;  // a run's exit status once a signal stopped it at a checkpoint
   // the args that start run i again on `threads` threads (it was stopped, or killed by the
-  // signal before it could write a checkpoint)
+  // signal before it could write a checkpoint); none: it had finished (status 0)
   std::function<std::vector<std::string>(std::size_t i, int threads)> restartArgs;
   std::function<void(std::size_t i, int threads)> grows;  // told as it starts again
 };

@@ -21,8 +21,8 @@ double speedRampOf(double transits, const Material& material, const Box& box, in
 
 // each stage's inertial number: its fastest direction's mean strain rate (the largest
 // |strain increment| over the stage's time), the mean sphere diameter `diameter` [m], the
-// spheres' density `density` [kg/m^3] (times the mean density-scaling factor) and the mean
-// |p| over the stage's rows; none for a stage without time or stress
+// spheres' density `density` [kg/m^3] (times the mean density-scaling factor) and |the mean
+// p| over the stage's rows; none for a stage without time or stress
 std::vector<std::optional<double>> stageInertialNumbers(const RunLog& log, double diameter,
                                                         double density);
 

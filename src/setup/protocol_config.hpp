@@ -1,15 +1,16 @@
 #pragma once
 // The [protocol] table of `demcrete run` (SPEC section 7): the lab test and its settings.
 // Keys by test (each with its default):
-//   all:        type, strain_rate ("1 1/s"; tension "0.25 1/s"), modulus_strain (0.001),
+//   all:        type, strain_rate (uniaxial "0.25 1/s", triaxial "2 1/s": docs/QUASISTATIC.md),
+//               modulus_strain (0.001),
 //   stress_tolerance
 //               (0.01), unbalanced_max (0: no rate control), rate_factor_min (0.1),
 //               rate_factor_max (1), max_steps (5,000,000), speed_ramp_transits (0: the
 //               platens start at full speed)
 //   uniaxial-compression, uniaxial-tension: peak_fraction (0.5), axial_strain_limit
 //               (0.01 / 0.002); tension: held_layer (0: one mean sphere diameter)
-//   hydrostatic: p_max ("650 MPa"), pressure_rate ("100 GPa/s"), unload (false)
-//   triaxial:   confinement, pressure_rate, loading ("strain" | "stress"),
+//   hydrostatic: p_max ("650 MPa"), pressure_rate ("200 GPa/s"), unload (false)
+//   triaxial:   confinement, pressure_rate ("200 GPa/s"), loading ("strain" | "stress"),
 //               axial_stress_rate ("100 GPa/s", with loading = "stress"),
 //               axial_strain_limit (0.02), peak_fraction (0: off), unload (false)
 //   path:       [[protocol.stage]] tables (setup/stage_table.hpp), modulus_strain,

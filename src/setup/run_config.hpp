@@ -8,8 +8,8 @@
 //   [material]   SPEC section 10 keys (setup/material_config.hpp); file = "calibrated.toml"
 //                reads the [material] of that file first, the other keys overriding it
 //   [protocol]   the lab test (setup/protocol_config.hpp)
-//   [simulation] time_step_safety (0.8: lab tests give the same curves as with 0.5 in
-//                40 % fewer steps, docs/PROTOCOLS.md), density_scaling (false), record_interval
+//   [simulation] time_step_safety (1.6: the results within 1 % of 0.8's and 0.25 of the
+//                rates', docs/QUASISTATIC.md), density_scaling (false), record_interval
 //                (100 steps), servo_gain (0.2), servo_max_speed ("1 m/s"), interior_margin (3, in
 //                R_max: the interior strain's spheres lie farther from every plate)
 //   [output]     snapshots (true: ParaView files at the start and at each stage's end),

@@ -140,9 +140,11 @@ TOML
 "$bin" campaign "$work/grow.toml" --out "$work/grow" --jobs 2 > /dev/null 2> "$work/grow.log" ||
   fail "campaign grow: $(tail -3 "$work/grow.log")"
 if [ "$(nproc)" -ge 2 ]; then
-  grep -Eq 'campaign: c (goes on from its checkpoint|starts again) on 2 threads' "$work/grow.log" ||
-    fail "c did not get the freed core: $(grep 'campaign: ' "$work/grow.log")"
-  grep -q '"threads_at_end": 2' "$work/grow/campaign.json" || fail "campaign.json: no threads_at_end"
+  all=$(( 2 * ($(nproc) / 2) ))  # two runs of cores / 2 threads each: c gets every one
+  grep -Eq "campaign: c (goes on from its checkpoint|starts again) on $all threads" \
+    "$work/grow.log" || fail "c did not get the freed cores: $(grep 'campaign: ' "$work/grow.log")"
+  grep -q "\"threads_at_end\": $all" "$work/grow/campaign.json" ||
+    fail "campaign.json: no threads_at_end $all"
 fi
 OMP_NUM_THREADS=1 "$bin" run "$work/grow/c/config.toml" --out "$work/c_alone" --threads 1 \
   --no-plot > /dev/null 2>&1 || fail "c alone failed"

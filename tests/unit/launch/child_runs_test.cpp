@@ -44,7 +44,7 @@ TEST(ChildRuns, OnceNoneWaitsTheFreedCoresGoToARunStillGoing) {
   // started again on both cores, where it ends; each is told finished once
   std::vector<ChildRun> runs(2);
   runs[0].args = {"/bin/sh", "-c", "exit 0"};
-  runs[1].args = {"/bin/sh", "-c", "trap 'exit 4' TERM; sleep 20 & wait"};
+  runs[1].args = {"/bin/sh", "-c", "trap 'kill $!; exit 4' TERM; sleep 20 & wait"};
   for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
   GrowOnFreeCores grow;
   grow.cores = 2;
@@ -68,6 +68,30 @@ TEST(ChildRuns, OnceNoneWaitsTheFreedCoresGoToARunStillGoing) {
   EXPECT_EQ(runs[0].segments, 1);
   std::sort(finished.begin(), finished.end());
   EXPECT_EQ(finished, (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(ChildRuns, ARunThatHadFinishedWhenSignalledIsNotStartedAgain) {
+  // killed by the signal (status 143) once its results were written: restartArgs says so
+  // with no args, and the run is done, status 0, started once
+  std::vector<ChildRun> runs(2);
+  runs[0].args = {"/bin/sh", "-c", "exit 0"};
+  runs[1].args = {"/bin/sh", "-c", "trap 'kill $!; exit 143' TERM; sleep 20 & wait"};
+  for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
+  GrowOnFreeCores grow;
+  grow.cores = 2;
+  int asked = 0;
+  grow.restartArgs = [&](std::size_t, int) {
+    ++asked;
+    return std::vector<std::string>{};
+  };
+  std::vector<std::size_t> finished;
+  runChildren(
+      runs, 2, [](std::size_t) {}, [&](std::size_t i) { finished.push_back(i); }, grow);
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(runs[1].status, 0);
+  EXPECT_EQ(runs[1].segments, 1);
+  EXPECT_EQ(runs[1].threads, 1);
+  EXPECT_EQ(finished.size(), 2u);
 }
 
 TEST(ChildRuns, WithoutGrowingARunKeepsItsThreads) {
