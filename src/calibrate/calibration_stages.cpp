@@ -40,9 +40,8 @@ toml::table testProtocol(const std::string& test, const CalibrationConfig& c) {
                     {"modulus_strain", modulusStrain},
                     {"axial_strain_limit", elasticLength * modulusStrain}};
   } else if (test == "compression") {
-    p = toml::table{{"type", "uniaxial-compression"},
-                    {"peak_fraction", 0.8},
-                    {"axial_strain_limit", 0.02}};
+    p = toml::table{
+        {"type", "uniaxial-compression"}, {"peak_fraction", 0.8}, {"axial_strain_limit", 0.02}};
   } else if (test == "tension") {
     p = toml::table{{"type", "uniaxial-tension"}, {"peak_fraction", 0.8}};
   } else if (test == "hydrostatic") {
