@@ -20,6 +20,10 @@ Allowed halfOpen(double lo, double hi) {
   return {[lo, hi](double v) { return v >= lo && v < hi; },
           fmt::format("a number in [{}, {})", lo, hi)};
 }
+Allowed closed(double lo, double hi) {
+  return {[lo, hi](double v) { return v >= lo && v <= hi; },
+          fmt::format("a number in [{}, {}]", lo, hi)};
+}
 Allowed anyFinite() {
   return {[](double) { return true; }, "a finite number"};
 }

@@ -32,6 +32,7 @@ Allowed positive();
 Allowed nonNegative();
 Allowed atLeast(double lo);
 Allowed halfOpen(double lo, double hi);  // [lo, hi)
+Allowed closed(double lo, double hi);    // [lo, hi]
 Allowed anyFinite();
 
 class TableReader {

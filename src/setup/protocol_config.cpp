@@ -44,8 +44,8 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
   c.stress_tolerance =
       r.quantity("stress_tolerance", Dimension::none, c.stress_tolerance, halfOpen(1e-6, 0.5));
   c.unbalanced_max = r.quantity("unbalanced_max", Dimension::none, c.unbalanced_max, nonNegative());
-  c.rate_factor_min = r.quantity("rate_factor_min", Dimension::none, c.rate_factor_min,
-                                 halfOpen(1e-6, 1.0 + 1e-12));
+  c.rate_factor_min =
+      r.quantity("rate_factor_min", Dimension::none, c.rate_factor_min, closed(1e-6, 1.0));
   c.rate_factor_max = r.quantity("rate_factor_max", Dimension::none, c.rate_factor_max, atLeast(1));
   c.max_steps = r.positiveInteger("max_steps", c.max_steps);
   c.speed_ramp_transits =

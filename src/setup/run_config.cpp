@@ -35,11 +35,10 @@ void readSimulationTable(const toml::table& table, RunConfig& c) {
   TableReader r(table, "simulation");
   c.simulation.timeStepSafety =
       r.quantity("time_step_safety", Dimension::none, c.simulation.timeStepSafety,
-                 halfOpen(1e-3, maxTimeStepSafety + 1e-12));
+                 closed(1e-3, maxTimeStepSafety));
   c.simulation.densityScaling = r.flag("density_scaling", c.simulation.densityScaling);
   c.recordInterval = r.positiveInteger("record_interval", c.recordInterval);
-  c.servo.gain =
-      r.quantity("servo_gain", Dimension::none, c.servo.gain, halfOpen(1e-6, 1.0 + 1e-12));
+  c.servo.gain = r.quantity("servo_gain", Dimension::none, c.servo.gain, closed(1e-6, 1.0));
   c.servo.maxSpeed = r.quantity("servo_max_speed", Dimension::speed, c.servo.maxSpeed, positive());
   c.interiorMargin =
       r.quantity("interior_margin", Dimension::none, c.interiorMargin, nonNegative());

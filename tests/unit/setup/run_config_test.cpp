@@ -78,6 +78,30 @@ TEST(RunConfig, BadInput) {
               {"simulation.record_interval = 0", "integer > 0"});
   expectError(sample + "[protocol]\ntype = \"hydrostatic\"\n[simulaton]\n",
               {"simulaton", "unknown key", "simulation"});
+  // the step's safety factor: up to 2 (docs/QUASISTATIC.md), the limit itself allowed
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\n[simulation]\ntime_step_safety = 2.5\n",
+              {"simulation.time_step_safety = 2.5", "a number in [0.001, 2]"});
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\nspeed_ramp_transits = -1\n",
+              {"protocol.speed_ramp_transits = -1", ">= 0"});
+}
+
+TEST(RunConfig, TheLabTestsDefaultsOfTheConvergenceStudy) {
+  // docs/QUASISTATIC.md: safety 1.6 (2 allowed), uniaxial 0.25 1/s, triaxial 2 1/s and
+  // 200 GPa/s, hydrostatic 200 GPa/s
+  const auto read = [&](const std::string& protocol, const std::string& simulation = "") {
+    return readRunConfig(writeConfig(sample + "[protocol]\n" + protocol + simulation));
+  };
+  EXPECT_DOUBLE_EQ(read("type = \"hydrostatic\"\n").simulation.timeStepSafety, 1.6);
+  EXPECT_DOUBLE_EQ(read("type = \"hydrostatic\"\n").protocol.pressure_rate, 200e9);
+  EXPECT_DOUBLE_EQ(read("type = \"uniaxial-compression\"\n").protocol.strain_rate, 0.25);
+  EXPECT_DOUBLE_EQ(read("type = \"uniaxial-tension\"\n").protocol.strain_rate, 0.25);
+  const RunConfig t = read("type = \"triaxial\"\nconfinement = \"50 MPa\"\n");
+  EXPECT_DOUBLE_EQ(t.protocol.strain_rate, 2.0);
+  EXPECT_DOUBLE_EQ(t.protocol.pressure_rate, 200e9);
+  EXPECT_DOUBLE_EQ(t.protocol.speed_ramp_transits, 0.0);
+  EXPECT_DOUBLE_EQ(read("type = \"hydrostatic\"\n", "[simulation]\ntime_step_safety = 2\n")
+                       .simulation.timeStepSafety,
+                   2.0);
 }
 
 }  // namespace
