@@ -2,7 +2,9 @@
 hydrostatic curve whose tangent slope drops from 10 to 4 GPa at 200 MPa and rises to
 12 GPa, triaxial tests whose q plateaus with a known slope, transitions on a known line,
 broken links that level off, a uniaxial test with a known broken share; no snapshots
-(those findings must be skipped, not crash) and one listed test whose folder is missing.
+(those findings must be skipped, not crash) and one listed test whose folder is missing;
+and a five-sphere test with .vtp snapshots: the fabric of three links and the links the
+unloading breaks, by hand.
 Run: /usr/bin/python3 -m pytest -q tests/regression/paper_findings_test.py"""
 import csv
 import json
@@ -136,3 +138,80 @@ def test_missing_inputs_are_skipped(findings):
     assert "skipped" in f["nonaffine_displacement"]
     assert "skipping test lost" in stdout
     assert (top / "findings" / "hydrostatic_slope.png").is_file()
+
+
+def write_vtp(path, points, point_arrays=(), lines=None, cell_arrays=()):
+    """A .vtp as demcrete writes them: XML, then raw appended data, each array a UInt64 byte
+    count and its bytes."""
+    blobs, offset = [], 0
+
+    def array(name, values, vtk, dtype, components=1):
+        nonlocal offset
+        data = np.asarray(values, dtype).tobytes()
+        blobs.append(np.uint64(len(data)).tobytes() + data)
+        entry = (f'<DataArray type="{vtk}" Name="{name}" NumberOfComponents="{components}" '
+                 f'format="appended" offset="{offset}"/>')
+        offset += 8 + len(data)
+        return entry
+
+    kinds = {"f": ("Float64", "<f8"), "i": ("Int32", "<i4")}
+    point_xml = "".join(array(n, v, *kinds[k], c) for n, v, k, c in point_arrays)
+    cell_xml = "".join(array(n, v, *kinds[k]) for n, v, k in cell_arrays)
+    points_xml = array("Points", points, "Float64", "<f8", 3)
+    lines_xml = ""
+    if lines is not None:
+        lines_xml = (array("connectivity", np.ravel(lines), "Int64", "<i8") +
+                     array("offsets", 2 * np.arange(1, len(lines) + 1), "Int64", "<i8"))
+    head = ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" '
+            'byte_order="LittleEndian" header_type="UInt64"><PolyData>'
+            f'<Piece NumberOfPoints="{len(points)}" NumberOfLines="{0 if lines is None else len(lines)}">'
+            f"<PointData>{point_xml}</PointData><CellData>{cell_xml}</CellData>"
+            f"<Points>{points_xml}</Points><Lines>{lines_xml}</Lines></Piece></PolyData>\n")
+    path.write_bytes(head.encode() + b'<AppendedData encoding="raw">_' + b"".join(blobs) +
+                     b"</AppendedData></VTKFile>\n")
+
+
+def test_snapshots_fabric_and_the_links_the_unloading_breaks(tmp_path):
+    """Five spheres, three links from sphere 0: along y (normal force 3 N), x (1 N), z (1 N),
+    all hardening at the deviatoric stage's end; the y link broken at the end of the axial
+    unloading, the x link gone at the end of the confinement unloading."""
+    top = tmp_path / "campaign"
+    top.mkdir()
+    stages = ["hydrostatic", "deviatoric", "axial unloading", "confinement unloading"]
+    write_test(top, "t650", {"protocol": "triaxial", "confinement": 650 * MPA,
+                             "analysed_stages": {"loading": {"name": "deviatoric"}}},
+               [{"stage": s, "p": 650 * MPA, "q": 10 * MPA * k} for k, s in enumerate(stages)])
+    (top / "campaign.json").write_text(json.dumps({"tests": [{"name": "t650", "folder": "t650",
+                                                              "status": 0}]}))
+    snaps = top / "t650" / "snapshots"
+    snaps.mkdir()
+    x = np.array([[0, 0, 0], [0, 1, 0], [1, 0, 0], [0, 0, 1], [1, 1, 0]], float) * 1e-3
+    lines = np.array([[0, 1], [0, 2], [0, 3]])
+    states = {"hydrostatic": [3, 3, 3], "deviatoric": [3, 3, 3], "axial unloading": [5, 3, 3]}
+    for k, stage in enumerate(stages):
+        step = f"{100 * k:09d}"
+        moved = x + 1e-6 * k * np.array([[1, 0, 0]]) * (x[:, 1:2] > 0)  # a non-affine shear
+        write_vtp(snaps / f"spheres_{step}.vtp", moved,
+                  [("radius", [2e-4] * 5, "f", 1), ("displacement", moved - x, "f", 3),
+                   ("sample_index", [4, 3, 2, 1, 0], "i", 1)])
+        keep = lines if stage != "confinement unloading" else lines[[0, 2]]
+        state = states.get(stage, [5, 3])
+        write_vtp(snaps / f"interactions_{step}.vtp", moved, lines=keep,
+                  cell_arrays=[("normal_force", [3.0, 1.0, 1.0][:len(keep)], "f"),
+                               ("state", state, "i"), ("link", [1] * len(keep), "i")])
+    done = subprocess.run([sys.executable, str(SCRIPT), str(top), "--run",
+                           f"triaxial_650_unload={top / 't650'}"], capture_output=True, text=True,
+                          timeout=60)
+    assert done.returncode == 0, done.stderr
+    f = json.loads((top / "findings.json").read_text())
+    hard = f["fabric_highest_confinement"]["hardening"]
+    assert hard["by_count"]["cos2_y"] == pytest.approx(1 / 3)
+    assert hard["by_force"]["cos2_y"] == pytest.approx(3 / 5)
+    first, then = f["unloading_cracks"]["stages"]
+    assert (first["n_intact_before"], first["n_broken"]) == (3, 1)
+    assert first["cos2_y_broken"] == pytest.approx(1.0)
+    assert first["cos2_y_intact"] == pytest.approx(1 / 3)
+    assert (then["n_intact_before"], then["n_broken"]) == (2, 1)  # the x link, gone
+    assert then["cos2_y_broken"] == pytest.approx(0.0)
+    assert f["unloading_cracks"]["n_broken_by_unloading"] == 2
+    assert "skipped" not in f["nonaffine_displacement"]
