@@ -18,8 +18,7 @@ const std::vector<std::string> protocolTypes = {"uniaxial-compression", "uniaxia
 // seed scatter (docs/QUASISTATIC.md). The uniaxial tests peak early and their strengths
 // are rate-sensitive (sigma_c +3 % at 1 1/s; on 10,000 spheres +1.7 % at 0.5, +0.4 % at
 // 0.25): 0.25 1/s; the triaxial tests and the hydrostatic loading take 2 1/s and 200 GPa/s.
-constexpr double tensionStrainRate = 0.25;
-constexpr double compressionStrainRate = 0.25;
+constexpr double uniaxialStrainRate = 0.25;
 constexpr double triaxialStrainRate = 2.0;
 constexpr double presetPressureRate = 200e9;
 
@@ -67,9 +66,7 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
     return c;
   }
   if (c.type != "hydrostatic") {
-    const double rate = c.type == "uniaxial-tension"       ? tensionStrainRate
-                        : c.type == "uniaxial-compression" ? compressionStrainRate
-                                                           : triaxialStrainRate;
+    const double rate = uniaxial(c) ? uniaxialStrainRate : triaxialStrainRate;
     c.strain_rate = r.quantity("strain_rate", Dimension::rate, rate, positive());
     c.modulus_strain =
         r.quantity("modulus_strain", Dimension::none, c.modulus_strain, halfOpen(1e-6, 0.1));
