@@ -7,6 +7,12 @@
 // instruction (model/link_states.hpp); the forces go to the spheres lane by lane, in link
 // order (sim/link_chunk.hpp). Compiled per instruction set, like core/lanes.hpp, by
 // sim/lanes_avx2.cpp (W = 4) and sim/lanes_avx512.cpp (W = 8).
+//
+// A group goes through three stages (kinematics, law, forces), each run over a batch of
+// groups before the next: a group's work is one long chain of square roots and divisions,
+// and two independent chains side by side let the processor overlap them (3-7 % faster
+// than one group at a time; docs/PERFORMANCE.md). The forces still go in link order.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -22,34 +28,32 @@ namespace demcrete::DEMCRETE_SIMD_NS {
   return ((spread + 0x7F7F7F7F7F7F7F7Full) >> 7) & 0x0101010101010101ull;
 }
 
-// the group of W links at k0: the links it evaluated in lanes (and the others in their
-// turn by the scalar law), or 0 (nothing written: the caller runs the scalar law on all)
+// One group of W links between the three stages of a batch (evaluateChunk)
 template <int W>
-[[gnu::always_inline]] inline int evaluateGroup(LinkChunk& c, std::size_t k0) {
+struct GroupWork {
+  unsigned scalar;  // lanes left to the scalar law; all W: the whole group
+  LaneKinematics<Lanes<W>> k;
+  Quad force[W], torqueA[W], torqueB[W];
+};
+
+// stage 1, for the group of W links at k0: the lanes for the scalar law (broken links, and
+// links in their first step), and the kinematics of the others
+template <int W>
+[[gnu::always_inline]] inline void groupKinematics(const LinkChunk& c, std::size_t k0,
+                                                   GroupWork<W>& g) {
   using V = Lanes<W>;
   static_assert(linkBlockSize % W == 0);
   constexpr unsigned all = (1u << W) - 1;
   const std::size_t lane0 = k0 % linkBlockSize;
-  // lanes for the scalar law: broken links, and links in their first step
-  unsigned scalar = (c.links.state.brokenBits()[k0 / linkBlockSize] >> lane0) & all;
-  if (scalar == all) return 0;
-  LinkStateBlock& block = c.links.state.blocks()[k0 / linkBlockSize];
+  g.scalar = (c.links.state.brokenBits()[k0 / linkBlockSize] >> lane0) & all;
+  if (g.scalar == all) return;
+  const LinkStateBlock& block = c.links.state.blocks()[k0 / linkBlockSize];
   auto load = [&](LinkWord w) { return loadLanes<V>(&block.word[w][lane0]); };
-
   // a link's first step: no previous frame (a zero normal) to carry the history from
-  LaneLinkState<V> s;
-  s.normal = {load(wordNormalX), load(wordNormalY), load(wordNormalZ)};
   const V zero = broadcast<V>(0.0);
-  scalar |= bitsOf(equal(s.normal.x, zero) & equal(s.normal.y, zero) & equal(s.normal.z, zero));
-  if (scalar == all) return 0;
-  s.dEq = load(wordDEq);
-  s.dMin = load(wordDMin);
-  s.dRef = load(wordDRef);
-  s.unloadRatio = load(wordUnloadRatio);
-  s.maxOpening = load(wordMaxOpening);
-  s.shear = {load(wordShearX), load(wordShearY), load(wordShearZ)};
-  s.bending = {load(wordBendingX), load(wordBendingY), load(wordBendingZ)};
-  s.twisting = load(wordTwisting);
+  g.scalar |= bitsOf(equal(load(wordNormalX), zero) & equal(load(wordNormalY), zero) &
+                     equal(load(wordNormalZ), zero));
+  if (g.scalar == all) return;
 
   const Particles& p = c.p;
   const Index* a = &c.links.a[k0];
@@ -76,15 +80,38 @@ template <int W>
     spinA = gatherLanes<V>(p.spin.data(), a);
     radiusA = lanesOf<W>([&](int l) { return p.radius[a[l]]; });
   }
-  const LaneKinematics<V> k = laneKinematics(positionA, velocityA, spinA, radiusA, ofB(p.position),
-                                             ofB(p.velocity), ofB(p.spin), radiusB, c.dt);
+  g.k = laneKinematics(positionA, velocityA, spinA, radiusA, ofB(p.position), ofB(p.velocity),
+                       ofB(p.spin), radiusB, c.dt);
+}
+
+// stage 2: the law in lanes, the states and results of the lanes it keeps, and their forces
+// (the lanes that rupture or break in shear join those of the scalar law)
+template <int W>
+[[gnu::always_inline]] inline void groupLaw(LinkChunk& c, std::size_t k0, GroupWork<W>& g) {
+  using V = Lanes<W>;
+  constexpr unsigned all = (1u << W) - 1;
+  if (g.scalar == all) return;
+  const std::size_t lane0 = k0 % linkBlockSize;
+  LinkStateBlock& block = c.links.state.blocks()[k0 / linkBlockSize];
+  auto load = [&](LinkWord w) { return loadLanes<V>(&block.word[w][lane0]); };
+  LaneLinkState<V> s;
+  s.normal = {load(wordNormalX), load(wordNormalY), load(wordNormalZ)};
+  s.dEq = load(wordDEq);
+  s.dMin = load(wordDMin);
+  s.dRef = load(wordDRef);
+  s.unloadRatio = load(wordUnloadRatio);
+  s.maxOpening = load(wordMaxOpening);
+  s.shear = {load(wordShearX), load(wordShearY), load(wordShearZ)};
+  s.bending = {load(wordBendingX), load(wordBendingY), load(wordBendingZ)};
+  s.twisting = load(wordTwisting);
 
   LaneLinkResult<V> r;
-  scalar |= bitsOf(linkLawLanes(c.law, k, s, r, maskOfBits<V>(~scalar & all)));
-  if (scalar == all) return 0;
+  g.scalar |= bitsOf(linkLawLanes(c.law, g.k, s, r, maskOfBits<V>(~g.scalar & all)));
+  if (g.scalar == all) return;
 
   // the state back: the words that may have changed (never D_eq), in the lanes of the
   // group's own law (the scalar law finds its lanes' words as they were)
+  const unsigned scalar = g.scalar;
   const MaskOf<V> inLanes = maskOfBits<V>(~scalar & all);
   auto store = [&](LinkWord w, V v) {
     storeLanes(&block.word[w][lane0], scalar ? select(inLanes, v, load(w)) : v);
@@ -118,11 +145,23 @@ template <int W>
                               (~pulled & (0x0202020202020202ull + byteLanes(bitsOf(r.hardened))));
   __builtin_memcpy(&out.state[k0], &state, W);
 
-  // the forces on the spheres, link by link
-  Quad force[W], torqueA[W], torqueB[W];
-  toQuads(r.forceOnB, force);
-  toQuads(r.torqueOnA, torqueA);
-  toQuads(r.torqueOnB, torqueB);
+  toQuads(r.forceOnB, g.force);
+  toQuads(r.torqueOnA, g.torqueA);
+  toQuads(r.torqueOnB, g.torqueB);
+}
+
+// stage 3, in link order: the forces on the spheres, and the scalar law's lanes in their
+// turn; returns the links evaluated in lanes
+template <int W>
+[[gnu::always_inline]] inline int groupForces(LinkChunk& c, std::size_t k0, const GroupWork<W>& g) {
+  constexpr unsigned all = (1u << W) - 1;
+  const unsigned scalar = g.scalar;
+  if (scalar == all) {
+    for (std::size_t k = k0; k < k0 + W; ++k) evaluateLinkScalar(c, k);
+    return 0;
+  }
+  const Index* a = &c.links.a[k0];
+  const Index* b = &c.links.b[k0];
   if (scalar || c.blockShared[k0 / linkBlockSize]) {
     for (int l = 0; l < W; ++l) {
       if (scalar & (1u << l)) {
@@ -130,8 +169,8 @@ template <int W>
         continue;
       }
       auto vec = [](Quad q) { return Vec3{q[0], q[1], q[2]}; };
-      addLinkForce(c, a[l], false, vec(force[l]), vec(torqueA[l]));
-      addLinkForce(c, b[l], true, vec(force[l]), vec(torqueB[l]));
+      addLinkForce(c, a[l], false, vec(g.force[l]), vec(g.torqueA[l]));
+      addLinkForce(c, b[l], true, vec(g.force[l]), vec(g.torqueB[l]));
     }
     return W - __builtin_popcount(scalar);
   }
@@ -149,26 +188,33 @@ template <int W>
       sumForce = loadQuad(q.force[current]);
       sumTorque = loadQuad(q.torque[current]);
     }
-    sumForce -= force[l];
-    sumTorque += torqueA[l];
+    sumForce -= g.force[l];
+    sumTorque += g.torqueA[l];
     Vec3 &forceB = q.force[b[l]], &torqueOnB = q.torque[b[l]];
-    storeQuad(forceB, loadQuad(forceB) + force[l]);
-    storeQuad(torqueOnB, loadQuad(torqueOnB) + torqueB[l]);
+    storeQuad(forceB, loadQuad(forceB) + g.force[l]);
+    storeQuad(torqueOnB, loadQuad(torqueOnB) + g.torqueB[l]);
   }
   storeQuad(q.force[current], sumForce);
   storeQuad(q.torque[current], sumTorque);
   return W;
 }
 
+// the groups of a batch (measured: 2 faster than 1, 4 and 8; docs/PERFORMANCE.md)
+inline constexpr int groupsPerBatch = 2;
+
 template <int W>
 void evaluateChunk(LinkChunk& c) {
   const std::size_t groupsEnd = c.begin + (c.end - c.begin) / W * W;
-  for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += W) {
-    const int inLanes = evaluateGroup<W>(c, k0);
-    if (inLanes == 0)
-      for (std::size_t k = k0; k < k0 + W; ++k) evaluateLinkScalar(c, k);
-    c.counts.laneLinks += std::size_t(inLanes);
-    c.counts.scalarLinks += std::size_t(W - inLanes);
+  GroupWork<W> work[groupsPerBatch];
+  for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += groupsPerBatch * W) {
+    const int groups = int(std::min<std::size_t>(groupsPerBatch, (groupsEnd - k0) / W));
+    for (int g = 0; g < groups; ++g) groupKinematics<W>(c, k0 + std::size_t(g * W), work[g]);
+    for (int g = 0; g < groups; ++g) groupLaw<W>(c, k0 + std::size_t(g * W), work[g]);
+    for (int g = 0; g < groups; ++g) {
+      const int inLanes = groupForces<W>(c, k0 + std::size_t(g * W), work[g]);
+      c.counts.laneLinks += std::size_t(inLanes);
+      c.counts.scalarLinks += std::size_t(W - inLanes);
+    }
   }
   for (std::size_t k = groupsEnd; k < c.end; ++k) evaluateLinkScalar(c, k);
   c.counts.scalarLinks += c.end - groupsEnd;
