@@ -1,23 +1,25 @@
 #!/usr/bin/env bash
 # Side-by-side time-loop benchmark: demcrete's `bench` against LAMMPS (Debian package
-# `lammps`) running plain harmonic bonds on the same pairs of the same sample for the same
-# number of steps, in alternated rounds on this machine. A measurement tool for
+# `lammps`) on the same pairs of the same sample for the same number of steps, in
+# alternated rounds on this machine, with two LAMMPS laws: plain harmonic bonds (a spring
+# that keeps no state) and pair style granular with tangential history, rolling and
+# twisting (the contact law of LAMMPS nearest to a link's work). A measurement tool for
 # docs/PERFORMANCE.md; not part of the test suite.
 #
 # Usage:  bash scripts/compare_lammps.sh [NSTEPS=1000] [SAMPLE=out/pack/default.sample]
 #
-# The bonds are demcrete's links (D <= gamma (R_a + R_b), gamma as demcrete solves it for 12
-# links per sphere), each a harmonic spring at rest at its initial length with the link's
-# normal stiffness, the atoms started with demcrete bench's affine axial compression and
-# moved by velocity Verlet (fix nve): scripts/lammps_bonds.py writes the data file and the
-# input. Per round and thread count T: `demcrete bench --sample SAMPLE --steps NSTEPS
-# --threads T`, then LAMMPS on T MPI ranks (its Debian build has no OpenMP styles).
+# The pairs are demcrete's links (D <= gamma (R_a + R_b), gamma as demcrete solves it for 12
+# links per sphere), the atoms started with demcrete bench's affine axial compression:
+# scripts/lammps_bonds.py writes the data files and inputs (what each law holds: there).
+# Per round and thread count T: `demcrete bench --sample SAMPLE --steps NSTEPS --threads T`,
+# then LAMMPS on T MPI ranks for each law (its Debian build has no OpenMP styles).
 # Interaction updates/s: demcrete's link_updates_per_s (links x steps / wall of the steps),
-# LAMMPS' bonds x steps / its "Loop time". Prints `uptime` before and after, every run, and
+# LAMMPS' pairs x steps / its "Loop time". Prints `uptime` before and after, every run, and
 # the medians; per core = updates/s / T.
 #
 # Environment (all optional):
 #   THREADS="1 2"   ROUNDS=5   RATE=10 (the bench's strain rate [1/s])
+#   LAWS="bonds granular" (the LAMMPS laws, either or both)
 #   DEMCRETE=build/release/demcrete   LMP=lmp   MPIRUN=mpirun
 #   OUT_DIR=...     keep the inputs, logs and JSON here (default: a new folder under /tmp)
 set -euo pipefail
@@ -28,6 +30,7 @@ SAMPLE="${2:-$ROOT/out/pack/default.sample}"
 THREADS="${THREADS:-1 2}"
 ROUNDS="${ROUNDS:-5}"
 RATE="${RATE:-10}"
+LAWS="${LAWS:-bonds granular}"
 DEMCRETE="${DEMCRETE:-$ROOT/build/release/demcrete}"
 LMP="${LMP:-lmp}"
 MPIRUN="${MPIRUN:-mpirun}"
@@ -38,6 +41,13 @@ die() { echo "compare_lammps.sh: error: $*" >&2; exit 1; }
 
 [[ "$NSTEPS" =~ ^[1-9][0-9]*$ ]] || die "NSTEPS must be a positive integer, got '$NSTEPS'"
 [[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]] || die "ROUNDS must be a positive integer, got '$ROUNDS'"
+[[ -n "${LAWS//[[:space:]]/}" ]] || die "LAWS is empty: allowed: bonds, granular or both"
+for law in $LAWS; do
+  [[ "$law" == bonds || "$law" == granular ]] ||
+    die "LAWS = '$LAWS': '$law' is not a law here: allowed: bonds, granular"
+done
+[[ "$(tr ' ' '\n' <<<"$LAWS" | sed '/^$/d' | sort | uniq -d)" == "" ]] ||
+  die "LAWS = '$LAWS' names a law twice"
 command -v "$LMP" >/dev/null 2>&1 ||
   die "'$LMP' not found: LAMMPS is not installed (Debian: apt-get install -y lammps)"
 [[ -x "$DEMCRETE" ]] || die "no $DEMCRETE (cmake --preset release && cmake --build --preset release)"
@@ -60,20 +70,27 @@ echo "== lammps: $(command -v "$LMP"); demcrete: $DEMCRETE; logs and JSON in $OU
   >"$OUT_DIR/setup.json"
 read -r GAMMA DT LINKS < <("$PY" -c "import json,sys; d=json.load(open(sys.argv[1]));
 print(repr(d['interaction_range']), repr(d['dt']), d['n_links'])" "$OUT_DIR/setup.json")
-BONDS=$("$PY" "$ROOT/scripts/lammps_bonds.py" "$SAMPLE" "$GAMMA" "$DT" "$NSTEPS" "$RATE" \
-  "$OUT_DIR/lammps")
-echo "== $LINKS links in demcrete, $BONDS bonds in LAMMPS (gamma $GAMMA, dt $DT s)"
-[[ "$BONDS" == "$LINKS" ]] || echo "   note: the bond and link counts differ" >&2
+BONDS=""
+for law in $LAWS; do
+  pairs=$("$PY" "$ROOT/scripts/lammps_bonds.py" "$SAMPLE" "$GAMMA" "$DT" "$NSTEPS" "$RATE" \
+    "$OUT_DIR/lammps" "$law")
+  [[ -z "$BONDS" || "$pairs" == "$BONDS" ]] || die "the laws' inputs hold $BONDS and $pairs pairs"
+  BONDS="$pairs"
+done
+echo "== $LINKS links in demcrete, $BONDS pairs written for LAMMPS (gamma $GAMMA, dt $DT s)"
+[[ "$BONDS" == "$LINKS" ]] || echo "   note: the pair and link counts differ" >&2
 
-run_lammps() {  # T R -> $OUT_DIR/lammps/log.jT.rR
-  local t="$1" r="$2" log="$OUT_DIR/lammps/log.j$1.r$2"
+run_lammps() {  # LAW T R -> $OUT_DIR/lammps/log.LAW.jT.rR
+  local law="$1" t="$2" r="$3" log="$OUT_DIR/lammps/log.$1.j$2.r$3"
   if [[ "$t" == 1 ]]; then
-    (cd "$OUT_DIR/lammps" && "$LMP" -in in.bonds -log "$log" >/dev/null)
+    (cd "$OUT_DIR/lammps" && "$LMP" -in "in.$law" -log "$log" >/dev/null) ||
+      die "LAMMPS ($law, 1 rank) failed: $(grep -m1 ERROR "$log" || true) (see $log)"
   else
-    (cd "$OUT_DIR/lammps" && "$MPIRUN" --allow-run-as-root -np "$t" "$LMP" -in in.bonds \
-      -log "$log" >/dev/null)
+    (cd "$OUT_DIR/lammps" && "$MPIRUN" --allow-run-as-root -np "$t" "$LMP" -in "in.$law" \
+      -log "$log" >/dev/null) ||
+      die "LAMMPS ($law, $t ranks) failed: $(grep -m1 ERROR "$log" || true) (see $log)"
   fi
-  grep -q "^Loop time of" "$log" || die "LAMMPS -np $t gave no loop time (see $log)"
+  grep -q "^Loop time of" "$log" || die "LAMMPS ($law, $t ranks) gave no loop time (see $log)"
 }
 
 for ((r = 1; r <= ROUNDS; ++r)); do
@@ -81,28 +98,40 @@ for ((r = 1; r <= ROUNDS; ++r)); do
     echo "-- round $r, threads $t ($(uptime | sed 's/.*load average/load average/'))"
     "$DEMCRETE" bench --sample "$SAMPLE" --steps "$NSTEPS" --threads "$t" --strain-rate "$RATE" \
       >"$OUT_DIR/demcrete.j$t.r$r.json"
-    run_lammps "$t" "$r"
+    for law in $LAWS; do run_lammps "$law" "$t" "$r"; done
   done
 done
 echo "== uptime at the end: $(uptime)"
 
-"$PY" - "$OUT_DIR" "$THREADS" "$ROUNDS" "$BONDS" "$NSTEPS" <<'EOF'
+"$PY" - "$OUT_DIR" "$THREADS" "$ROUNDS" "$BONDS" "$NSTEPS" "$LAWS" <<'EOF'
 import json, re, statistics, sys
 out, threads, rounds, bonds, nsteps = sys.argv[1], sys.argv[2].split(), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
+laws = sys.argv[6].split()
+names = {"bonds": "LAMMPS harmonic bonds", "granular": "LAMMPS granular (history, rolling, twisting)"}
 print()
 print("| code | threads | interaction updates/s, each round | median | per core (median) | demcrete / LAMMPS |")
 print("|---|---|---|---|---|---|")
+fmt = lambda xs: ", ".join("%.3g" % x for x in xs)
 for t in threads:
     dem = [json.load(open("%s/demcrete.j%s.r%d.json" % (out, t, r)))["link_updates_per_s"] for r in range(1, rounds + 1)]
-    lmp = []
-    for r in range(1, rounds + 1):
-        log = open("%s/lammps/log.j%s.r%d" % (out, t, r)).read()
-        m = re.search(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log, re.M)
-        lmp.append(bonds * int(m.group(3)) / float(m.group(1)))
-    md, ml = statistics.median(dem), statistics.median(lmp)
-    fmt = lambda xs: ", ".join("%.3g" % x for x in xs)
-    print("| demcrete | %s | %s | %.3g | %.3g | %.2f |" % (t, fmt(dem), md, md / int(t), md / ml))
-    print("| LAMMPS harmonic bonds | %s | %s | %.3g | %.3g | - |" % (t, fmt(lmp), ml, ml / int(t)))
+    md = statistics.median(dem)
+    print("| demcrete | %s | %s | %.3g | %.3g | - |" % (t, fmt(dem), md, md / int(t)))
+    for law in laws:
+        lmp = []
+        for r in range(1, rounds + 1):
+            log = open("%s/lammps/log.%s.j%s.r%d" % (out, law, t, r)).read()
+            m = re.search(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log, re.M)
+            lmp.append(bonds * int(m.group(3)) / float(m.group(1)))
+        ml = statistics.median(lmp)
+        print("| %s | %s | %s | %.3g | %.3g | %.2f |" % (names[law], t, fmt(lmp), ml, ml / int(t), md / ml))
+if "granular" in laws:
+    # LAMMPS' own count of touching spheres (twice the pairs) at the first and last step
+    log = open("%s/lammps/log.granular.j%s.r1" % (out, threads[0])).read()
+    rows = re.findall(r"^\s*(\d+)\s+\S+\s+([0-9.eE+-]+)\s*$", log, re.M)
+    if len(rows) >= 2:
+        print()
+        print("LAMMPS granular: %d pairs in contact at step %s, %d at step %s (the rate counts %d)"
+              % (float(rows[0][1]) / 2, rows[0][0], float(rows[-1][1]) / 2, rows[-1][0], bonds))
 hashes = {json.load(open("%s/demcrete.j%s.r%d.json" % (out, t, r)))["state_hash"] for t in threads for r in range(1, rounds + 1)}
 path = json.load(open("%s/demcrete.j%s.r1.json" % (out, threads[0])))["simd_path"]
 print()

@@ -84,8 +84,9 @@ template <int W>
                        ofB(p.spin), radiusB, c.dt);
 }
 
-// stage 2: the law in lanes, the states and results of the lanes it keeps, and their forces
-// (the lanes that rupture or break in shear join those of the scalar law)
+// stage 2: the law in lanes; the states of the lanes it keeps, the results of all W (the
+// scalar law overwrites its lanes' in stage 3), and the forces (the lanes that rupture or
+// break in shear join those of the scalar law)
 template <int W>
 [[gnu::always_inline]] inline void groupLaw(LinkChunk& c, std::size_t k0, GroupWork<W>& g) {
   using V = Lanes<W>;

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -280,6 +281,30 @@ TEST_P(LinkLoop, IntactLinksOnEveryBranchRunInLanes) {
        {InteractionState::tension, InteractionState::softening, InteractionState::compressionLinear,
         InteractionState::compressionHardening})
     EXPECT_GT(seen[std::size_t(st)], 100) << name(st);
+}
+
+// the kernel runs its stages over batches of groups (sim/link_kernel.hpp): a chunk with an
+// odd number of groups (a last batch of one), and batches whose first or second group
+// holds only broken links, give the scalar law's bits and the expected counts
+TEST_P(LinkLoop, GivesTheScalarLawsBitsInEveryShapeOfBatch) {
+  const LinkLaw law = linkLawOf(Material{});
+  const std::size_t w = std::size_t(laneWidth(GetParam()));
+  omp_set_num_threads(1);                 // one chunk: the groups below are the chunk's
+  for (std::size_t n : {4004u, 4008u}) {  // 1001 groups of 4; 501 groups of 8
+    LinkSet set = linkSet(law, n, 7, true);
+    std::size_t broken = 0;
+    for (auto [from, to] :
+         {std::pair<std::size_t, std::size_t>{0, 8}, {16, 24}, {32, 36}, {44, 48}})
+      for (std::size_t k = from; k < to; ++k, ++broken) {
+        LinkState s = set.links.state.get(k);
+        s.broken = true;
+        set.links.state.set(k, s);
+      }
+    const LinkLoopCounts counts = compare(law, set, 2, GetParam());
+    const std::size_t tail = w > 1 ? n % w : n;
+    EXPECT_EQ(counts.laneLinks, w > 1 ? 2 * (n - broken - tail) : 0u) << n << " links";
+    EXPECT_EQ(counts.scalarLinks, w > 1 ? 2 * (broken + tail) : 2 * n) << n << " links";
+  }
 }
 
 TEST_P(LinkLoop, GivesTheScalarLawsBitsWhenLinksBreakInShear) {
