@@ -10,8 +10,9 @@
 //
 // A group goes through three stages (kinematics, law, forces), each run over a batch of
 // groups before the next: a group's work is one long chain of square roots and divisions,
-// and two independent chains side by side let the processor overlap them (3-7 % faster
-// than one group at a time; docs/PERFORMANCE.md). The forces still go in link order.
+// and two independent chains side by side let the processor overlap them (4-6 % faster
+// than one group at a time, medians; docs/PERFORMANCE.md). The forces still go in link
+// order.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
