@@ -58,15 +58,20 @@ def bonds_within(x, r, gamma):
     return a[keep][order], b[keep][order], np.sqrt(d2[keep][order])
 
 
+def write_box(f, lo, hi):
+    """The data file's box: the sample's, 5 % wider on each side (boundary s s s shrinks it)."""
+    margin = 0.05 * (hi - lo)
+    for k, axis in enumerate("xyz"):
+        f.write(f"{lo[k] - margin[k]:.17g} {hi[k] + margin[k]:.17g} {axis}lo {axis}hi\n")
+
+
 def write_bonds(sample, x, r, a, b, r0, gamma, dt, nsteps, rate, lo, hi, out):
     kn = ALPHA * YOUNG * 0.5 * (r[a] + r[b])
     mass = DENSITY * 4.0 / 3.0 * math.pi * float(np.mean(r ** 3))
-    margin = 0.05 * (hi - lo)
     with open(os.path.join(out, "bonds.data"), "w") as f:
         f.write(f"harmonic bonds on the links of {os.path.basename(sample)}\n\n")
         f.write(f"{len(x)} atoms\n{len(a)} bonds\n1 atom types\n{len(a)} bond types\n")
-        for k, axis in enumerate("xyz"):
-            f.write(f"{lo[k] - margin[k]:.17g} {hi[k] + margin[k]:.17g} {axis}lo {axis}hi\n")
+        write_box(f, lo, hi)
         f.write(f"\nMasses\n\n1 {mass:.17g}\n\nBond Coeffs\n\n")
         for k in range(len(a)):
             f.write(f"{k + 1} {0.5 * kn[k]:.17g} {r0[k]:.17g}\n")
@@ -102,12 +107,10 @@ run {nsteps}
 
 
 def write_granular(x, r, gamma, dt, nsteps, rate, lo, hi, out):
-    margin = 0.05 * (hi - lo)
     with open(os.path.join(out, "granular.data"), "w") as f:
         f.write(f"spheres of contact diameter gamma x their diameter (gamma {gamma:.17g})\n\n")
         f.write(f"{len(x)} atoms\n1 atom types\n")
-        for k, axis in enumerate("xyz"):
-            f.write(f"{lo[k] - margin[k]:.17g} {hi[k] + margin[k]:.17g} {axis}lo {axis}hi\n")
+        write_box(f, lo, hi)
         f.write("\nAtoms # sphere\n\n")
         density = DENSITY / gamma ** 3  # the true mass on the contact diameter
         for i in range(len(x)):
