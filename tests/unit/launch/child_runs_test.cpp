@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <chrono>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -39,13 +41,19 @@ TEST(ChildRuns, ACallbackThatThrowsStopsTheChildrenAndPassesUnchanged) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(4));  // stopped
 }
 
+// two runs on two cores: run 0 ends at once, run 1 runs `script` in sh
+std::vector<ChildRun> twoRuns(const std::string& script) {
+  std::vector<ChildRun> runs(2);
+  runs[0].args = {"/bin/sh", "-c", "exit 0"};
+  runs[1].args = {"/bin/sh", "-c", script};
+  for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
+  return runs;
+}
+
 TEST(ChildRuns, OnceNoneWaitsTheFreedCoresGoToARunStillGoing) {
   // run 0 ends at once; run 1 stops at a SIGTERM as a lab test does (exit status 4) and is
   // started again on both cores, where it ends; each is told finished once
-  std::vector<ChildRun> runs(2);
-  runs[0].args = {"/bin/sh", "-c", "exit 0"};
-  runs[1].args = {"/bin/sh", "-c", "trap 'kill $!; exit 4' TERM; sleep 20 & wait"};
-  for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
+  std::vector<ChildRun> runs = twoRuns("trap 'kill $!; exit 4' TERM; sleep 20 & wait");
   GrowOnFreeCores grow;
   grow.cores = 2;
   std::vector<std::pair<std::size_t, int>> restarted, told;
@@ -73,10 +81,7 @@ TEST(ChildRuns, OnceNoneWaitsTheFreedCoresGoToARunStillGoing) {
 TEST(ChildRuns, ARunThatHadFinishedWhenSignalledIsNotStartedAgain) {
   // killed by the signal (status 143) once its results were written: restartArgs says so
   // with no args, and the run is done, status 0, started once
-  std::vector<ChildRun> runs(2);
-  runs[0].args = {"/bin/sh", "-c", "exit 0"};
-  runs[1].args = {"/bin/sh", "-c", "trap 'kill $!; exit 143' TERM; sleep 20 & wait"};
-  for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
+  std::vector<ChildRun> runs = twoRuns("trap 'kill $!; exit 143' TERM; sleep 20 & wait");
   GrowOnFreeCores grow;
   grow.cores = 2;
   int asked = 0;
@@ -95,10 +100,7 @@ TEST(ChildRuns, ARunThatHadFinishedWhenSignalledIsNotStartedAgain) {
 }
 
 TEST(ChildRuns, WithoutGrowingARunKeepsItsThreads) {
-  std::vector<ChildRun> runs(2);
-  runs[0].args = {"/bin/sh", "-c", "exit 0"};
-  runs[1].args = {"/bin/sh", "-c", "sleep 0.3"};
-  for (ChildRun& r : runs) r.stdoutFile = r.stderrFile = "/dev/null";
+  std::vector<ChildRun> runs = twoRuns("sleep 0.3");
   runChildren(
       runs, 2, [](std::size_t) {}, [](std::size_t) {});
   EXPECT_EQ(runs[1].segments, 1);
