@@ -32,7 +32,7 @@ add_library(demcrete_lib
   src/detect/cell_grid.cpp
   src/detect/contact_detection.cpp
   src/detect/incidence.cpp
-  src/detect/plate_detection.cpp
+  src/detect/body_detection.cpp
   src/sim/simulation.cpp
   src/sim/simulation_state.cpp
   src/sim/motion_check.cpp

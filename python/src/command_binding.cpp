@@ -59,13 +59,14 @@ class ScratchFolder {
 };
 
 // curve.csv's columns at full precision: integers for the counts, the stage's name as text
-py::dict curveColumns(const Protocol& protocol, const RunLog& log) {
+py::dict curveColumns(const Protocol& protocol, const RunLog& log,
+                      const std::vector<Body>& bodies) {
   const std::size_t rows = log.rows.size();
-  const std::vector<CurveValue> names = curveValues(MacroState{}, 1);
+  const std::vector<CurveValue> names = curveValues(MacroState{}, 1, bodies);
   std::vector<std::vector<double>> values(names.size(), std::vector<double>(rows));
   py::list stage;
   for (std::size_t k = 0; k < rows; ++k) {
-    const std::vector<CurveValue> v = curveValues(log.rows[k], log.rowRateFactor[k]);
+    const std::vector<CurveValue> v = curveValues(log.rows[k], log.rowRateFactor[k], bodies);
     for (std::size_t i = 0; i < v.size(); ++i) values[i][k] = v[i].value;
     stage.append(protocol.stages[log.rowStage[k]].name);
   }
@@ -140,7 +141,7 @@ TestResult runTest(py::handle config, py::object out, std::optional<int> threads
   }
   TestResult r;
   r.summary = objectOf(test->summary);
-  r.curve = curveColumns(test->protocol, test->log);
+  r.curve = curveColumns(test->protocol, test->log, test->bodies);
   r.out = out.is_none() ? py::object(py::none()) : py::str(fs::absolute(options.out).string());
   r.finished = test->finished();
   for (const std::string& w : test->warnings) r.warnings.append(w);

@@ -24,9 +24,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* plateNames[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
-
-// a control's kind and its value (SI), read from the keywords of set_axis / set_plate
+// a control's kind and its value (SI), read from the keywords of set_axis / set_body
 struct Goal {
   enum class Kind { fixed, removed, strainRate, velocity, stress };
   Kind kind = Kind::fixed;
@@ -64,20 +62,20 @@ Goal readGoal(const py::kwargs& keys, const std::string& where, bool axis) {
   return goals.front();
 }
 
-// a plate control for a goal other than a strain rate
-PlateControl plateControl(const Goal& g) {
+// a body control for a goal other than a strain rate
+BodyControl bodyControl(const Goal& g) {
   switch (g.kind) {
-    case Goal::Kind::velocity: return {PlateControl::Mode::velocity, g.value};
-    case Goal::Kind::stress: return {PlateControl::Mode::stress, g.value};
-    default: return {PlateControl::Mode::fixed, 0};
+    case Goal::Kind::velocity: return {BodyControl::Mode::velocity, g.value};
+    case Goal::Kind::stress: return {BodyControl::Mode::stress, g.value};
+    default: return {BodyControl::Mode::fixed, 0};
   }
 }
 
-const char* modeName(PlateControl::Mode m) {
+const char* modeName(BodyControl::Mode m) {
   switch (m) {
-    case PlateControl::Mode::fixed: return "fixed";
-    case PlateControl::Mode::velocity: return "velocity";
-    case PlateControl::Mode::stress: return "stress";
+    case BodyControl::Mode::fixed: return "fixed";
+    case BodyControl::Mode::velocity: return "velocity";
+    case BodyControl::Mode::stress: return "stress";
   }
   return "?";
 }
@@ -203,15 +201,15 @@ std::int64_t PySimulation::run(py::object self, std::int64_t steps,
 }
 
 void PySimulation::requirePlates(const char* what) const {
-  if (sim().plates.size() != 6)
+  if (sim().bodies.empty())
     throw std::runtime_error(
-        fmt::format("{}: this Simulation has no plates (made with plates=False)", what));
+        fmt::format("{}: this Simulation has no bodies (made with plates=False)", what));
 }
 
 const MacroReference& PySimulation::reference() { return *ref_; }
 
 void PySimulation::controlsChanged() {
-  if (sim_->steps() == 0 && sim_->plates.size() == 6) ref_ = referenceOf(*sim_, interiorMargin_);
+  if (sim_->steps() == 0 && !sim_->bodies.empty()) ref_ = referenceOf(*sim_, interiorMargin_);
 }
 
 int PySimulation::axisLength0Index(int axis) const {
@@ -251,38 +249,43 @@ void PySimulation::setAxis(const std::string& axis, const py::kwargs& keys) {
         goal.stress = g.value;
         break;
       case Goal::Kind::velocity:
-        for (int n : {2 * a, 2 * a + 1}) {
-          s.plates[n].active = true;
-          s.plateControls[n] = plateControl(g);
-        }
+        for (std::size_t n = 0; n < s.bodies.size(); ++n)
+          if (drivenAlong(s.bodies[n], a, s.loadingAxis())) {
+            s.bodies[n].active = true;
+            s.bodyControls[n] = bodyControl(g);
+          }
         continue;
     }
-    controlAxis(s.plates, s.plateControls, goal, g.value, a, ref_->length0[axisLength0Index(a)],
-                1.0);
+    controlAxis(s.bodies, s.bodyControls, goal, g.value, a, s.loadingAxis(),
+                ref_->length0[axisLength0Index(a)], 1.0);
   }
   controlsChanged();
 }
 
-void PySimulation::setPlate(py::handle plate, const py::kwargs& keys) {
+void PySimulation::setBody(py::handle body, const py::kwargs& keys) {
   Simulation& s = sim();
-  requirePlates("set_plate");
-  int n = -1;
-  if (py::isinstance<py::str>(plate)) {
-    const std::string name = plate.cast<std::string>();
-    for (int k = 0; k < 6; ++k)
-      if (name == plateNames[k]) n = k;
-  } else if (py::isinstance<py::int_>(plate) && !py::isinstance<py::bool_>(plate)) {
+  requirePlates("set_body");
+  const std::size_t count = s.bodies.size();
+  std::size_t n = count;
+  if (py::isinstance<py::str>(body)) {
+    const std::string name = body.cast<std::string>();
+    for (std::size_t k = 0; k < count; ++k)
+      if (name == s.bodies[k].name) n = k;
+  } else if (py::isinstance<py::int_>(body) && !py::isinstance<py::bool_>(body)) {
     // any size of integer, refused as out of range rather than as a failed cast
     int overflow = 0;
-    const long long k = PyLong_AsLongLongAndOverflow(plate.ptr(), &overflow);
-    if (overflow == 0 && k >= 0 && k <= 5) n = int(k);
+    const long long k = PyLong_AsLongLongAndOverflow(body.ptr(), &overflow);
+    if (overflow == 0 && k >= 0 && std::size_t(k) < count) n = std::size_t(k);
   }
-  if (n < 0 || n > 5)
-    throw ConfigError(fmt::format("set_plate plate = {}: allowed: x-, x+, y-, y+, z-, z+ or 0 .. 5",
-                                  py::repr(plate).cast<std::string>()));
-  const Goal g = readGoal(keys, fmt::format("set_plate(\"{}\")", plateNames[n]), false);
-  s.plates[n].active = g.kind != Goal::Kind::removed;
-  s.plateControls[n] = plateControl(g);
+  if (n == count) {
+    std::string names;
+    for (const Body& b : s.bodies) names += (names.empty() ? "" : ", ") + b.name;
+    throw ConfigError(fmt::format("set_body body = {}: allowed: {} or 0 .. {}",
+                                  py::repr(body).cast<std::string>(), names, count - 1));
+  }
+  const Goal g = readGoal(keys, fmt::format("set_body(\"{}\")", s.bodies[n].name), false);
+  s.bodies[n].active = g.kind != Goal::Kind::removed;
+  s.bodyControls[n] = bodyControl(g);
   controlsChanged();
 }
 
@@ -291,27 +294,38 @@ py::dict PySimulation::measure() {
   requirePlates("measure");
   const MacroState m = demcrete::measure(s, reference());
   py::dict d;
-  for (const CurveValue& v : curveValues(m, 1.0))
+  for (const CurveValue& v : curveValues(m, 1.0, s.bodies))
     if (v.name != "rate_factor") d[py::str(v.name)] = valueOf(v);
   return d;
 }
 
-py::list PySimulation::plates() {
+py::list PySimulation::bodies() {
   const Simulation& s = sim();
+  auto list3 = [](const Vec3& v) { return py::make_tuple(v.x, v.y, v.z); };
+  const char* shapes[bodyShapeCount] = {"plane", "cylinder", "sphere"};
   py::list list;
-  for (std::size_t n = 0; n < s.plates.size(); ++n) {
-    const Plate& p = s.plates[n];
+  for (std::size_t n = 0; n < s.bodies.size(); ++n) {
+    const Body& b = s.bodies[n];
     py::dict d;
-    d["plate"] = plateNames[n];
-    d["position"] = p.position;
-    d["velocity"] = p.velocity;
-    d["normal_force"] = p.normalForce;
-    d["stress"] = plateStress(s.plates, int(n));
-    d["area"] = plateArea(s.plates, int(n));
-    d["stiffness"] = p.stiffness;
-    d["active"] = p.active;
-    d["mode"] = modeName(s.plateControls[n].mode);
-    d["target"] = s.plateControls[n].target;
+    d["name"] = b.name;
+    d["shape"] = shapes[int(b.shape)];
+    d["position"] = list3(b.position);
+    d["normal"] = list3(b.normal);
+    d["radius"] = b.radius;
+    d["velocity"] = list3(b.velocity);
+    d["angular_velocity"] = list3(b.angularVelocity);
+    d["radial_velocity"] = b.radialVelocity;
+    d["force"] = list3(b.force);
+    d["torque"] = list3(b.torque);
+    d["normal_force"] = b.normalForce;
+    if (b.goal != BodyGoal::none) {
+      d["stress"] = bodyStress(s.bodies, int(n));
+      d["area"] = bodyArea(s.bodies, int(n));
+    }
+    d["stiffness"] = b.stiffness;
+    d["active"] = b.active;
+    d["mode"] = modeName(s.bodyControls[n].mode);
+    d["target"] = s.bodyControls[n].target;
     list.append(d);
   }
   return list;

@@ -46,14 +46,15 @@ class PySimulation {
   std::int64_t run(py::object self, std::int64_t steps, std::optional<std::int64_t> every,
                    py::object callback);
 
-  // controls: an axis ("x", "y", "z", "axial", "lateral") or a plate ("x-" ... "z+", or
-  // 0 .. 5) and one goal among fixed, removed, strain_rate (axes only), velocity, stress
+  // controls: an axis ("x", "y", "z", "axial", "lateral") or a body (its name, "x_lo" ...
+  // "z_hi" for the box's planes, or its index) and one goal among fixed, removed,
+  // strain_rate (axes only), velocity, stress
   void setAxis(const std::string& axis, const py::kwargs& goal);
-  void setPlate(py::handle plate, const py::kwargs& goal);
+  void setBody(py::handle body, const py::kwargs& goal);
 
   // the macroscopic state: curve.csv's columns (but stage and rate_factor)
   py::dict measure();
-  py::list plates();
+  py::list bodies();
   void snapshot(py::handle out, py::object sliceAxis, py::object slicePosition,
                 py::object sliceThickness);
   // a read-only view of the sample-order radii, made once: no copy, and no way to write

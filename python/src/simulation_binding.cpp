@@ -122,8 +122,9 @@ controls and steps as a loading path give the same bits as `demcrete run`.)")
           "steps steps, calling callback(sim) every `every` of them (default: the settings' "
           "record_interval); a callback that returns a true value stops the run; its exceptions "
           "propagate unchanged, between two steps. Returns the steps done.")
-      .def("set_axis", method(&PySimulation::setAxis), py::arg("axis"),
-           R"(The two plates normal to an axis: set_axis(axis, *, GOAL=value).
+      .def(
+          "set_axis", method(&PySimulation::setAxis), py::arg("axis"),
+          R"(The bodies an axis's goal drives (the two plates normal to it): set_axis(axis, *, GOAL=value).
 
 axis: "x", "y", "z", "axial" (y) or "lateral" (x and z). GOAL, one of: fixed=True,
 removed=True (no contact with spheres), strain_rate=R (each plate moves inward at
@@ -131,16 +132,19 @@ removed=True (no contact with spheres), strain_rate=R (each plate moves inward a
 velocity=V (each plate inward at V [m/s]), stress=S (a stress servo on each plate
 aiming at S [Pa], compression positive). Values: numbers in SI units or strings with a
 unit ("50 MPa", "1 1/s"). The controls stay until changed.)")
-      .def("set_plate", method(&PySimulation::setPlate), py::arg("plate"),
-           R"(One plate: set_plate(plate, *, GOAL=value): plate "x-", "x+", "y-", "y+", "z-",
-"z+" (or 0 .. 5); GOAL fixed=True, removed=True, velocity=V (inward) or stress=S.)")
+      .def("set_body", method(&PySimulation::setBody), py::arg("body"),
+           R"(One body: set_body(body, *, GOAL=value): body its name ("x_lo", "x_hi", "y_lo",
+"y_hi", "z_lo", "z_hi" for the box's plates) or its index; GOAL fixed=True, removed=True,
+velocity=V (inward) or stress=S.)")
       .def("measure", method(&PySimulation::measure),
            "the macroscopic state as a dict: curve.csv's columns (step, time, eps1..3, ev, "
            "ev_sum, s1..3, p, q, eps1_in..3_in, ev_in, the state counts n_*, n_broken, "
-           "unbalanced, the plates' positions and forces), strains from the start")
-      .def("plates", method(&PySimulation::plates),
-           "each plate's position, velocity, normal force, stress, area, stiffness, active "
-           "flag and control (mode, target), as a list of dicts")
+           "unbalanced, each body's position, velocity, force, torque and normal force), "
+           "strains from the start")
+      .def("bodies", method(&PySimulation::bodies),
+           "each body's name, shape, position, normal, radius, velocities, force, torque, "
+           "normal force, stress and area (driven bodies), stiffness, active flag and control "
+           "(mode, target), as a list of dicts")
       .def(
           "state_hash",
           [](PySimulation* s) { return fmt::format("{:016x}", stateHash(live(s).sim())); },
@@ -218,7 +222,8 @@ unit ("50 MPa", "1 1/s"). The controls stay until changed.)")
   for (std::size_t i = 0; i < allInteractionStates.size(); ++i)
     states[i] = std::string(name(allInteractionStates[i]));
   m.attr("STATES") = states;
-  m.attr("PLATES") = py::make_tuple("x-", "x+", "y-", "y+", "z-", "z+");
+  m.attr("PLATES") = py::make_tuple(boxPlaneNames[0], boxPlaneNames[1], boxPlaneNames[2],
+                                    boxPlaneNames[3], boxPlaneNames[4], boxPlaneNames[5]);
 }
 
 }  // namespace demcrete::python

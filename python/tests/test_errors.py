@@ -147,6 +147,6 @@ def test_an_instance_never_initialised_is_refused():
     sim = demcrete.Simulation.__new__(demcrete.Simulation)
     for call in (lambda: sim.step(1), lambda: sim.run(10), lambda: sim.radii, lambda: sim.steps,
                  lambda: sim.measure(), lambda: sim.stored.positions, lambda: len(sim),
-                 lambda: repr(sim), lambda: sim.set_plate(0, fixed=True)):
+                 lambda: repr(sim), lambda: sim.set_body(0, fixed=True)):
         with pytest.raises(RuntimeError, match="not initialised"):
             call()

@@ -23,7 +23,9 @@ def csv_text(curve):
             if name == "stage" or np.issubdtype(curve[name].dtype, np.integer):
                 cells.append(str(v))
             else:
-                form = ".12g" if name.endswith("_position") else digits.get(name, ".9g")
+                # a body's position and radius at 12 digits (docs/CLI.md)
+                position = name.endswith(("_x", "_y", "_z", "_radius"))
+                form = ".12g" if position else digits.get(name, ".9g")
                 cells.append(format(float(v), form))
         lines.append(",".join(cells))
     return "\n".join(lines) + "\n"

@@ -60,28 +60,34 @@ def test_the_bench_setup_gives_the_bench_bits(tiny_sample, tmp_path):
     assert np.array_equal(sim.velocities, velocities)
     sim.step(50)
     assert f'"state_hash": "{sim.state_hash()}"' in bench.stdout
-    with pytest.raises(RuntimeError, match="no plates"):
+    with pytest.raises(RuntimeError, match="no bodies"):
         sim.measure()
-    with pytest.raises(RuntimeError, match="no plates"):
+    with pytest.raises(RuntimeError, match="no bodies"):
         sim.set_axis("y", fixed=True)
 
 
-def test_controls_per_axis_and_per_plate(tiny_sim):
-    tiny_sim.set_plate("x-", velocity="1 mm/s")
-    tiny_sim.set_plate(5, stress="2 MPa")
+def test_controls_per_axis_and_per_body(tiny_sim):
+    tiny_sim.set_body("x_lo", velocity="1 mm/s")
+    tiny_sim.set_body(5, stress="2 MPa")
     tiny_sim.set_axis("y", strain_rate=1.0)
     tiny_sim.set_axis("x", removed=True)
-    plates = {p["plate"]: p for p in tiny_sim.plates()}
-    assert [p["plate"] for p in tiny_sim.plates()] == list(demcrete.PLATES)
-    assert not plates["x-"]["active"] and not plates["x+"]["active"]
-    assert plates["z+"]["mode"] == "stress" and plates["z+"]["target"] == 2e6
-    assert plates["z-"]["mode"] == "fixed" and plates["z-"]["active"]
+    plates = {p["name"]: p for p in tiny_sim.bodies()}
+    assert [p["name"] for p in tiny_sim.bodies()] == list(demcrete.PLATES)
+    assert all(p["shape"] == "plane" for p in plates.values())
+    assert not plates["x_lo"]["active"] and not plates["x_hi"]["active"]
+    assert plates["z_hi"]["mode"] == "stress" and plates["z_hi"]["target"] == 2e6
+    assert plates["z_lo"]["mode"] == "fixed" and plates["z_lo"]["active"]
+    assert plates["y_hi"]["normal"] == (0, 1, 0) and plates["y_lo"]["normal"][1] == -1
     # a strain rate moves each platen at half the rate times the sample's length
-    assert plates["y-"]["mode"] == "velocity" and plates["y-"]["target"] == 0.5 * 1.0 * 0.04
+    assert plates["y_lo"]["mode"] == "velocity" and plates["y_lo"]["target"] == 0.5 * 1.0 * 0.04
     tiny_sim.step(20)
-    plates = {p["plate"]: p for p in tiny_sim.plates()}
-    assert plates["y+"]["position"] < 0.04 and plates["y-"]["position"] > 0
-    assert plates["x-"]["normal_force"] == 0  # removed
+    plates = {p["name"]: p for p in tiny_sim.bodies()}
+    assert plates["y_hi"]["position"][1] < 0.04 and plates["y_lo"]["position"][1] > 0
+    assert plates["y_lo"]["velocity"][1] > 0 and plates["y_hi"]["velocity"][1] < 0
+    assert plates["y_hi"]["area"] == pytest.approx(
+        (plates["x_hi"]["position"][0] - plates["x_lo"]["position"][0])
+        * (plates["z_hi"]["position"][2] - plates["z_lo"]["position"][2]), rel=1e-15)
+    assert plates["x_lo"]["normal_force"] == 0  # removed
     # removed lateral plates: the lateral strains are the interior's (as in uniaxial tests)
     m = tiny_sim.measure()
     assert m["eps2"] == m["eps2_in"] and m["s2"] == 0
@@ -95,11 +101,13 @@ def test_controls_per_axis_and_per_plate(tiny_sim):
     (lambda s: s.set_axis("y", strain_rate="1 MPa"),
      r'set_axis\("y"\).strain_rate = "1 MPa": wrong type or unit; allowed: .*1/s'),
     (lambda s: s.set_axis("y", speed=1), r'set_axis\("y"\).speed = 1: unknown key'),
-    (lambda s: s.set_plate("y+", strain_rate=1), r'set_plate\("y\+"\).strain_rate = 1: unknown'),
-    (lambda s: s.set_plate(6, fixed=True), "set_plate plate = 6: allowed"),
-    (lambda s: s.set_plate(True, fixed=True), "set_plate plate = True: allowed: x-, x"),
-    (lambda s: s.set_plate(2**40, fixed=True), "set_plate plate = 1099511627776: allowed: x-"),
-    (lambda s: s.set_plate(-1, fixed=True), "set_plate plate = -1: allowed: x-"),
+    (lambda s: s.set_body("y_hi", strain_rate=1), r'set_body\("y_hi"\).strain_rate = 1: unknown'),
+    (lambda s: s.set_body(6, fixed=True), "set_body body = 6: allowed: x_lo, x_hi, y_lo, y_hi, "
+                                          "z_lo, z_hi or 0 .. 5"),
+    (lambda s: s.set_body(True, fixed=True), "set_body body = True: allowed: x_lo, x"),
+    (lambda s: s.set_body(2**40, fixed=True), "set_body body = 1099511627776: allowed: x_lo"),
+    (lambda s: s.set_body(-1, fixed=True), "set_body body = -1: allowed: x_lo"),
+    (lambda s: s.set_body("x-", fixed=True), "set_body body = 'x-': allowed: x_lo"),
     (lambda s: s.step(-1), "step n = -1"),
     (lambda s: s.run(10, every=0), "run every = 0"),
     (lambda s: s.set_velocities(np.zeros((3, 3))), r"set_velocities: an array of shape \(300, 3\)"),

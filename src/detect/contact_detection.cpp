@@ -4,28 +4,33 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
+#include "detect/body_detection.hpp"
 #include "detect/cell_grid.hpp"
 #include "detect/incidence.hpp"
-#include "detect/plate_detection.hpp"
 
 namespace demcrete {
 
-bool ContactDetection::stale(const Particles& particles, const std::vector<Plate>& plates) const {
+double bodyMoved(const Body& b, const BodyPose& pose) {
+  return norm(b.position - pose.position) + std::abs(b.radius - pose.radius) +
+         norm(b.normal - pose.normal) * pose.reach;
+}
+
+bool ContactDetection::stale(const Particles& particles, const std::vector<Body>& bodies) const {
   if (positionAtBuild_.size() != particles.size()) return true;
-  if (platePositionAtBuild_.size() != plates.size()) return true;
-  double plateMoved = 0;
-  for (std::size_t k = 0; k < plates.size(); ++k)
-    plateMoved = std::max(plateMoved, std::abs(plates[k].position - platePositionAtBuild_[k]));
+  if (bodyPoseAtBuild_.size() != bodies.size()) return true;
+  double bodiesMoved = 0;
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    bodiesMoved = std::max(bodiesMoved, bodyMoved(bodies[k], bodyPoseAtBuild_[k]));
   const long n = long(particles.size());
   double moved2 = 0;  // a max reduction is exact: deterministic for any thread count
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= minParallelItems)
   for (long i = 0; i < n; ++i)
     moved2 = std::max(moved2, squaredNorm(particles.position[i] - positionAtBuild_[i]));
-  return 2.0 * (std::sqrt(moved2) + plateMoved) > skin_;
+  return 2.0 * (std::sqrt(moved2) + bodiesMoved) > skin_;
 }
 
 void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts,
-                               const std::vector<Plate>& plates, PlateContacts& plateContacts) {
+                               const std::vector<Body>& bodies, BodyContacts& bodyContacts) {
   const std::vector<IndexPair> near = pairsWithin(particles.position, particles.radius, 1.0, skin_);
   Contacts next;
   std::size_t l = 0, c = 0;  // cursors in the sorted link and old contact lists
@@ -43,10 +48,19 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   next.results.resize(next.size());
   next.incidence = buildIncidence(particles.size(), next.a, next.b);
   contacts = std::move(next);
-  rebuildPlateContacts(particles, plates, skin_, plateContacts);
+  rebuildBodyContacts(particles, bodies, skin_, bodyContacts);
   positionAtBuild_ = particles.position;
-  platePositionAtBuild_.clear();
-  for (const Plate& p : plates) platePositionAtBuild_.push_back(p.position);
+  bodyPoseAtBuild_.clear();
+  if (!bodies.empty()) {
+    double farthest = 0, largest = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      largest = std::max(largest, particles.radius[i]);
+    for (const Body& b : bodies) {
+      farthest = 0;
+      for (const Vec3& x : particles.position) farthest = std::max(farthest, norm(x - b.position));
+      bodyPoseAtBuild_.push_back({b.position, b.normal, b.radius, farthest + largest});
+    }
+  }
   ++rebuilds_;
 }
 

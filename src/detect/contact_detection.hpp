@@ -10,40 +10,49 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "model/body.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
-#include "model/plates.hpp"
 
 namespace demcrete {
+
+// a body's pose at the last build, and the reach of its rotation: the farthest sphere
+// centre from its position then, plus the largest radius [m]
+struct BodyPose {
+  Vec3 position, normal;
+  double radius = 0, reach = 0;
+};
+
+// how far any point of body b within `reach` of it may have moved since `pose` [m]
+double bodyMoved(const Body& b, const BodyPose& pose);
 
 class ContactDetection {
  public:
   explicit ContactDetection(double skin) : skin_(skin) {}
 
   double skin() const { return skin_; }
-  // stale once the largest sphere displacement plus the largest plate displacement since
+  // stale once the largest sphere displacement plus the largest body displacement since
   // the last build exceeds half the skin (then no gap can have closed unseen)
-  bool stale(const Particles& particles, const std::vector<Plate>& plates) const;
-  // the sphere-sphere candidates and the sphere-plate candidates (plates may be empty)
+  bool stale(const Particles& particles, const std::vector<Body>& bodies) const;
+  // the sphere-sphere candidates and the sphere-body candidates (bodies may be empty)
   void rebuild(const Particles& particles, const Links& links, Contacts& contacts,
-               const std::vector<Plate>& plates, PlateContacts& plateContacts);
+               const std::vector<Body>& bodies, BodyContacts& bodyContacts);
   std::size_t rebuilds() const { return rebuilds_; }
 
   // what staleness is measured from (the positions at the last build), for checkpoints
   const std::vector<Vec3>& positionsAtBuild() const { return positionAtBuild_; }
-  const std::vector<double>& platePositionsAtBuild() const { return platePositionAtBuild_; }
+  const std::vector<BodyPose>& bodyPosesAtBuild() const { return bodyPoseAtBuild_; }
   // back to a saved build, without rebuilding (the lists are restored with it)
-  void restore(std::vector<Vec3> positions, std::vector<double> platePositions,
-               std::size_t rebuilds) {
+  void restore(std::vector<Vec3> positions, std::vector<BodyPose> bodyPoses, std::size_t rebuilds) {
     positionAtBuild_ = std::move(positions);
-    platePositionAtBuild_ = std::move(platePositions);
+    bodyPoseAtBuild_ = std::move(bodyPoses);
     rebuilds_ = rebuilds;
   }
 
  private:
   double skin_;
   std::vector<Vec3> positionAtBuild_;
-  std::vector<double> platePositionAtBuild_;
+  std::vector<BodyPose> bodyPoseAtBuild_;
   std::size_t rebuilds_ = 0;
 };
 

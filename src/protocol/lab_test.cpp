@@ -169,14 +169,14 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     removeCheckpoints(dir);
     saved.initialTimeStep = sim.timeStep();
     curve = AppendFile::create(curvePath);
-    curve.append(curveHeader());
+    curve.append(curveHeader(sim.bodies));
     runner.start();
   }
   std::size_t rowsWritten = options.resume ? runner.log().rows.size() : 0;
   auto writeRows = [&] {
     const RunLog& log = runner.log();
     for (; rowsWritten < log.rows.size(); ++rowsWritten)
-      curve.append(curveRow(test.protocol, log, rowsWritten));
+      curve.append(curveRow(test.protocol, log, rowsWritten, sim.bodies));
   };
   auto elapsed = [&] {
     return saved.wallSeconds + std::chrono::duration<double>(Clock::now() - start).count();
@@ -234,6 +234,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
         test.interrupted = true;
         test.signal = stopRequest.signal();
         test.log = runner.log();
+        test.bodies = sim.bodies;
         return test;
       }
     }
@@ -242,6 +243,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     throw std::runtime_error(fmt::format("{}; {}", e.what(), lastCheckpoint()));
   }
   test.log = std::move(runner.log());
+  test.bodies = sim.bodies;
   test.results = analyse(test.protocol, test.log);
   const double wall = elapsed();
 

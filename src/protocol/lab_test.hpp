@@ -40,6 +40,7 @@ struct LabTestOptions {
 struct LabTest {
   Protocol protocol;
   RunLog log;
+  std::vector<Body> bodies;  // at the end: their names and shapes name the curve's columns
   TestResults results;
   nlohmann::ordered_json summary;     // what summary.json holds
   std::vector<std::string> warnings;  // what went wrong without spoiling the results (each

@@ -3,17 +3,16 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "boundary/servo.hpp"
+#include <fmt/format.h>
+
+#include "boundary/axis_control.hpp"
+#include "boundary/specimen_geometry.hpp"
 #include "protocol/interior_strain.hpp"
 #include "sim/interaction_forces.hpp"
 
 namespace demcrete {
 
 namespace {
-
-double plateLength(const std::vector<Plate>& plates, int axis) {
-  return plates[2 * axis + 1].position - plates[2 * axis].position;
-}
 
 template <class List>
 void addForces(const List& list, double& sum, std::size_t& count) {
@@ -30,20 +29,28 @@ void addForces(const List& list, double& sum, std::size_t& count) {
 
 MacroReference referenceOf(const Simulation& sim, double margin) {
   MacroReference ref;
-  const auto& plates = sim.plates;
-  if (plates.size() != 6) throw std::runtime_error("a lab test needs the six plates");
+  const auto& bodies = sim.bodies;
   const int loading = sim.loadingAxis();
   ref.axes = {loading, loading == 0 ? 1 : 0, loading == 2 ? 1 : 2};
   for (int d = 0; d < 3; ++d) {
     const int axis = ref.axes[d];
-    ref.length0[d] = plateLength(plates, axis);
-    ref.fromPlates[d] = plates[2 * axis].active && plates[2 * axis + 1].active;
+    ref.length0[d] = specimenLength(bodies, axis);
+    if (!(ref.length0[d] > 0))
+      throw std::runtime_error(fmt::format(
+          "a lab test needs bodies that bound the specimen along {}: none do", "xyz"[axis]));
+    bool active = false, all = true;
+    for (const Body& b : bodies)
+      if (drivenAlong(b, axis, loading)) {
+        active = true;
+        all = all && b.active;
+      }
+    ref.fromPlates[d] = active && all;
   }
   ref.position0 = sim.particles.position;
   for (Index i = 0; i < sim.particles.size(); ++i) {
     bool far = true;
-    for (const Plate& plate : plates)
-      far = far && distanceToPlate(sim.particles.position[i], plate) > margin;
+    for (const Body& body : bodies)
+      far = far && surfaceOf(body, sim.particles.position[i]).distance > margin;
     if (far && sim.particles.heldBy[i] < 0) ref.interior.push_back(i);
   }
   return ref;
@@ -51,10 +58,15 @@ MacroReference referenceOf(const Simulation& sim, double margin) {
 
 PlateReading readPlates(const Simulation& sim, const MacroReference& ref) {
   PlateReading r;
+  const std::vector<Body>& bodies = sim.bodies;
   for (int d = 0; d < 3; ++d) {
     const int axis = ref.axes[d];
-    r.strain[d] = (ref.length0[d] - plateLength(sim.plates, axis)) / ref.length0[d];
-    r.stress[d] = 0.5 * (plateStress(sim.plates, 2 * axis) + plateStress(sim.plates, 2 * axis + 1));
+    r.strain[d] = (ref.length0[d] - specimenLength(bodies, axis)) / ref.length0[d];
+    // the mean of the two planes', or the wall's
+    const PlanePair pair = planePair(bodies, axis);
+    r.stress[d] = pair.complete()
+                      ? 0.5 * (bodyStress(bodies, pair.lo) + bodyStress(bodies, pair.hi))
+                      : bodyStress(bodies, radialWall(bodies));
   }
   r.p = (r.stress[0] + r.stress[1] + r.stress[2]) / 3.0;
   r.q = r.stress[0] - 0.5 * (r.stress[1] + r.stress[2]);
@@ -74,7 +86,7 @@ double unbalancedForceRatio(const Simulation& sim) {
   std::size_t pairs = 0;
   addForces(sim.links, pairSum, pairs);
   addForces(sim.contacts, pairSum, pairs);
-  addForces(sim.plateContacts, pairSum, pairs);
+  addForces(sim.bodyContacts, pairSum, pairs);
   if (pairs == 0 || spheres == 0) return 0;
   return (sphereSum / double(spheres)) / (pairSum / double(pairs));
 }
@@ -107,10 +119,9 @@ MacroState measure(const Simulation& sim, const MacroReference& ref) {
   for (InteractionState s : sim.contacts.results.state) ++m.counts[std::size_t(s)];
   m.broken = sim.brokenLinks();
   m.unbalanced = unbalancedForceRatio(sim);
-  for (std::size_t n = 0; n < 6 && n < sim.plates.size(); ++n) {
-    m.platePosition[n] = sim.plates[n].position;
-    m.plateForce[n] = sim.plates[n].normalForce;
-  }
+  m.bodies.reserve(sim.bodies.size());
+  for (const Body& b : sim.bodies)
+    m.bodies.push_back({b.position, b.velocity, b.force, b.torque, b.normalForce, b.radius});
   return m;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // The macroscopic state of a lab test (SPEC sections 7 and 9): strains from the plates'
-// displacements (compression positive), the interior strain fit, stresses from the plate
-// forces over the current areas, p, q, ev, the interaction-state counts and the
-// unbalanced-force ratio. Index 0 of every triple is the axial direction (1 in reports),
-// then the two lateral ones (2 and 3).
+// displacements (compression positive), the interior strain fit, stresses from the bodies'
+// forces over the current areas (boundary/specimen_geometry.hpp), p, q, ev, the interaction-state
+// counts and the unbalanced-force ratio. Index 0 of every triple is the axial direction (1 in
+// reports), then the two lateral ones (2 and 3).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -33,6 +33,14 @@ struct PlateReading {
 };
 PlateReading readPlates(const Simulation& sim, const MacroReference& ref);
 
+// a body's pose, motion and load at a row
+struct BodyReading {
+  Vec3 position, velocity;  // [m], [m/s]
+  Vec3 force, torque;       // of the spheres on it [N], about its position [N m]
+  double normalForce = 0;   // compressive [N]
+  double radius = 0;        // cylinder, sphere [m]
+};
+
 struct MacroState {
   std::int64_t step = 0;
   double time = 0;
@@ -45,9 +53,8 @@ struct MacroState {
   double evInterior = 0;                   // their sum
   std::array<std::size_t, allInteractionStates.size()> counts{};  // by InteractionState
   std::size_t broken = 0;                                         // links broken so far
-  double unbalanced = 0;                  // mean sphere force / mean interaction force
-  std::array<double, 6> platePosition{};  // x-, x+, y-, y+, z-, z+ [m]
-  std::array<double, 6> plateForce{};     // normal (compressive) force [N]
+  double unbalanced = 0;            // mean sphere force / mean interaction force
+  std::vector<BodyReading> bodies;  // each body, in the simulation's order
 };
 
 MacroState measure(const Simulation& sim, const MacroReference& ref);

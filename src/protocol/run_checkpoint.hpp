@@ -27,7 +27,9 @@
 
 namespace demcrete {
 
-inline constexpr std::uint32_t checkpointVersion = 1;
+// 2: the plates became bodies (a "bodies" and a "body contacts" section, the rows' body
+// readings)
+inline constexpr std::uint32_t checkpointVersion = 2;
 inline constexpr std::string_view checkpointMagic = "DMCRTCKP";
 
 // what a checkpoint belongs to: 64-bit FNV-1a hashes

@@ -9,8 +9,6 @@ namespace demcrete {
 
 namespace {
 
-constexpr const char* plateNames[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
-
 std::string columnName(InteractionState s) {
   std::string n = "n_" + std::string(name(s));
   std::replace(n.begin(), n.end(), '-', '_');
@@ -39,7 +37,8 @@ nlohmann::ordered_json stageRef(const RunLog& log, std::size_t k) {
 
 }  // namespace
 
-std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor) {
+std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor,
+                                    const std::vector<Body>& bodies) {
   std::vector<CurveValue> v = {{"step", double(m.step), 0}, {"time", m.time, 9}};
   const char* strains[3] = {"eps1", "eps2", "eps3"};
   for (int d = 0; d < 3; ++d) v.push_back({strains[d], m.strain[d], 9});
@@ -58,26 +57,40 @@ std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor) {
   v.push_back({"n_broken", double(m.broken), 0});
   v.push_back({"unbalanced", m.unbalanced, 6});
   v.push_back({"rate_factor", rateFactor, 6});
-  for (std::size_t n = 0; n < 6; ++n)
-    v.push_back({fmt::format("{}_position", plateNames[n]), m.platePosition[n], 12});
-  for (std::size_t n = 0; n < 6; ++n)
-    v.push_back({fmt::format("{}_force", plateNames[n]), m.plateForce[n], 9});
+  // each body: position, velocity, force, torque, normal force (and radius)
+  for (std::size_t n = 0; n < bodies.size(); ++n) {
+    const BodyReading b = n < m.bodies.size() ? m.bodies[n] : BodyReading{};
+    const std::string& name = bodies[n].name;
+    auto vector = [&](const char* what, const Vec3& x, int digits) {
+      v.push_back({fmt::format("{}_{}x", name, what), x.x, digits});
+      v.push_back({fmt::format("{}_{}y", name, what), x.y, digits});
+      v.push_back({fmt::format("{}_{}z", name, what), x.z, digits});
+    };
+    vector("", b.position, 12);
+    vector("v", b.velocity, 9);
+    vector("f", b.force, 9);
+    vector("t", b.torque, 9);
+    v.push_back({fmt::format("{}_fn", name), b.normalForce, 9});
+    if (bodies[n].shape != BodyShape::plane)
+      v.push_back({fmt::format("{}_radius", name), b.radius, 12});
+  }
   return v;
 }
 
-std::string curveHeader() {
+std::string curveHeader(const std::vector<Body>& bodies) {
   // the stage's name is the third column
   std::string out = "step,time,stage";
-  const std::vector<CurveValue> names = curveValues(MacroState{}, 1);
+  const std::vector<CurveValue> names = curveValues(MacroState{}, 1, bodies);
   for (std::size_t i = 2; i < names.size(); ++i)
     fmt::format_to(std::back_inserter(out), ",{}", names[i].name);
   out += '\n';
   return out;
 }
 
-std::string curveRow(const Protocol& protocol, const RunLog& log, std::size_t k) {
+std::string curveRow(const Protocol& protocol, const RunLog& log, std::size_t k,
+                     const std::vector<Body>& bodies) {
   std::string out;
-  const std::vector<CurveValue> v = curveValues(log.rows[k], log.rowRateFactor[k]);
+  const std::vector<CurveValue> v = curveValues(log.rows[k], log.rowRateFactor[k], bodies);
   append(out, v[0]);
   out += ',';
   append(out, v[1]);
@@ -90,9 +103,9 @@ std::string curveRow(const Protocol& protocol, const RunLog& log, std::size_t k)
   return out;
 }
 
-std::string curveCsv(const Protocol& protocol, const RunLog& log) {
-  std::string out = curveHeader();
-  for (std::size_t k = 0; k < log.rows.size(); ++k) out += curveRow(protocol, log, k);
+std::string curveCsv(const Protocol& protocol, const RunLog& log, const std::vector<Body>& bodies) {
+  std::string out = curveHeader(bodies);
+  for (std::size_t k = 0; k < log.rows.size(); ++k) out += curveRow(protocol, log, k, bodies);
   return out;
 }
 
@@ -143,7 +156,7 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
     if (s.rows > 0) {
       const std::size_t last = s.firstRow + s.rows - 1;
       nlohmann::ordered_json end = nlohmann::ordered_json::object();
-      for (const CurveValue& v : curveValues(log.rows[last], log.rowRateFactor[last]))
+      for (const CurveValue& v : curveValues(log.rows[last], log.rowRateFactor[last], {}))
         if (v.digits == 0)
           end[v.name] = std::int64_t(v.value);
         else

@@ -14,11 +14,15 @@ namespace demcrete {
 
 // header and rows: step,time,stage,eps1,eps2,eps3,ev,ev_sum,s1,s2,s3,p,q,eps1_in,eps2_in,
 // eps3_in,ev_in, one n_<state> column per interaction state (n_broken: links broken so
-// far), unbalanced, rate_factor, and each plate's position and normal force
-std::string curveCsv(const Protocol& protocol, const RunLog& log);
+// far), unbalanced, rate_factor, and for each body NAME: NAME_x, _y, _z (position), NAME_vx,
+// _vy, _vz (velocity), NAME_fx, _fy, _fz (the spheres' force on it), NAME_tx, _ty, _tz (their
+// torque about its position), NAME_fn (its compressive normal force) and, for a cylinder or
+// a sphere, NAME_radius
+std::string curveCsv(const Protocol& protocol, const RunLog& log, const std::vector<Body>& bodies);
 // its header line, and its line of row k: curve.csv is streamed a row at a time
-std::string curveHeader();
-std::string curveRow(const Protocol& protocol, const RunLog& log, std::size_t k);
+std::string curveHeader(const std::vector<Body>& bodies);
+std::string curveRow(const Protocol& protocol, const RunLog& log, std::size_t k,
+                     const std::vector<Body>& bodies);
 
 // one recorded row's columns (but the stage's name), in curve.csv's order: the name, the
 // value, and the significant digits curve.csv writes (0: an integer)
@@ -27,7 +31,9 @@ struct CurveValue {
   double value;
   int digits;
 };
-std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor);
+// (the bodies' columns for `bodies`: none for an empty list)
+std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor,
+                                    const std::vector<Body>& bodies);
 
 // the test's results, the stages they were read from, and each stage's name, steps, what
 // stopped it, its cycle (in a repeated group) and its end state (the curve's columns at its

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "boundary/specimen_geometry.hpp"
 #include "protocol/stage_run.hpp"
 #include "sim/motion_check.hpp"
 
@@ -15,13 +16,14 @@ ProtocolRunner::ProtocolRunner(Simulation& sim, const Protocol& protocol,
                                const RunSettings& settings,
                                std::function<void(const Progress&)> progress)
     : sim_(sim), protocol_(protocol), settings_(settings), progress_(std::move(progress)) {
-  if (sim.plates.size() != 6) throw std::runtime_error("a lab test needs the six plates");
-  for (std::size_t s = 0; s < protocol.stages.size(); ++s)
-    if (protocol.stages[s].lateralShared &&
-        !(protocol.stages[s].lateral[0] == protocol.stages[s].lateral[1]))
+  const bool wall = radialWall(sim.bodies) >= 0;
+  for (std::size_t s = 0; s < protocol.stages.size(); ++s) {
+    const Stage& stage = protocol.stages[s];
+    if ((stage.lateralShared || wall) && !(stage.lateral[0] == stage.lateral[1]))
       throw std::invalid_argument(fmt::format(
-          "stage {} \"{}\": one lateral goal for the four plates, but two different goals", s + 1,
-          protocol.stages[s].name));
+          "stage {} \"{}\": x and z goals differ, but {} takes both; allowed: one lateral goal",
+          s + 1, stage.name, wall ? "the cylinder wall" : "the lateral plates' shared goal"));
+  }
 }
 
 ProtocolRunner::~ProtocolRunner() = default;
@@ -32,13 +34,15 @@ void ProtocolRunner::start() {
   if (!protocol_.stages.empty()) {
     const Stage& first = protocol_.stages.front();
     const MacroReference box = referenceOf(sim_, settings_.interiorMargin);
-    controlPlates(sim_, first.axial, 0.0, loading, box.length0[0], 1.0);
+    controlBodies(sim_, first.axial, 0.0, loading, box.length0[0], 1.0);
     for (int d = 1; d < 3; ++d)
-      controlPlates(sim_, first.lateral[d - 1], 0.0, box.axes[d], box.length0[d], 1.0);
+      controlBodies(sim_, first.lateral[d - 1], 0.0, box.axes[d], box.length0[d], 1.0);
   }
-  if (protocol_.glueEnds)
-    for (int n : {2 * loading, 2 * loading + 1})
-      log_.heldSpheres += sim_.holdEndLayer(n, settings_.heldLayer);
+  if (protocol_.glueEnds) {
+    const PlanePair platens = planePair(sim_.bodies, loading);
+    for (int n : {platens.lo, platens.hi})
+      if (n >= 0) log_.heldSpheres += sim_.holdEndLayer(n, settings_.heldLayer);
+  }
   log_.reference = referenceOf(sim_, settings_.interiorMargin);
   if (settings_.snapshots) settings_.snapshots->take(sim_, log_.reference);
   stage_ = 0;

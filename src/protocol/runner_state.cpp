@@ -10,10 +10,9 @@ namespace demcrete {
 
 namespace {
 
-// a row: step, 15 values, the counts, broken, unbalanced, 12 plate values; its stage and
-// rate factor
-constexpr std::size_t rowBytes =
-    8 + 15 * 8 + allInteractionStates.size() * 8 + 8 + 8 + 12 * 8 + 8 + 8;
+// a row: step, 15 values, the counts, broken, unbalanced, the bodies' count (then their
+// readings); its stage and rate factor
+constexpr std::size_t rowBytes = 8 + 15 * 8 + allInteractionStates.size() * 8 + 8 + 8 + 8 + 8 + 8;
 constexpr std::size_t stageLogBytes = 8 + 8 + 8 + 8 + 8 + 8 + readingBytes + 8;
 
 void write(ByteWriter& w, const MacroState& m) {
@@ -30,8 +29,12 @@ void write(ByteWriter& w, const MacroState& m) {
   for (std::size_t v : m.counts) w.u64(v);
   w.u64(m.broken);
   w.f64(m.unbalanced);
-  for (double v : m.platePosition) w.f64(v);
-  for (double v : m.plateForce) w.f64(v);
+  w.u64(m.bodies.size());
+  for (const BodyReading& b : m.bodies) {
+    for (const Vec3* v : {&b.position, &b.velocity, &b.force, &b.torque}) w.vec3(*v);
+    w.f64(b.normalForce);
+    w.f64(b.radius);
+  }
 }
 
 MacroState readRow(ByteReader& r) {
@@ -49,8 +52,12 @@ MacroState readRow(ByteReader& r) {
   for (std::size_t& v : m.counts) v = std::size_t(r.u64());
   m.broken = std::size_t(r.u64());
   m.unbalanced = r.f64();
-  for (double& v : m.platePosition) v = r.f64();
-  for (double& v : m.plateForce) v = r.f64();
+  m.bodies.resize(r.count(4 * 24 + 2 * 8));
+  for (BodyReading& b : m.bodies) {
+    for (Vec3* v : {&b.position, &b.velocity, &b.force, &b.torque}) *v = r.vec3();
+    b.normalForce = r.f64();
+    b.radius = r.f64();
+  }
   return m;
 }
 

@@ -53,9 +53,10 @@ bool Ramp::reached(double measured, double tolerance) const {
   return done() && std::abs(measured - final) <= tolerance * std::max(std::abs(final), amplitude);
 }
 
-void controlPlates(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
+void controlBodies(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
                    double length0, double factor) {
-  controlAxis(sim.plates, sim.plateControls, goal, servoTarget, axis, length0, factor);
+  controlAxis(sim.bodies, sim.bodyControls, goal, servoTarget, axis, sim.loadingAxis(), length0,
+              factor);
 }
 
 StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep,
@@ -95,7 +96,7 @@ void StageRun::control(Simulation& sim, const MacroReference& ref, double factor
     const AxisGoal& g = goal(d);
     // a ratio follows the axial stress measured at the last step
     const double target = g.drive == Drive::ratio ? g.ratio * last_.stress[0] : ramp(d).target;
-    controlPlates(sim, g, target, ref.axes[d], ref.length0[d],
+    controlBodies(sim, g, target, ref.axes[d], ref.length0[d],
                   g.drive == Drive::strainRate ? factor * speed : factor);
   }
 }

@@ -26,9 +26,9 @@ struct Ramp {
   bool reached(double measured, double tolerance) const;
 };
 
-// the controls of the two plates normal to `axis` (boundary/axis_control.hpp); `servoTarget`
+// the controls of the bodies driven along `axis` (boundary/axis_control.hpp); `servoTarget`
 // is the stress a servo goal aims at now
-void controlPlates(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
+void controlBodies(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
                    double length0, double factor);
 
 // a plate reading in a checkpoint

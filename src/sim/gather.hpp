@@ -1,11 +1,11 @@
 #pragma once
-// Adds each sphere's contact and plate-contact results to its force and torque, in the
+// Adds each sphere's contact and body-contact results to its force and torque, in the
 // fixed order of the incidence lists, after the links' sums (which the link loop already
 // put there, in the same order: sim/link_loop.hpp): bitwise the same for any thread count.
 #include "core/parallel.hpp"
+#include "model/body.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
-#include "model/plates.hpp"
 
 namespace demcrete {
 
@@ -23,15 +23,14 @@ inline void addResults(const InteractionResults& r, const Incidence& inc, Index 
   }
 }
 
-inline void gatherForces(Particles& p, const Contacts& contacts,
-                         const PlateContacts& plateContacts) {
-  if (contacts.size() == 0 && plateContacts.size() == 0) return;
+inline void gatherForces(Particles& p, const Contacts& contacts, const BodyContacts& bodyContacts) {
+  if (contacts.size() == 0 && bodyContacts.size() == 0) return;
   const long n = long(p.size());
 #pragma omp parallel for schedule(static) if (n >= minParallelItems)
   for (long i = 0; i < n; ++i) {
     Vec3 force = p.force[i], torque = p.torque[i];
     addResults(contacts.results, contacts.incidence, Index(i), force, torque);
-    addResults(plateContacts.results, plateContacts.incidence, Index(i), force, torque);
+    addResults(bodyContacts.results, bodyContacts.incidence, Index(i), force, torque);
     p.force[i] = force;
     p.torque[i] = torque;
   }

@@ -11,7 +11,7 @@
 
 namespace demcrete {
 
-void integrate(Particles& p, const std::vector<Plate>& plates, double damping, double dt,
+void integrate(Particles& p, const std::vector<Body>& bodies, double damping, double dt,
                SimdPath path) {
   const std::size_t n = p.size();
   void (*chunkFunction)(IntegratorChunk&) = nullptr;
@@ -30,7 +30,7 @@ void integrate(Particles& p, const std::vector<Plate>& plates, double damping, d
     // thread t takes a run of whole blocks of spheres, so that lanes start aligned
     const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize;
     IntegratorChunk c{p,
-                      plates,
+                      bodies,
                       damping,
                       dt,
                       std::min(n, t * blocks / threads * linkBlockSize),
@@ -38,7 +38,7 @@ void integrate(Particles& p, const std::vector<Plate>& plates, double damping, d
     if (chunkFunction)
       chunkFunction(c);
     else
-      for (std::size_t i = c.begin; i < c.end; ++i) integrateSphere(p, plates, damping, dt, i);
+      for (std::size_t i = c.begin; i < c.end; ++i) integrateSphere(p, bodies, damping, dt, i);
   }
 }
 

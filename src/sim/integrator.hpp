@@ -1,7 +1,7 @@
 #pragma once
 // Leapfrog (velocities at half steps) for spheres, with Cundall's non-viscous local
 // damping on each degree of freedom: F_damped = F - d |F| sign(v) (SPEC section 5).
-// A sphere glued to a plate (particles.heldBy) moves with the plate and does not spin.
+// A sphere glued to a body (particles.heldBy) moves with the body and does not spin.
 // With AVX2 or AVX-512, W spheres at a time (sim/integrator_lanes.hpp), the same bits.
 #include <bit>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/simd_path.hpp"
+#include "model/body.hpp"
 #include "model/particles.hpp"
-#include "model/plates.hpp"
 
 namespace demcrete {
 
@@ -30,10 +30,10 @@ inline Vec3 damped(const Vec3& f, const Vec3& v, double d) {
 }
 
 // sphere i: half-step velocities from the step's force and torque, then the position
-inline void integrateSphere(Particles& p, const std::vector<Plate>& plates, double damping,
+inline void integrateSphere(Particles& p, const std::vector<Body>& bodies, double damping,
                             double dt, std::size_t i) {
   if (!p.heldBy.empty() && p.heldBy[i] >= 0) {
-    p.velocity[i] = plateVelocity(plates[p.heldBy[i]]);
+    p.velocity[i] = bodyVelocityAt(bodies[p.heldBy[i]], p.position[i]);
     p.spin[i] = {};
   } else {
     p.velocity[i] += (dt / p.mass[i]) * damped(p.force[i], p.velocity[i], damping);
@@ -45,7 +45,7 @@ inline void integrateSphere(Particles& p, const std::vector<Plate>& plates, doub
 // spheres [begin, end) of one thread, by integrateSphere or in lanes (sim/integrator_lanes.hpp)
 struct IntegratorChunk {
   Particles& p;
-  const std::vector<Plate>& plates;
+  const std::vector<Body>& bodies;
   double damping, dt;
   std::size_t begin, end;
 };
@@ -53,7 +53,7 @@ void integrateChunkAvx2(IntegratorChunk& c);
 void integrateChunkAvx512(IntegratorChunk& c);
 
 // every sphere, on the given build (the same bits on each)
-void integrate(Particles& p, const std::vector<Plate>& plates, double damping, double dt,
+void integrate(Particles& p, const std::vector<Body>& bodies, double damping, double dt,
                SimdPath path = activeSimdPath());
 
 }  // namespace demcrete

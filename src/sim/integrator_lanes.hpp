@@ -3,7 +3,7 @@
 // array of W spheres is 3 W consecutive doubles, updated as three Lanes<W> with each
 // sphere's dt / m repeated over its three components, so every component gets the
 // scalar update's operations in the same order (the same bits). A block with a sphere
-// glued to a plate runs integrateSphere. Compiled per instruction set, like core/lanes.hpp.
+// glued to a body runs integrateSphere. Compiled per instruction set, like core/lanes.hpp.
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -41,7 +41,7 @@ void integrateRange(IntegratorChunk& c) {
     bool held = false;
     for (int l = 0; anyHeld && l < W; ++l) held = held || p.heldBy[i + std::size_t(l)] >= 0;
     if (held) {
-      for (std::size_t j = i; j < i + W; ++j) integrateSphere(p, c.plates, c.damping, c.dt, j);
+      for (std::size_t j = i; j < i + W; ++j) integrateSphere(p, c.bodies, c.damping, c.dt, j);
       continue;
     }
     const V byMass = c.dt / loadLanes<V>(&p.mass[i]);
@@ -67,7 +67,7 @@ void integrateRange(IntegratorChunk& c) {
     part(std::integral_constant<int, 1>{});
     part(std::integral_constant<int, 2>{});
   }
-  for (; i < c.end; ++i) integrateSphere(p, c.plates, c.damping, c.dt, i);
+  for (; i < c.end; ++i) integrateSphere(p, c.bodies, c.damping, c.dt, i);
 }
 
 }  // namespace demcrete::DEMCRETE_SIMD_NS

@@ -18,7 +18,7 @@ bool finite(const Vec3& v) {
 // the smallest finite critical step of the spheres now [s] (infinity when none is finite)
 double criticalNow(const Simulation& sim) {
   const std::vector<double> critical = criticalTimeSteps(
-      sim.particles, sim.links, sim.contacts, sim.linkLaw(), sim.contactLaw(), sim.plateContacts);
+      sim.particles, sim.links, sim.contacts, sim.linkLaw(), sim.contactLaw(), sim.bodyContacts);
   double lowest = std::numeric_limits<double>::infinity();
   for (double c : critical)
     if (std::isfinite(c) && c < lowest) lowest = c;

@@ -6,15 +6,16 @@
 #include <stdexcept>
 #include <utility>
 
+#include "boundary/body_motion.hpp"
 #include "boundary/held_layer.hpp"
 #include "detect/link_detection.hpp"
 #include "detect/spatial_order.hpp"
 #include "laws/material_laws.hpp"
+#include "sim/body_loop.hpp"
 #include "sim/gather.hpp"
 #include "sim/integrator.hpp"
 #include "sim/interaction_loop.hpp"
 #include "sim/link_loop.hpp"
-#include "sim/plate_loop.hpp"
 
 namespace demcrete {
 
@@ -100,7 +101,7 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
   stored.sample = Sample{};  // the particles hold it now (memory: docs/PERFORMANCE.md)
   initialLinks_ = links.size();
   removedPerSphere_.assign(particles.size(), 0);
-  detection_.rebuild(particles, links, contacts, plates, plateContacts);
+  detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
   std::vector<double> critical =
       criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
   if (critical.empty()) throw std::runtime_error("the sample has no sphere");
@@ -128,32 +129,32 @@ void Simulation::step() {
   if (timeStepCheckInterval_ > 0 && steps_ > 0 && steps_ % timeStepCheckInterval_ == 0)
     checkTimeStep();
 
-  // refresh the contact candidates once spheres or plates moved more than half the skin
-  if (detection_.stale(particles, plates)) {
+  // refresh the contact candidates once spheres or bodies moved more than half the skin
+  if (detection_.stale(particles, bodies)) {
     removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_);
-    detection_.rebuild(particles, links, contacts, plates, plateContacts);
+    detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
   }
 
   // forces: every interaction writes its own result, then every sphere gathers its own
   evaluateLinks(links, linkLaw_, particles, dt_, simdPath_);
   evaluatePairs(contacts, contactLaw_, particles, dt_);
-  evaluatePlateContacts(plateContacts, plates, contactLaw_, particles, dt_);
-  gatherForces(particles, contacts, plateContacts);
-  if (anyHeld_) addHeldLayerForces(plates, particles);
+  evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_);
+  gatherForces(particles, contacts, bodyContacts);
+  if (anyHeld_) addHeldLayerForces(bodies, particles);
 
-  // boundaries: the servo sets each plate's velocity from its measured stress
-  updateServo(plates, plateControls, servo, dt_);
+  // boundaries: the servo sets each driven body's velocity from its measured stress
+  updateServo(bodies, bodyControls, servo, dt_);
 
-  // motion: spheres, then plates along their normals
-  integrate(particles, plates, damping_, dt_, simdPath_);
-  for (Plate& plate : plates) plate.position += dt_ * plate.velocity;
+  // motion: spheres, then bodies
+  integrate(particles, bodies, damping_, dt_, simdPath_);
+  moveBodies(bodies, dt_);
   time_ += dt_;
   ++steps_;
 }
 
 void Simulation::checkTimeStep() {
   const std::vector<double> critical =
-      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_, plateContacts);
+      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_, bodyContacts);
   criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
   if (safety_ * criticalTimeStep_ < dt_) {
     dt_ = safety_ * criticalTimeStep_;
@@ -161,25 +162,36 @@ void Simulation::checkTimeStep() {
   }
 }
 
-void Simulation::addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
-                              int loadingAxis) {
-  plates.clear();
+void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
+  bodies = std::move(next);
   loadingAxis_ = loadingAxis;
-  for (int n = 0; n < 6; ++n) {
-    Plate p;
-    p.axis = plateAxis(n);
-    p.side = plateSide(n);
-    const Vec3& corner = p.side > 0 ? box.hi : box.lo;
-    p.position = p.axis == 0 ? corner.x : (p.axis == 1 ? corner.y : corner.z);
-    p.friction = p.axis == loadingAxis ? platenFriction : lateralFriction;
-    plates.push_back(p);
-  }
-  plateControls.assign(6, PlateControl{});
-  detection_.rebuild(particles, links, contacts, plates, plateContacts);
+  bodyControls.assign(bodies.size(), BodyControl{});
+  detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
 }
 
-std::size_t Simulation::holdEndLayer(int plate, double thickness) {
-  const std::size_t held = holdLayer(particles, plates, plate, thickness);
+void Simulation::addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
+                              int loadingAxis) {
+  std::vector<Body> planes;
+  const Vec3 centre = 0.5 * (box.lo + box.hi);
+  for (int n = 0; n < 6; ++n) {
+    const int axis = boxPlaneAxis(n), side = boxPlaneSide(n);
+    Body b;
+    b.name = boxPlaneNames[n];
+    b.shape = BodyShape::plane;
+    b.goal = BodyGoal(axis);
+    b.normal = double(side) * axisVector(axis);
+    // the face's centre
+    b.position = centre;
+    const double face = component(side > 0 ? box.hi : box.lo, axis);
+    (axis == 0 ? b.position.x : (axis == 1 ? b.position.y : b.position.z)) = face;
+    b.friction = axis == loadingAxis ? platenFriction : lateralFriction;
+    planes.push_back(b);
+  }
+  setBodies(std::move(planes), loadingAxis);
+}
+
+std::size_t Simulation::holdEndLayer(int body, double thickness) {
+  const std::size_t held = holdLayer(particles, bodies, body, thickness);
   anyHeld_ = anyHeld_ || held > 0;
   return held;
 }

@@ -11,10 +11,10 @@
 #include "detect/contact_detection.hpp"
 #include "laws/contact_law.hpp"
 #include "laws/link_law.hpp"
+#include "model/body.hpp"
 #include "model/interactions.hpp"
 #include "model/material.hpp"
 #include "model/particles.hpp"
-#include "model/plates.hpp"
 #include "model/sample.hpp"
 #include "model/simulation_settings.hpp"
 #include "sim/time_step.hpp"
@@ -32,25 +32,28 @@ class Simulation {
 
   void step();
 
-  // six plates at the faces of `box` (x-, x+, y-, y+, z-, z+), fixed until controlled;
-  // the two normal to `loadingAxis` (the platens) carry platenFriction, the others
-  // lateralFriction
+  // the bodies around the specimen, in place of any before, each fixed until controlled;
+  // `loadingAxis` is the coordinate axis of the axial goal (its bodies are the platens)
+  void setBodies(std::vector<Body> bodies, int loadingAxis = 1);
+  // six planes at the faces of `box` (x-, x+, y-, y+, z-, z+), each driven by the goal of
+  // its axis; the two normal to `loadingAxis` (the platens) carry platenFriction, the
+  // others lateralFriction
   void addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
                     int loadingAxis = 1);
 
-  // glue to plate `plate` the spheres within `thickness` of it (they move with it); returns
+  // glue to body `body` the spheres within `thickness` of it (they move with it); returns
   // how many
-  std::size_t holdEndLayer(int plate, double thickness);
+  std::size_t holdEndLayer(int body, double thickness);
 
   Particles particles;
   Links links;
   Contacts contacts;
-  std::vector<Plate> plates;                // empty: a free sample
-  std::vector<PlateControl> plateControls;  // one per plate
-  PlateContacts plateContacts;
+  std::vector<Body> bodies;               // empty: a free sample
+  std::vector<BodyControl> bodyControls;  // one per body
+  BodyContacts bodyContacts;
   ServoSettings servo;
 
-  int loadingAxis() const { return loadingAxis_; }  // of the last addBoxPlates
+  int loadingAxis() const { return loadingAxis_; }  // of the last setBodies
   double timeStep() const { return dt_; }
   double criticalTimeStep() const { return criticalTimeStep_; }
   double timeStepSafety() const { return safety_; }  // dt = safety x the critical estimate
@@ -69,8 +72,8 @@ class Simulation {
 
   // The whole state as the sections of a checkpoint, field by field in storage order
   // (sim/simulation_state.cpp, docs/RELIABILITY.md): the time step, its reductions and the
-  // counters; the plates, their controls and the servo; every sphere at its half-step
-  // velocities; every link, contact and plate contact with its law state and last results;
+  // counters; the bodies, their controls and the servo; every sphere at its half-step
+  // velocities; every link, contact and body contact with its law state and last results;
   // detection's positions at the last build. Restored, the simulation steps on with the
   // same bits as one never saved.
   static const std::vector<std::string>& stateSections();

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "detect/body_detection.hpp"
 #include "detect/cell_grid.hpp"
 #include "detect/incidence.hpp"
-#include "detect/plate_detection.hpp"
 #include "record/binary_sections.hpp"
 #include "sim/simulation.hpp"
 
@@ -20,7 +20,8 @@ constexpr std::size_t tangentialBytes = 3 * vec3Bytes + 8;
 constexpr std::size_t linkStateBytes = 5 * 8 + tangentialBytes + 1;
 constexpr std::size_t resultBytes = 3 * vec3Bytes + 8 + 1;
 constexpr std::size_t sphereBytes = 5 * vec3Bytes + 4 * 8 + 4 + 1 + 4;
-constexpr std::size_t plateBytes = 2 + 5 * 8 + vec3Bytes + 1 + 1 + 8;
+constexpr std::size_t bodyBytes = 2 + 6 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8;
+constexpr std::size_t poseBytes = 2 * vec3Bytes + 2 * 8;
 
 void write(ByteWriter& w, const TangentialState& t) {
   w.vec3(t.shear);
@@ -149,15 +150,15 @@ void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::si
   }
   r.finish();
   next.incidence =
-      spherePairs ? buildIncidence(aLimit, next.a, next.b) : plateIncidence(aLimit, next.a);
+      spherePairs ? buildIncidence(aLimit, next.a, next.b) : bodyIncidence(aLimit, next.a);
   list = std::move(next);
 }
 
 }  // namespace
 
 const std::vector<std::string>& Simulation::stateSections() {
-  static const std::vector<std::string> names = {
-      "time loop", "plates", "particles", "links", "contacts", "plate contacts", "detection"};
+  static const std::vector<std::string> names = {"time loop", "bodies",        "particles", "links",
+                                                 "contacts",  "body contacts", "detection"};
   return names;
 }
 
@@ -176,22 +177,26 @@ void Simulation::writeState(SectionWriter& out) const {
   t.f64(scaling_.maxFactor);
   t.f64(scaling_.meanFactor);
 
-  // the plates, their controls and the servo
-  ByteWriter& w = out.add("plates");
-  w.u64(plates.size());
-  for (std::size_t n = 0; n < plates.size(); ++n) {
-    const Plate& p = plates[n];
-    w.u8(std::uint8_t(p.axis));
-    w.u8(p.side > 0 ? 1 : 0);
-    w.f64(p.position);
-    w.f64(p.velocity);
-    w.f64(p.friction);
-    w.f64(p.normalForce);
-    w.vec3(p.force);
-    w.f64(p.stiffness);
-    w.flag(p.active);
-    w.u8(std::uint8_t(plateControls[n].mode));
-    w.f64(plateControls[n].target);
+  // the bodies, their controls and the servo
+  ByteWriter& w = out.add("bodies");
+  w.u64(bodies.size());
+  for (std::size_t n = 0; n < bodies.size(); ++n) {
+    const Body& b = bodies[n];
+    w.u8(std::uint8_t(b.shape));
+    w.u8(std::uint8_t(int(b.goal) + 1));
+    for (const Vec3* v :
+         {&b.position, &b.normal, &b.velocity, &b.angularVelocity, &b.force, &b.torque})
+      w.vec3(*v);
+    w.f64(b.radius);
+    w.f64(b.length);
+    w.f64(b.radialVelocity);
+    w.f64(b.friction);
+    w.f64(b.normalForce);
+    w.f64(b.stiffness);
+    w.flag(b.inside);
+    w.flag(b.active);
+    w.u8(std::uint8_t(bodyControls[n].mode));
+    w.f64(bodyControls[n].target);
   }
   w.f64(servo.gain);
   w.f64(servo.maxSpeed);
@@ -214,17 +219,22 @@ void Simulation::writeState(SectionWriter& out) const {
 
   writeLinks(out.add("links"), links);
   writePairs(out.add("contacts"), contacts);
-  writePairs(out.add("plate contacts"), plateContacts);
+  writePairs(out.add("body contacts"), bodyContacts);
 
   // what detection measures staleness from
   ByteWriter& d = out.add("detection");
   d.list(detection_.positionsAtBuild(), [&](const Vec3& x) { d.vec3(x); });
-  d.list(detection_.platePositionsAtBuild(), [&](double x) { d.f64(x); });
+  d.list(detection_.bodyPosesAtBuild(), [&](const BodyPose& pose) {
+    d.vec3(pose.position);
+    d.vec3(pose.normal);
+    d.f64(pose.radius);
+    d.f64(pose.reach);
+  });
   d.u64(detection_.rebuilds());
 }
 
 // every count and index is checked against what this simulation, built from the same config
-// and sample, has: its spheres, its plates (each on its axis and side), its link count
+// and sample, has: its spheres, its bodies (each of its shape and goal), its link count
 void Simulation::readState(SectionReader& in) {
   ByteReader t = in.next("time loop");
   const double dt = t.f64();
@@ -247,35 +257,40 @@ void Simulation::readState(SectionReader& in) {
   steps_ = steps;
   removedLinks_ = std::size_t(removed);
 
-  ByteReader w = in.next("plates");
-  const std::size_t plateCount = w.count(plateBytes);
-  if (plateCount != plates.size())
-    w.fail(fmt::format("{} plates; this simulation has {}", plateCount, plates.size()));
-  std::vector<Plate> readPlates(plateCount);
-  std::vector<PlateControl> controls(plateCount);
-  for (std::size_t n = 0; n < plateCount; ++n) {
-    Plate& p = readPlates[n];
-    p.axis = w.below(3, "plate axis");
-    p.side = w.flag() ? 1 : -1;
-    if (p.axis != plates[n].axis || p.side != plates[n].side)
+  ByteReader w = in.next("bodies");
+  const std::size_t bodyCount = w.count(bodyBytes);
+  if (bodyCount != bodies.size())
+    w.fail(fmt::format("{} bodies; this simulation has {}", bodyCount, bodies.size()));
+  std::vector<Body> readBodies(bodyCount);
+  std::vector<BodyControl> controls(bodyCount);
+  for (std::size_t n = 0; n < bodyCount; ++n) {
+    Body& b = readBodies[n];
+    b.name = bodies[n].name;  // from the config, as every constant
+    b.shape = BodyShape(w.below(bodyShapeCount, "body shape"));
+    b.goal = BodyGoal(int(w.below(std::uint8_t(BodyGoal::radial) + 2, "body goal")) - 1);
+    if (b.shape != bodies[n].shape || b.goal != bodies[n].goal)
       w.fail(
-          fmt::format("plate {} on axis {} side {:+d}; this simulation's is on axis {} side {:+d}",
-                      n, p.axis, p.side, plates[n].axis, plates[n].side));
-    p.position = w.f64();
-    p.velocity = w.f64();
-    p.friction = w.f64();
-    p.normalForce = w.f64();
-    p.force = w.vec3();
-    p.stiffness = w.f64();
-    p.active = w.flag();
-    controls[n].mode = PlateControl::Mode(w.below(3, "plate control"));
+          fmt::format("body {} of shape {} and goal {}; this simulation's is of shape {} and "
+                      "goal {}",
+                      n, int(b.shape), int(b.goal), int(bodies[n].shape), int(bodies[n].goal)));
+    for (Vec3* v : {&b.position, &b.normal, &b.velocity, &b.angularVelocity, &b.force, &b.torque})
+      *v = w.vec3();
+    b.radius = w.f64();
+    b.length = w.f64();
+    b.radialVelocity = w.f64();
+    b.friction = w.f64();
+    b.normalForce = w.f64();
+    b.stiffness = w.f64();
+    b.inside = w.flag();
+    b.active = w.flag();
+    controls[n].mode = BodyControl::Mode(w.below(3, "body control"));
     controls[n].target = w.f64();
   }
   servo.gain = w.f64();
   servo.maxSpeed = w.f64();
   w.finish();
-  plates = std::move(readPlates);
-  plateControls = std::move(controls);
+  bodies = std::move(readBodies);
+  bodyControls = std::move(controls);
 
   ByteReader s = in.next("particles");
   const std::size_t n = s.count(sphereBytes);
@@ -292,8 +307,8 @@ void Simulation::readState(SectionReader& in) {
     p.densityScale[i] = s.f64();
     p.sampleIndex[i] = s.u32();
     const auto held = std::int8_t(s.u8());
-    if (held < -1 || held >= std::int8_t(plates.size()))
-      s.fail(fmt::format("sphere {} held by plate {}: no such plate", i, held));
+    if (held < -1 || held >= std::int8_t(bodies.size()))
+      s.fail(fmt::format("sphere {} held by body {}: no such body", i, held));
     p.heldBy[i] = held;
     removedPerSphere_[i] = s.u32();
     removedEnds += removedPerSphere_[i];
@@ -310,19 +325,26 @@ void Simulation::readState(SectionReader& in) {
                        initialLinks_));
   ByteReader c = in.next("contacts");
   readPairs(c, contacts, n, n, true, tangentialBytes);
-  ByteReader pc = in.next("plate contacts");
-  readPairs(pc, plateContacts, n, plates.size(), false, tangentialBytes);
+  ByteReader pc = in.next("body contacts");
+  readPairs(pc, bodyContacts, n, bodies.size(), false, tangentialBytes);
 
   ByteReader d = in.next("detection");
   std::vector<Vec3> positions = d.list<Vec3>(vec3Bytes, [&] { return d.vec3(); });
-  std::vector<double> platePositions = d.list<double>(8, [&] { return d.f64(); });
+  std::vector<BodyPose> poses = d.list<BodyPose>(poseBytes, [&] {
+    BodyPose pose;
+    pose.position = d.vec3();
+    pose.normal = d.vec3();
+    pose.radius = d.f64();
+    pose.reach = d.f64();
+    return pose;
+  });
   const std::size_t rebuilds = std::size_t(d.u64());
-  if (positions.size() != n || platePositions.size() != plates.size())
+  if (positions.size() != n || poses.size() != bodies.size())
     d.fail(
-        fmt::format("positions of {} spheres and {} plates at the last build; allowed: {} and {}",
-                    positions.size(), platePositions.size(), n, plates.size()));
+        fmt::format("positions of {} spheres and {} bodies at the last build; allowed: {} and {}",
+                    positions.size(), poses.size(), n, bodies.size()));
   d.finish();
-  detection_.restore(std::move(positions), std::move(platePositions), rebuilds);
+  detection_.restore(std::move(positions), std::move(poses), rebuilds);
 }
 
 }  // namespace demcrete

@@ -2,8 +2,8 @@
 // State hashes, 64-bit FNV-1a: equal hashes mean bitwise equal states (used to show
 // reproducibility across runs, thread counts and checkpoints).
 //   stateHash(sim): the whole state of the time loop, every byte of its checkpoint sections
-//     (Simulation::writeState: spheres, links, contacts, plate contacts with their law states
-//     and results, plates, controls, servo, time step, counters, detection); what `demcrete
+//     (Simulation::writeState: spheres, links, contacts, body contacts with their law states
+//     and results, bodies, controls, servo, time step, counters, detection); what `demcrete
 //     run` and `demcrete bench` print as `state_hash`.
 //   stateHash(particles): the positions and spins only (what state_hash was before
 //     checkpoints; docs/PERFORMANCE.md quotes values of both).

@@ -34,7 +34,7 @@ void addStiffness(const List& list, const Particles& p, const StiffnessCoefficie
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const Contacts& contacts, const LinkLaw& linkLaw,
                                       const ContactLaw& contactLaw,
-                                      const PlateContacts& plateContacts) {
+                                      const BodyContacts& bodyContacts) {
   Stiffness k{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
   addStiffness(
       links, p, linkLaw.stiffness,
@@ -49,10 +49,10 @@ std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
         return distance <= touching ? 1.0 : 0.0;
       },
       k);
-  // a touching plate adds the normal stiffness of a contact with R_avg = R
-  for (std::size_t c = 0; c < plateContacts.size(); ++c) {
-    if (!(plateContacts.results.normalForce[c] > 0)) continue;
-    const Index i = plateContacts.a[c];
+  // a touching body adds the normal stiffness of a contact with R_avg = R
+  for (std::size_t c = 0; c < bodyContacts.size(); ++c) {
+    if (!(bodyContacts.results.normalForce[c] > 0)) continue;
+    const Index i = bodyContacts.a[c];
     const PairConstants pc = pairConstants(contactLaw.stiffness, p.radius[i], p.radius[i]);
     k.translation[i] += pc.kn;
     k.rotation[i] += pc.ks * p.radius[i] * p.radius[i];

@@ -6,9 +6,9 @@
 
 #include "laws/contact_law.hpp"
 #include "laws/link_law.hpp"
+#include "model/body.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
-#include "model/plates.hpp"
 
 namespace demcrete {
 
@@ -16,7 +16,7 @@ namespace demcrete {
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const Contacts& contacts, const LinkLaw& linkLaw,
                                       const ContactLaw& contactLaw,
-                                      const PlateContacts& plateContacts = {});
+                                      const BodyContacts& bodyContacts = {});
 
 struct DensityScaling {
   double maxFactor = 1, meanFactor = 1;

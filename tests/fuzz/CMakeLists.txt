@@ -17,7 +17,7 @@ if(DEMCRETE_FUZZ)
     core/simd_path
     sim/simulation sim/simulation_state sim/motion_check sim/link_loop sim/lanes_avx2
     sim/lanes_avx512 sim/integrator sim/time_step
-    detect/cell_grid detect/contact_detection detect/incidence detect/plate_detection
+    detect/cell_grid detect/contact_detection detect/incidence detect/body_detection
     detect/link_detection detect/spatial_order laws/material_laws
     protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots
     protocol/runner protocol/runner_state protocol/stage_run protocol/run_checkpoint)

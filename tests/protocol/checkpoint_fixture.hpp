@@ -59,7 +59,7 @@ class LabInMemory {
   // what its checkpoints say of the outputs (curve.csv: no bytes)
   CheckpointOutputs& outputs() { return outputs_; }
   std::uint64_t hash() const { return stateHash(sim_); }
-  std::string curve() const { return curveCsv(protocol_, runner_->log()); }
+  std::string curve() const { return curveCsv(protocol_, runner_->log(), sim_.bodies); }
 
  private:
   Protocol protocol_;

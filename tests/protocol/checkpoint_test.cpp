@@ -1,7 +1,7 @@
 // Split runs (docs/RELIABILITY.md): a lab test run whole against the same test stopped at a
 // step, checkpointed to bytes, restored in a fresh simulation and runner (as a new process
 // builds them) and run on to its end. The whole final state must be equal byte for byte (a
-// checkpoint of it: every sphere, link, contact, plate, counter, detection's positions, the
+// checkpoint of it: every sphere, link, contact, body, counter, detection's positions, the
 // runner's stage, ramps, stop-test memory, rate factor and every row of its log), and so the
 // state hash and the curve. On the 300-sphere pack: a hydrostatic test, a servo triaxial with
 // the rate control, a tension test that breaks links (and shortens dt twice), compaction with

@@ -1,7 +1,7 @@
 // A checkpoint whose checksums fit but whose values do not fit the simulation and protocol it
 // is restored onto (made up, or of another format's meaning): each refused with one line
 // naming the section, before a count or an index the time loop or the analysis would trust
-// is taken. The plates, the link counts, the stages' rows and the stage under way.
+// is taken. The bodies, the link counts, the stages' rows and the stage under way.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -39,26 +39,35 @@ std::uint64_t u64At(const std::string& file, std::size_t at) {
   return v;
 }
 
-TEST(CheckpointValues, PlatesMustBeThoseOfTheSimulation) {
-  // five plates (the last one and its controls gone): the time loop would read a sixth
+TEST(CheckpointValues, BodiesMustBeThoseOfTheSimulation) {
+  // five bodies (the last one and its controls gone): the time loop would read a sixth
   {
     LabInMemory lab(tensionTest(), Material{}, tinyPack());
     lab.start();
     lab.runTo(100);
-    lab.sim().plates.pop_back();
-    lab.sim().plateControls.pop_back();
+    lab.sim().bodies.pop_back();
+    lab.sim().bodyControls.pop_back();
     const std::string why = restoreRefusal(tensionTest(), lab.checkpoint());
-    EXPECT_REFUSED(why, "section 3 \"plates\": 5 plates; this simulation has 6");
+    EXPECT_REFUSED(why, "section 3 \"bodies\": 5 bodies; this simulation has 6");
   }
-  // a plate on another side
+  // a body driven by another goal, a body of another shape
   {
     LabInMemory lab(tensionTest(), Material{}, tinyPack());
     lab.start();
     lab.runTo(100);
-    Plate& p = lab.sim().plates[2];
-    p.side = -p.side;
+    lab.sim().bodies[2].goal = BodyGoal::x;
     const std::string why = restoreRefusal(tensionTest(), lab.checkpoint());
-    EXPECT_REFUSED(why, "section 3 \"plates\": plate 2 on axis");
+    EXPECT_REFUSED(why,
+                   "section 3 \"bodies\": body 2 of shape 0 and goal 0; this simulation's "
+                   "is of shape 0 and goal 1");
+  }
+  {
+    LabInMemory lab(tensionTest(), Material{}, tinyPack());
+    lab.start();
+    lab.runTo(100);
+    lab.sim().bodies[4].shape = BodyShape::sphere;
+    const std::string why = restoreRefusal(tensionTest(), lab.checkpoint());
+    EXPECT_REFUSED(why, "section 3 \"bodies\": body 4 of shape 2");
   }
 }
 

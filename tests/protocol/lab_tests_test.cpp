@@ -171,11 +171,13 @@ TEST(LabTests, TriaxialHoldsTheConfinementAndEvMatchesTheBox) {
     const MacroState& m = run.log.rows[k];
     EXPECT_NEAR(m.stress[1], c.confinement, 0.01 * c.confinement) << "row " << k;
     EXPECT_NEAR(m.stress[2], c.confinement, 0.01 * c.confinement) << "row " << k;
-    // ev from the plates' box, computed here from the plate positions
-    const std::array<double, 6>& x = m.platePosition;
-    const std::array<double, 6>& x0 = run.log.rows.front().platePosition;
-    const double volume = (x[1] - x[0]) * (x[3] - x[2]) * (x[5] - x[4]);
-    const double volume0 = (x0[1] - x0[0]) * (x0[3] - x0[2]) * (x0[5] - x0[4]);
+    // ev from the plates' box, computed here from the plane bodies' positions
+    auto volumeOf = [](const MacroState& row) {
+      const std::vector<BodyReading>& x = row.bodies;
+      return (x[1].position.x - x[0].position.x) * (x[3].position.y - x[2].position.y) *
+             (x[5].position.z - x[4].position.z);
+    };
+    const double volume = volumeOf(m), volume0 = volumeOf(run.log.rows.front());
     EXPECT_NEAR(m.ev, 1.0 - volume / volume0, 1e-12) << "row " << k;
   }
   double worst = 0;

@@ -53,7 +53,7 @@ until = { stress_reached = true }
     const MacroState& m = run.log.rows[r];
     ASSERT_EQ(m.strain[1], seated.strain[1]) << "step " << m.step;
     ASSERT_EQ(m.strain[2], seated.strain[2]) << "step " << m.step;
-    for (int n : {0, 1, 4, 5}) ASSERT_EQ(m.platePosition[n], seated.platePosition[n]) << n;
+    for (int n : {0, 1, 4, 5}) ASSERT_EQ(m.bodies[n].position, seated.bodies[n].position) << n;
   }
   const MacroState& top = lastRow(run.log, 1);
   EXPECT_NEAR(top.stress[0], 50e6, 0.5e6);

@@ -33,15 +33,15 @@ TEST(SpeedRamp, ThePlatensSpeedRisesLinearlyToFullSpeedThenStays) {
     run.control(sim, ref, 1.0);
     // the speed of the coming step, by the time at its end
     const double expected = full * std::min(1.0, double(k + 1) * dt / ramp);
-    EXPECT_NEAR(sim.plateControls[2].target, expected, 1e-12 * full) << "step " << k;
-    EXPECT_NEAR(sim.plateControls[3].target, expected, 1e-12 * full) << "step " << k;
-    EXPECT_EQ(sim.plateControls[0].target, 0.0);  // a fixed goal does not ramp into motion
+    EXPECT_NEAR(sim.bodyControls[2].target, expected, 1e-12 * full) << "step " << k;
+    EXPECT_NEAR(sim.bodyControls[3].target, expected, 1e-12 * full) << "step " << k;
+    EXPECT_EQ(sim.bodyControls[0].target, 0.0);  // a fixed goal does not ramp into motion
     sim.step();
   }
   // without a ramp: full speed at once
   StageRun at_once(stage, readPlates(sim, ref), sim.steps(), 0.0);
   at_once.control(sim, ref, 1.0);
-  EXPECT_DOUBLE_EQ(sim.plateControls[2].target, full);
+  EXPECT_DOUBLE_EQ(sim.bodyControls[2].target, full);
 }
 
 TEST(SpeedRamp, AWaveTransitIsTheLengthOverTheLocalWaveSpeed) {

@@ -222,7 +222,7 @@ else:  # flip:K, the middle of section K's payload
 open(path, 'wb').write(data)
 PY
 }
-sections=("identity" "time loop" "plates" "particles" "links" "contacts" "plate contacts" \
+sections=("identity" "time loop" "bodies" "particles" "links" "contacts" "body contacts" \
   "detection" "run log" "runner" "outputs")
 for k in "${!sections[@]}"; do
   cp "$work/good.checkpoint" "$work/bad/checkpoint"

@@ -6,10 +6,31 @@
 # when a change means to (a new default, a new law), make new values and say why. The
 # configs give the settings of 25f0f38's defaults that changed since (time_step_safety 0.8,
 # pressure_rate 100 GPa/s: docs/QUASISTATIC.md), so that they still mean that code's runs.
+# The plates became plane bodies with more columns each (position, velocity, force and
+# torque as vectors): the hash is of the columns 25f0f38 wrote, taken as written (each
+# plate's position is its plane's coordinate along its axis, its force the normal force).
 set -u
 bin=$1
 root=$2
 source "$(dirname "$0")/common.sh"
+
+# old_columns CURVE: the curve as 25f0f38 wrote it, from the columns as written
+old_columns() {
+  /usr/bin/python3 - "$1" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+head = rows[0]
+plates = ["x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"]
+keep = head[:head.index("rate_factor") + 1]
+names = keep + [p + "_position" for p in plates] + [p + "_force" for p in plates]
+where = [head.index(c) for c in keep] + [head.index(p + "_" + p[0]) for p in plates] + \
+        [head.index(p + "_fn") for p in plates]
+out = sys.stdout
+out.write(",".join(names) + "\n")
+for r in rows[1:]:
+    out.write(",".join(r[i] for i in where) + "\n")
+PY
+}
 
 declare -A golden=(
   [compression]=c4aa0c1a9e93b753fcc2e8a34503a855e011a1acbaa9703cf4cddc9bfd9785b1
@@ -30,7 +51,7 @@ for test in compression tension hydrostatic triaxial triaxial_stress; do
     printf "${protocol[$test]}\n"; } > "$work/$test.toml"
   "$bin" run "$work/$test.toml" --out "$work/$test" --threads 1 --no-plot > /dev/null 2>&1 ||
     fail "$test did not run"
-  sum=$(sha256sum "$work/$test/curve.csv" | cut -d' ' -f1)
+  sum=$(old_columns "$work/$test/curve.csv" | sha256sum | cut -d' ' -f1)
   [ "$sum" = "${golden[$test]}" ] || fail "$test: curve.csv $sum, not ${golden[$test]} (the bits moved)"
   # its stage list as a path: the same bits
   /usr/bin/python3 - "$work/$test/config.resolved.toml" "$work/${test}_path.toml" <<'PY' ||
@@ -54,7 +75,7 @@ PY
     fail "$test: could not write its path"
   "$bin" run "$work/${test}_path.toml" --out "$work/${test}_path" --threads 2 --no-plot \
     > /dev/null 2> "$work/log" || fail "$test as a path did not run: $(tail -1 "$work/log")"
-  sum=$(sha256sum "$work/${test}_path/curve.csv" | cut -d' ' -f1)
+  sum=$(old_columns "$work/${test}_path/curve.csv" | sha256sum | cut -d' ' -f1)
   [ "$sum" = "${golden[$test]}" ] || fail "$test as a path: curve.csv $sum (the bits moved)"
 done
 echo "golden: ok"

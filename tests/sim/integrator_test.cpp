@@ -1,6 +1,6 @@
 // The integrator (sim/integrator.hpp) on every SIMD path this CPU runs against the scalar
 // update of each sphere: the same bits for every position, velocity and spin, with signs
-// of every kind (+, -, +0, -0) in the velocities, spheres glued to a plate, a tail of
+// of every kind (+, -, +0, -0) in the velocities, spheres glued to a body, a tail of
 // spheres after the last whole block, and one or two threads.
 #include <omp.h>
 
@@ -67,11 +67,12 @@ INSTANTIATE_TEST_SUITE_P(EverySimdPath, Integrator, ::testing::ValuesIn(availabl
                          [](const auto& info) { return std::string(name(info.param)); });
 
 TEST_P(Integrator, GivesTheScalarUpdatesBits) {
-  std::vector<Plate> plates(6);
+  std::vector<Body> bodies(6);
   for (int k = 0; k < 6; ++k) {
-    plates[k].axis = plateAxis(k);
-    plates[k].velocity = 0.01 * (k + 1);
+    bodies[k].normal = double(boxPlaneSide(k)) * axisVector(boxPlaneAxis(k));
+    bodies[k].velocity = (0.01 * (k + 1)) * bodies[k].normal;
   }
+  bodies[5].angularVelocity = {0, 0, 3.0};  // a held sphere of a turning body moves with it
   const double damping = 0.4, dt = 1e-7;
   for (bool withHeld : {false, true})
     for (int threads : {1, 2}) {
@@ -79,8 +80,8 @@ TEST_P(Integrator, GivesTheScalarUpdatesBits) {
       Particles expected = spheres(2051, withHeld), actual = expected;
       for (int step = 0; step < 3; ++step) {
         for (std::size_t i = 0; i < expected.size(); ++i)
-          integrateSphere(expected, plates, damping, dt, i);
-        integrate(actual, plates, damping, dt, GetParam());
+          integrateSphere(expected, bodies, damping, dt, i);
+        integrate(actual, bodies, damping, dt, GetParam());
       }
       expectSameBits(expected.position, actual.position, "position");
       expectSameBits(expected.velocity, actual.velocity, "velocity");

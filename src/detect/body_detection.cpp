@@ -1,17 +1,20 @@
-#include "detect/plate_detection.hpp"
+#include "detect/body_detection.hpp"
 
 #include "detect/cell_grid.hpp"
 
 namespace demcrete {
 
-void rebuildPlateContacts(const Particles& particles, const std::vector<Plate>& plates, double skin,
-                          PlateContacts& contacts) {
-  PlateContacts next;
+void rebuildBodyContacts(const Particles& particles, const std::vector<Body>& bodies, double skin,
+                         BodyContacts& contacts) {
+  BodyContacts next;
   std::size_t c = 0;  // cursor in the old list, sorted like the new one
   for (Index i = 0; i < particles.size(); ++i)
-    for (Index k = 0; k < plates.size(); ++k) {
-      if (!plates[k].active) continue;
-      if (distanceToPlate(particles.position[i], plates[k]) - particles.radius[i] > skin) continue;
+    for (Index k = 0; k < bodies.size(); ++k) {
+      const Body& body = bodies[k];
+      if (!body.active) continue;
+      const Vec3& x = particles.position[i];
+      if (surfaceOf(body, x).distance - particles.radius[i] > skin || !withinLength(body, x))
+        continue;
       while (c < contacts.size() && IndexPair{contacts.a[c], contacts.b[c]} < IndexPair{i, k}) ++c;
       const bool known = c < contacts.size() && contacts.a[c] == i && contacts.b[c] == k;
       next.a.push_back(i);
@@ -19,11 +22,11 @@ void rebuildPlateContacts(const Particles& particles, const std::vector<Plate>& 
       next.state.push_back(known ? contacts.state[c] : TangentialState{});
     }
   next.results.resize(next.size());
-  next.incidence = plateIncidence(particles.size(), next.a);
+  next.incidence = bodyIncidence(particles.size(), next.a);
   contacts = std::move(next);
 }
 
-Incidence plateIncidence(std::size_t particles, const std::vector<Index>& spheres) {
+Incidence bodyIncidence(std::size_t particles, const std::vector<Index>& spheres) {
   Incidence incidence;
   incidence.offsets.assign(particles + 1, 0);
   for (Index i : spheres) ++incidence.offsets[i + 1];

@@ -1,0 +1,127 @@
+#pragma once
+// Bodies: the rigid boundaries of a run (SPEC section 7 and beyond: plates, a cylinder wall,
+// a rigid sphere), each a shape with a pose and a motion, and the sphere-body contacts.
+// The six plates around a box are six plane bodies. Data only, with the geometry every
+// floor above needs: the distance from a sphere's centre to a body's surface, the normal
+// toward it, and the body's velocity at a point.
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/interactions.hpp"
+
+namespace demcrete {
+
+enum class BodyShape : std::uint8_t {
+  plane,     // `position` a point of it, `normal` its unit normal out of the specimen
+  cylinder,  // `position` the centre of its axis, `normal` the unit axis, `radius`,
+             // `length` (0: unbounded); the spheres inside it (`inside`) or outside
+  sphere,    // `position` its centre, `radius`; the spheres outside it
+};
+constexpr int bodyShapeCount = 3;
+
+// which goal of a loading path drives a body (model/stage.hpp): the goal of a coordinate
+// axis (a plane normal to it), the lateral goal as a radial servo (a cylinder wall around
+// the loading axis), or none (a body that moves as prescribed)
+enum class BodyGoal : std::int8_t { none = -1, x = 0, y = 1, z = 2, radial = 3 };
+
+struct Body {
+  std::string name;  // its columns in curve.csv, its entry in the snapshots
+  BodyShape shape = BodyShape::plane;
+  BodyGoal goal = BodyGoal::none;
+  Vec3 position;              // [m]
+  Vec3 normal{0, 1, 0};       // unit [-]
+  double radius = 0;          // [m]
+  double length = 0;          // [m]
+  bool inside = true;         // cylinder: the spheres lie inside it
+  Vec3 velocity;              // of `position` [m/s]
+  Vec3 angularVelocity;       // about `position` [rad/s]
+  double radialVelocity = 0;  // d radius / dt (cylinder, sphere) [m/s]
+  double friction = 0;        // Coulomb coefficient with the spheres [-]
+  bool active = true;         // false: removed (touches no sphere; stays put, and its
+                              // position still bounds the other bodies' areas)
+  // measured this step, of the spheres on it
+  double normalForce = 0;  // compressive force [N] (negative only when it holds a glued
+                           // layer in tension)
+  Vec3 force;              // total force [N]
+  Vec3 torque;             // about `position` [N m]
+  double stiffness = 0;    // summed normal stiffness of its touching spheres [N/m]
+};
+
+// the n-th plane of the six around a box: x-, x+, y-, y+, z-, z+, and its name
+constexpr int boxPlaneAxis(int n) { return n / 2; }
+constexpr int boxPlaneSide(int n) { return n % 2 == 0 ? -1 : 1; }
+constexpr const char* boxPlaneNames[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
+
+inline double component(const Vec3& v, int axis) {
+  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
+inline Vec3 axisVector(int axis) {
+  Vec3 e;
+  (axis == 0 ? e.x : (axis == 1 ? e.y : e.z)) = 1.0;
+  return e;
+}
+
+// where a sphere's centre x stands to a body: the distance from x to the body's surface
+// (negative once x is past it) and the unit normal from x toward the surface
+struct BodySurface {
+  double distance = 0;  // [m]
+  Vec3 normal;          // [-]
+};
+
+// a cylinder's or sphere's radial direction at x, and x's distance from the axis or centre
+struct Radial {
+  Vec3 direction;  // unit, away from the axis (centre) [-]
+  double rho = 0;  // [m]
+};
+// a unit vector normal to the unit vector n
+inline Vec3 anyPerpendicular(const Vec3& n) {
+  const Vec3 t = tangentialPart(axisVector(std::abs(n.x) < 0.5 ? 0 : 1), n);
+  return t * (1.0 / norm(t));
+}
+inline Radial radialAt(const Body& b, const Vec3& x) {
+  Vec3 r = x - b.position;
+  if (b.shape == BodyShape::cylinder) r = tangentialPart(r, b.normal);
+  const double rho = norm(r);
+  // on the axis (or at the centre) every radial direction is as good as another
+  if (!(rho > 0)) return {anyPerpendicular(b.normal), 0.0};
+  return {r * (1.0 / rho), rho};
+}
+
+inline BodySurface surfaceOf(const Body& b, const Vec3& x) {
+  switch (b.shape) {
+    case BodyShape::plane: return {dot(b.position - x, b.normal), b.normal};
+    case BodyShape::cylinder: {
+      const Radial r = radialAt(b, x);
+      if (b.inside) return {b.radius - r.rho, r.direction};
+      return {r.rho - b.radius, -r.direction};
+    }
+    case BodyShape::sphere: {
+      const Radial r = radialAt(b, x);
+      return {r.rho - b.radius, -r.direction};
+    }
+  }
+  return {};
+}
+
+// a bounded cylinder touches only the spheres beside its length
+inline bool withinLength(const Body& b, const Vec3& x) {
+  return b.shape != BodyShape::cylinder || b.length <= 0 ||
+         std::abs(dot(x - b.position, b.normal)) <= 0.5 * b.length;
+}
+
+// the velocity of the body's material point at x (on its surface) [m/s]; a cylinder's or a
+// sphere's radius rate moves its surface along its radial direction
+inline Vec3 bodyVelocityAt(const Body& b, const Vec3& x) {
+  Vec3 v = b.velocity;
+  if (!(b.angularVelocity == Vec3{})) v += cross(b.angularVelocity, x - b.position);
+  if (b.radialVelocity != 0 && b.shape != BodyShape::plane)
+    v += b.radialVelocity * radialAt(b, x).direction;
+  return v;
+}
+
+// contacts of spheres with bodies: a = sphere, b = body index; incidence over spheres
+using BodyContacts = PairList<TangentialState>;
+
+}  // namespace demcrete
