@@ -49,6 +49,7 @@ add_library(demcrete_lib
   src/record/durable_file.cpp
   src/record/folder_lock.cpp
   src/record/pair_csv.cpp
+  src/record/compacity_profile.cpp
   src/record/sample_report.cpp
   src/setup/config_reader.cpp
   src/setup/law_config.cpp

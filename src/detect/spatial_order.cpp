@@ -46,6 +46,7 @@ std::vector<Index> mortonOrder(const Sample& sample) {
 Sample reordered(const Sample& sample, const std::vector<Index>& order) {
   Sample out;
   out.box = sample.box;
+  out.shape = sample.shape;
   out.seed = sample.seed;
   out.position.reserve(order.size());
   out.radius.reserve(order.size());

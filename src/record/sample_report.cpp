@@ -49,6 +49,20 @@ nlohmann::ordered_json histogramJson(const Histogram& h) {
   return {{"edges", edges}, {"counts", h.counts}};
 }
 
+nlohmann::ordered_json profileJson(const CompacityProfile& p) {
+  return {
+      {"depth", "distance to the nearest wall [m]; a cylinder's curved wall radially"},
+      {"bin_width", p.binWidth},
+      {"edges", p.edges},
+      {"fraction", p.fraction},
+      {"bulk_depth", p.bulkDepth},
+      {"bulk", p.bulk},
+      {"deviation", p.deviation},
+      {"worst_deviation", p.worstDeviation},
+      {"volumes", "exact slice areas, Gauss-Legendre along the slicing axis between kinks"},
+  };
+}
+
 }  // namespace
 
 nlohmann::ordered_json toJson(const SampleReport& r) {
@@ -58,10 +72,18 @@ nlohmann::ordered_json toJson(const SampleReport& r) {
   orientation["quantity"] = "|cos theta|, theta = angle between a link and the axial y axis";
   nlohmann::ordered_json radii = histogramJson(r.radius_histogram);
   radii["quantity"] = "radius [m]";
+  nlohmann::ordered_json shape = {{"kind", shapeName(r.shape.kind)}};
+  if (r.shape.round()) {
+    shape["axis"] = std::string(1, "xyz"[r.shape.axis]);
+    shape["diameter"] = r.shape.diameter;
+    shape[r.shape.kind == ShapeKind::disc ? "thickness" : "height"] = r.shape.length;
+  }
   return {
       {"source", r.source},
       {"n_particles", r.n_particles},
+      {"shape", shape},
       {"box", {r.box.x, r.box.y, r.box.z}},
+      {"volume", r.volume},
       {"seed", r.seed},
       {"compacity", r.compacity},
       {"r_min", r.r_min},
@@ -77,6 +99,7 @@ nlohmann::ordered_json toJson(const SampleReport& r) {
       {"isotropy", r.isotropy},
       {"radius_histogram", radii},
       {"orientation_histogram", orientation},
+      {"compacity_profile", profileJson(r.compacity_profile)},
       {"generation_seconds", r.generation_seconds},
       {"relaxation_iterations", r.relaxation_iterations},
   };

@@ -21,15 +21,53 @@ constexpr double dtShrink = 0.5;
 constexpr double alphaStart = 0.1;
 constexpr double alphaDecay = 0.99;
 
+// a cylinder's walls: the curved one pushes radially, the end planes along the axis
+double cylinderWallForces(const Box& walls, const SampleShape& shape,
+                          const std::vector<double>& radius, const std::vector<Vec3>& position,
+                          std::vector<Vec3>& force) {
+  double maxOverlap = 0;
+  const int a = shape.axis, b = (a + 1) % 3, c = (a + 2) % 3;
+  const double centreB = 0.5 * (component(walls.lo, b) + component(walls.hi, b));
+  const double centreC = 0.5 * (component(walls.lo, c) + component(walls.hi, c));
+  const double wallRadius = 0.5 * shape.diameter;
+  const double lo = component(walls.lo, a), hi = component(walls.hi, a);
+  for (std::size_t i = 0; i < position.size(); ++i) {
+    const Vec3& p = position[i];
+    const double r = radius[i];
+    Vec3 f;
+    const double along = component(p, a);
+    if (along - lo < r) {
+      component(f, a) += r - (along - lo);
+      maxOverlap = std::max(maxOverlap, r - (along - lo));
+    }
+    if (hi - along < r) {
+      component(f, a) -= r - (hi - along);
+      maxOverlap = std::max(maxOverlap, r - (hi - along));
+    }
+    const double db = component(p, b) - centreB, dc = component(p, c) - centreC;
+    const double rho = std::sqrt(db * db + dc * dc);
+    const double overlap = r + rho - wallRadius;
+    // rho > 0 whenever it overlaps: every sphere is thinner than the cylinder
+    if (overlap > 0 && rho > 0) {
+      component(f, b) -= db * (overlap / rho);
+      component(f, c) -= dc * (overlap / rho);
+      maxOverlap = std::max(maxOverlap, overlap);
+    }
+    force[i] = f;
+  }
+  return maxOverlap;
+}
+
 // harmonic overlap forces (unit stiffness: force = overlap); returns the largest overlap
-double overlapForces(const Box& walls, const std::vector<double>& radius,
-                     const std::vector<Vec3>& position, const std::vector<IndexPair>& pairs,
-                     std::vector<Vec3>& force) {
+double overlapForces(const Box& walls, const SampleShape& shape,
+                     const std::vector<double>& radius, const std::vector<Vec3>& position,
+                     const std::vector<IndexPair>& pairs, std::vector<Vec3>& force) {
   double maxOverlap = 0;
   const std::size_t n = position.size();
 
   // walls
-  for (std::size_t i = 0; i < n; ++i) {
+  if (shape.round()) maxOverlap = cylinderWallForces(walls, shape, radius, position, force);
+  for (std::size_t i = 0; i < n && !shape.round(); ++i) {
     const Vec3& p = position[i];
     const double r = radius[i];
     Vec3 f;
@@ -68,8 +106,9 @@ double overlapForces(const Box& walls, const std::vector<double>& radius,
 
 }  // namespace
 
-RelaxationResult relaxOverlaps(const Box& walls, const std::vector<double>& radius,
-                               std::vector<Vec3>& position, const RelaxationSettings& settings) {
+RelaxationResult relaxOverlaps(const Box& walls, const SampleShape& shape,
+                               const std::vector<double>& radius, std::vector<Vec3>& position,
+                               const RelaxationSettings& settings) {
   const std::size_t n = position.size();
   RelaxationResult result;
   std::vector<Vec3> velocity(n), force(n), listOrigin;
@@ -87,7 +126,7 @@ RelaxationResult relaxOverlaps(const Box& walls, const std::vector<double>& radi
   int positiveSteps = 0;
   double best = std::numeric_limits<double>::infinity(), windowBest = best;
   for (;; ++result.iterations) {
-    result.maxOverlap = overlapForces(walls, radius, position, pairs, force);
+    result.maxOverlap = overlapForces(walls, shape, radius, position, pairs, force);
     if (result.maxOverlap < settings.tolerance) {
       result.converged = true;
       break;

@@ -1,5 +1,5 @@
 #pragma once
-// Overlap relaxation: moves spheres of fixed radii inside a box until no two overlap by
+// Overlap relaxation: moves spheres of fixed radii inside a box or a cylinder until no two overlap by
 // more than a tolerance and none overlaps a wall by more than it. It minimises the harmonic
 // overlap energy E = 1/2 sum (overlap)^2 over sphere pairs and sphere-wall pairs with FIRE
 // (Bitzek et al. 2006, Phys. Rev. Lett. 97, 170201; the semi-implicit Euler form of
@@ -34,8 +34,12 @@ struct RelaxationResult {
   double maxOverlap = 0;  // the largest sphere-sphere or sphere-wall overlap at the end [m]
 };
 
-// relaxes `position` in place; `walls` is the box the spheres must stay inside
-RelaxationResult relaxOverlaps(const Box& walls, const std::vector<double>& radius,
-                               std::vector<Vec3>& position, const RelaxationSettings& settings);
+// relaxes `position` in place; `walls` is the box the spheres must stay inside, or the
+// bounding box of `shape` when it is round: a cylinder's curved wall pushes a
+// sphere back radially by its overlap (r + its centre's distance to the axis - D/2), the two
+// end planes as a box's walls
+RelaxationResult relaxOverlaps(const Box& walls, const SampleShape& shape,
+                               const std::vector<double>& radius, std::vector<Vec3>& position,
+                               const RelaxationSettings& settings);
 
 }  // namespace demcrete

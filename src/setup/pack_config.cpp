@@ -13,8 +13,31 @@ namespace {
 
 constexpr std::int64_t maxParticles = 100'000'000;  // indices are 32-bit; memory runs out first
 
-const char* const generationOnly[] = {"n_particles", "radius_ratio", "compacity",        "r_min",
-                                      "r_max",       "seed",         "overlap_tolerance"};
+const char* const generationOnly[] = {"n_particles", "radius_ratio", "compacity", "r_min",
+                                      "r_max",       "seed",         "overlap_tolerance",
+                                      "shape",       "diameter",     "height",    "thickness"};
+
+// the size keys of each shape
+struct ShapeKeys {
+  ShapeKind kind;
+  const char* name;
+  std::vector<std::string> keys;
+  const char* allowed;
+};
+const ShapeKeys shapeKeys[] = {
+    {ShapeKind::box, "box", {"box"}, "box = [x, y, z]"},
+    {ShapeKind::cylinder, "cylinder", {"diameter", "height"}, "diameter and height"},
+    {ShapeKind::disc, "disc", {"diameter", "thickness"}, "diameter and thickness"},
+};
+const char* const sizeKeys[] = {"box", "diameter", "height", "thickness"};
+
+// the sphere count that gives the prism's sphere sizes (10,000 spheres at the default
+// compacity in the paper's box) in `volume` at `compacity`
+std::int64_t prismSizedCount(double volume, double compacity) {
+  const double paperVolume = paperBox.x * paperBox.y * paperBox.z;
+  return std::max<std::int64_t>(1, std::llround(double(paperParticleCount) * volume / paperVolume *
+                                                compacity / defaultCompacity));
+}
 
 }  // namespace
 
@@ -34,6 +57,26 @@ PackConfig readPackTable(const toml::table* table) {
   };
   for (const char* key : generationOnly)
     if (r.has(key)) c.generationKeys.emplace_back(key);
+
+  // the shape, and no size key of another shape
+  const std::string shapeName = r.choice("shape", "box", {"box", "cylinder", "disc"});
+  const ShapeKeys& shape =
+      *std::find_if(std::begin(shapeKeys), std::end(shapeKeys),
+                    [&](const ShapeKeys& k) { return shapeName == k.name; });
+  for (const char* key : sizeKeys)
+    if (r.has(key) && std::find(shape.keys.begin(), shape.keys.end(), key) == shape.keys.end())
+      throw ConfigError(fmt::format("pack.{} = {}: not with pack.shape = \"{}\"; allowed: {}", key,
+                                    written(key), shape.name, shape.allowed));
+  s.shape.kind = shape.kind;
+  if (s.shape.round()) {
+    const bool cylinder = shape.kind == ShapeKind::cylinder;
+    const char* lengthKey = cylinder ? "height" : "thickness";
+    s.shape.axis = cylinder ? cylinderAxis : discAxis;
+    s.shape.diameter = r.quantity("diameter", Dimension::length, experimentDiameter, positive());
+    s.shape.length = r.quantity(
+        lengthKey, Dimension::length,
+        cylinder ? experimentCylinderHeight : experimentDiscThickness, positive());
+  }
 
   // count and box
   s.n_particles = r.positiveInteger("n_particles", s.n_particles);
@@ -73,23 +116,39 @@ PackConfig readPackTable(const toml::table* table) {
           fmt::format("pack.r_min = {}: larger than pack.r_max = {}; allowed: r_min "
                       "<= r_max",
                       written("r_min"), written("r_max")));
-    const double filled =
-        expectedSolidVolume(s.n_particles, s.r_min, s.r_max) / (s.box.x * s.box.y * s.box.z);
+    const double filled = expectedSolidVolume(s.n_particles, s.r_min, s.r_max) /
+                          shapeVolume(packingBox(s), s.shape);
     if (filled > maxCompacity)
       throw ConfigError(fmt::format(
-          "pack.r_max = {}: {} spheres with radii in [r_min, r_max] would fill {:.3f} of the box; "
+          "pack.r_max = {}: {} spheres with radii in [r_min, r_max] would fill {:.3f} of the {}; "
           "allowed: radii that fill at most {} (the densest this method packs)",
-          written("r_max"), s.n_particles, filled, maxCompacity));
+          written("r_max"), s.n_particles, filled, shape.name, maxCompacity));
   }
 
-  // a box that holds the largest sphere (its expected size when the radii follow compacity)
-  const double volume = s.box.x * s.box.y * s.box.z;
+  // a round shape's default count: the prism's sphere sizes
+  if (s.shape.round() && !r.has("n_particles") && !radiiGiven)
+    s.n_particles = prismSizedCount(shapeVolume(packingBox(s), s.shape), s.compacity);
+
+  // a shape that holds the largest sphere (its expected size when the radii follow compacity)
+  const double volume = shapeVolume(packingBox(s), s.shape);
   const double rMax =
       radiiGiven
           ? s.r_max
           : s.radius_ratio * std::cbrt(s.compacity * volume /
                                        expectedSolidVolume(s.n_particles, 1.0, s.radius_ratio));
-  if (std::min({s.box.x, s.box.y, s.box.z}) <= 2 * rMax)
+  if (s.shape.round() && std::min(s.shape.diameter, s.shape.length) <= 2 * rMax) {
+    const char* key = s.shape.diameter <= 2 * rMax ? "diameter" : shape.keys[1].c_str();
+    throw ConfigError(fmt::format(
+        "pack.{} = {}: smaller than a sphere (R_max = {:.4g} m); allowed: a diameter and a {} "
+        "> 2 R_max",
+        key,
+        r.has(key) ? written(key)
+                   : fmt::format("{}", key == std::string("diameter") ? s.shape.diameter
+                                                                      : s.shape.length),
+        rMax,
+        shape.keys[1]));
+  }
+  if (!s.shape.round() && std::min({s.box.x, s.box.y, s.box.z}) <= 2 * rMax)
     throw ConfigError(fmt::format(
         "pack.box = {}: smaller than a sphere (R_max = {:.4g} m); allowed: every side > 2 R_max",
         c.boxGiven ? written("box") : fmt::format("[{}, {}, {}]", s.box.x, s.box.y, s.box.z),

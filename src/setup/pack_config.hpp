@@ -1,9 +1,12 @@
 #pragma once
 // The [pack] table of `demcrete pack`: the packing to generate (setup/packing.hpp) and the
-// mean link count its report solves gamma for. Keys: n_particles, box = [x, y, z] side
-// lengths, radius_ratio, compacity, r_min, r_max (instead of radius_ratio and compacity),
-// seed, mean_links, overlap_tolerance; unknown keys and values no packing satisfies are
-// ConfigErrors naming the key, the value and what is allowed.
+// mean link count its report solves gamma for. Keys: shape = "box" (default), "cylinder" or
+// "disc"; a box's box = [x, y, z] side lengths; a cylinder's diameter and height (axis y); a
+// disc's diameter and thickness (axis z); n_particles (a round shape's default: the prism's
+// sphere sizes), radius_ratio, compacity, r_min, r_max (instead of radius_ratio and
+// compacity), seed, mean_links, overlap_tolerance; unknown keys, a size key of another
+// shape and values no packing satisfies are ConfigErrors naming the key, the value and what
+// is allowed.
 #include <string>
 #include <vector>
 

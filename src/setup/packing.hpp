@@ -1,6 +1,7 @@
 #pragma once
 // Packing generation (SPEC section 6): a dense, isotropic, reproducible packing of spheres
-// in a box. Radii are uniform in [R_min, R_max]; positions uniform in the box; then the
+// in a box, a cylinder or a disc (the shape itself is filled, with its own walls: nothing is
+// cut). Radii are uniform in [R_min, R_max]; positions uniform in the shape; then the
 // radii grow in stages to their final size while frictionless overlap relaxation (FIRE,
 // setup/overlap_relaxation.hpp) pushes the spheres apart, until no two spheres overlap by
 // more than `overlap_tolerance` R_min and no sphere crosses a wall. Random numbers come from
@@ -25,6 +26,13 @@ constexpr double defaultCompacity = 0.615;
 constexpr double maxCompacity = 0.64;
 constexpr double defaultOverlapTolerance = 0.005;  // largest overlap / R_min at the end
 
+// the experiments' cylinder (axis y, the axial axis) and splitting-test disc (axis z) [m]
+constexpr double experimentDiameter = 0.07;
+constexpr double experimentCylinderHeight = 0.14;
+constexpr double experimentDiscThickness = 0.035;
+constexpr int cylinderAxis = 1;  // y
+constexpr int discAxis = 2;      // z: a diameter along y lies between the y platens
+
 // how the radii grow (lengths relative to R_min); tuned in docs/SAMPLE.md
 struct GrowthSchedule {
   double startCompacity = 0.3;   // compacity of the random start
@@ -39,6 +47,9 @@ struct GrowthSchedule {
 
 struct PackSettings {
   Vec3 box = paperBox;  // side lengths [m]; the box spans [0, box]
+  // a cylinder or disc: its diameter and length (kind box: `box` above); its bounding box
+  // spans [0, packingBox(settings).hi]
+  SampleShape shape;
   std::int64_t n_particles = paperParticleCount;
   double radius_ratio = defaultRadiusRatio;  // R_max / R_min, when the radii follow compacity
   double compacity = defaultCompacity;       // when the radii are not given
@@ -55,6 +66,9 @@ struct PackingLog {
   std::int64_t listBuilds = 0;  // Verlet-list builds
   double maxOverlap = 0;        // largest overlap at the end / R_min
 };
+
+// the bounding box of the shape, from the origin
+Box packingBox(const PackSettings& settings);
 
 // throws std::invalid_argument on settings no packing satisfies, std::runtime_error when
 // the relaxation does not converge

@@ -25,6 +25,8 @@ constexpr int yadeColumns = 5;           // x y z r clumpId
 constexpr long yadeUnclumped = -1;       // YADE's clumpId of a sphere in no clump
 constexpr std::size_t quoteLength = 60;  // longest piece of a bad line quoted in a message
 constexpr std::size_t minRowBytes = 8;   // the shortest sphere row: "0 0 0 1\n"
+constexpr std::string_view axisNames[] = {"x", "y", "z"};
+constexpr double fitTolerance = 1e-12;  // relative: a cylinder fits its box to rounding
 
 std::vector<std::string_view> words(std::string_view line) {
   std::vector<std::string_view> out;
@@ -101,6 +103,38 @@ std::vector<std::string_view> header(LineReader& in, std::string& line, std::str
   return w;
 }
 
+// the shape line of version 2: "shape box", or "shape cylinder|disc AXIS DIAMETER LENGTH",
+// the cylinder inside its bounding box
+SampleShape shapeLine(LineReader& in, std::string& line, const Box& box) {
+  if (!in.next(line)) in.fail("truncated: the file ends before the 'shape' line");
+  const std::vector<std::string_view> w = words(line);
+  const std::string expected =
+      "expected 'shape box' or 'shape cylinder|disc AXIS DIAMETER LENGTH' (AXIS x, y or z)";
+  if (w.empty() || w[0] != "shape") in.failHere(fmt::format("{}, got {}", expected, shown(line)));
+  SampleShape shape;
+  if (w.size() == 2 && w[1] == "box") return shape;
+  if (w.size() != 5 || (w[1] != "cylinder" && w[1] != "disc"))
+    in.failHere(fmt::format("{}, got {}", expected, shown(line)));
+  shape.kind = w[1] == "cylinder" ? ShapeKind::cylinder : ShapeKind::disc;
+  const auto axis = std::find(std::begin(axisNames), std::end(axisNames), w[2]);
+  if (axis == std::end(axisNames))
+    in.failHere(fmt::format("shape axis {}; allowed: x, y or z", w[2]));
+  shape.axis = int(axis - std::begin(axisNames));
+  const auto diameter = number<double>(w[3]), length = number<double>(w[4]);
+  if (!diameter || !length || !(*diameter > 0) || !(*length > 0))
+    in.failHere(fmt::format("shape diameter {} and length {}: allowed: finite numbers > 0", w[3],
+                            w[4]));
+  shape.diameter = *diameter;
+  shape.length = *length;
+  const Vec3 size = box.size();
+  const int a = (shape.axis + 1) % 3, b = (shape.axis + 2) % 3;
+  const double slack = 1 + fitTolerance;
+  if (shape.length > component(size, shape.axis) * slack ||
+      shape.diameter > std::min(component(size, a), component(size, b)) * slack)
+    in.failHere(fmt::format("the {} ({} x {} m) does not fit its box", w[1], w[3], w[4]));
+  return shape;
+}
+
 std::string row(const Vec3& p, double r) {
   return fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}\n", p.x, p.y, p.z, r);
 }
@@ -108,10 +142,15 @@ std::string row(const Vec3& p, double r) {
 }  // namespace
 
 void writeSample(const std::filesystem::path& file, const Sample& sample) {
-  std::string text = fmt::format("{} {}\n", magic, sampleFormatVersion);
+  const SampleShape& shape = sample.shape;
+  std::string text = fmt::format("{} {}\n", magic,
+                                 shape.round() ? sampleFormatVersion : boxSampleFormatVersion);
   const Box& b = sample.box;
   text += fmt::format("box {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", b.lo.x, b.lo.y,
                       b.lo.z, b.hi.x, b.hi.y, b.hi.z);
+  if (shape.round())
+    text += fmt::format("shape {} {} {:.17g} {:.17g}\n", shapeName(shape.kind),
+                        axisNames[shape.axis], shape.diameter, shape.length);
   text += fmt::format("seed {}\ncount {}\n", sample.seed, sample.size());
   for (std::size_t i = 0; i < sample.size(); ++i) text += row(sample.position[i], sample.radius[i]);
   text += fmt::format("{}\n", endMarker);
@@ -130,9 +169,9 @@ Sample readSample(const std::filesystem::path& file) {
     in.fail(fmt::format("not a demcrete sample: line 1 is {}, expected '{} {}'", shown(line), magic,
                         sampleFormatVersion));
   const auto version = number<int>(w[1]);
-  if (version != sampleFormatVersion)
-    in.fail(fmt::format("sample format version {}; this demcrete reads version {}", w[1],
-                        sampleFormatVersion));
+  if (version != sampleFormatVersion && version != boxSampleFormatVersion)
+    in.fail(fmt::format("sample format version {}; this demcrete reads versions {} and {}", w[1],
+                        boxSampleFormatVersion, sampleFormatVersion));
 
   // box, seed, count
   w = header(in, line, "box", 6, "LO_X LO_Y LO_Z HI_X HI_Y HI_Z");
@@ -145,6 +184,7 @@ Sample readSample(const std::filesystem::path& file) {
   sample.box = {{c[0], c[1], c[2]}, {c[3], c[4], c[5]}};
   if (!(c[0] < c[3] && c[1] < c[4] && c[2] < c[5]))
     in.failHere("the box's upper corner must be above its lower corner on every axis");
+  if (version == sampleFormatVersion) sample.shape = shapeLine(in, line, sample.box);
   w = header(in, line, "seed", 1, "SEED");
   const auto seed = number<std::uint64_t>(w[0]);
   if (!seed) in.failHere(fmt::format("seed {} is not an integer >= 0", w[0]));

@@ -1,13 +1,18 @@
 #pragma once
 // Sample files. A sample is saved once and every test of a campaign starts from it, so the
-// file keeps every bit: the demcrete sample format (version 1, text, SI units):
+// file keeps every bit: the demcrete sample format (text, SI units):
 //
-//     demcrete-sample 1
-//     box LO_X LO_Y LO_Z HI_X HI_Y HI_Z
+//     demcrete-sample 2
+//     box LO_X LO_Y LO_Z HI_X HI_Y HI_Z    (a cylinder's or disc's: its bounding box)
+//     shape KIND [AXIS DIAMETER LENGTH]     (box; cylinder or disc, axis x, y or z)
 //     seed SEED                 (0: imported, not generated)
 //     count N
 //     X Y Z R                   (N rows, one per sphere, %.17g: round trips bit-exactly)
 //     end
+//
+// Version 1 is the same without the shape line (a box). A box is written as version 1,
+// the same bytes as before shapes came, so that older files and their copies agree; a
+// cylinder or disc as version 2. Both versions are read.
 //
 // Anything else is refused with one line naming the file and what is wrong: another
 // version, a wrong count, a truncated file, a bad row. Plain text `x y z r` (one sphere a
@@ -21,7 +26,8 @@
 
 namespace demcrete {
 
-constexpr int sampleFormatVersion = 1;
+constexpr int sampleFormatVersion = 2;     // the newest, read and written
+constexpr int boxSampleFormatVersion = 1;  // a box's: no shape line
 
 class SampleFileError : public std::runtime_error {
  public:

@@ -14,6 +14,8 @@ SampleReport measureSample(const Sample& sample, double meanLinks) {
   const std::size_t n = sample.size();
   r.n_particles = n;
   r.box = sample.box.size();
+  r.shape = sample.shape;
+  r.volume = shapeVolume(sample.box, sample.shape);
   r.seed = sample.seed;
   if (n == 0) return r;
 
@@ -27,7 +29,7 @@ SampleReport measureSample(const Sample& sample, double meanLinks) {
     solid += 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
   }
   r.r_mean = sum / double(n);
-  r.compacity = solid / sample.box.volume();
+  r.compacity = solid / r.volume;
   r.radius_histogram = histogram(sample.radius, r.r_min, r.r_max, radiusHistogramBins);
 
   // overlaps between spheres and over the box
@@ -35,11 +37,9 @@ SampleReport measureSample(const Sample& sample, double meanLinks) {
     const double d = norm(sample.position[p.b] - sample.position[p.a]);
     r.max_overlap = std::max(r.max_overlap, sample.radius[p.a] + sample.radius[p.b] - d);
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 low = sample.position[i] - sample.box.lo, high = sample.box.hi - sample.position[i];
-    const double gap = std::min({low.x, low.y, low.z, high.x, high.y, high.z});
-    r.max_wall_overlap = std::max(r.max_wall_overlap, sample.radius[i] - gap);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    r.max_wall_overlap =
+        std::max(r.max_wall_overlap, sample.radius[i] - wallDistance(sample, sample.position[i]));
   r.max_overlap /= r.r_min;
   r.max_wall_overlap /= r.r_min;
 
@@ -63,6 +63,11 @@ SampleReport measureSample(const Sample& sample, double meanLinks) {
   r.fabric = fabricTensor(directions);
   r.isotropy = fabricDeviator(r.fabric);
   r.orientation_histogram = histogram(axialCosine, 0.0, 1.0, orientationHistogramBins);
+
+  // the compacity by depth from the wall, in layers one mean diameter thick
+  const double meanDiameter = 2 * r.r_mean;
+  r.compacity_profile =
+      compacityProfile(sample, meanDiameter, profileWallLayers * meanDiameter);
   return r;
 }
 
