@@ -24,6 +24,8 @@ demcrete_test(sample_tests unit
   unit/detect/cell_grid_test.cpp
   unit/setup/pack_config_test.cpp
   unit/setup/packing_test.cpp
+  unit/setup/shape_packing_test.cpp
+  unit/setup/compacity_profile_test.cpp
   unit/setup/sample_file_test.cpp
   unit/setup/sample_measures_test.cpp
 )

@@ -133,12 +133,17 @@ double sphereVolumeDeeperThan(const Box& box, const SampleShape& shape, const Ve
         if (z > lo && z < hi) cut[cuts++] = z;
     }
   std::sort(cut.begin(), cut.end());
+  // on each piece z = middle - half cos(theta), theta in [0, pi]: the area's (z - kink)^(3/2)
+  // at a piece's ends becomes smooth in theta
   double volume = 0;
   for (std::size_t k = 0; k + 1 < cut.size(); ++k) {
     const double half = 0.5 * (cut[k + 1] - cut[k]), middle = 0.5 * (cut[k + 1] + cut[k]);
     if (!(half > 0)) continue;
-    for (int g = 0; g < gaussPoints; ++g)
-      volume += half * gauss.weight[g] * slice(middle + half * gauss.node[g]);
+    for (int g = 0; g < gaussPoints; ++g) {
+      const double theta = 0.5 * std::numbers::pi * (1 + gauss.node[g]);
+      volume += 0.5 * std::numbers::pi * gauss.weight[g] * half * std::sin(theta) *
+                slice(middle - half * std::cos(theta));
+    }
   }
   return volume;
 }
@@ -193,6 +198,7 @@ CompacityProfile compacityProfile(const Sample& sample, double binWidth, double 
   const double bulkVolume = shapeVolumeDeeperThan(box, shape, bulkDepth);
   if (!(bulkVolume > 0)) return p;
   p.bulk = bulkSolid / bulkVolume;
+  if (!(p.bulk > 0)) return p;
   for (std::size_t k = 0; k < layers && p.edges[k] < bulkDepth; ++k) {
     p.deviation.push_back((p.fraction[k] - p.bulk) / p.bulk);
     if (std::abs(p.deviation.back()) > std::abs(p.worstDeviation))

@@ -21,7 +21,7 @@ struct CompacityProfile {
   std::vector<double> edges;     // depths of the layers' bounds [m], from 0 at the wall
   std::vector<double> fraction;  // solid volume / layer volume, per layer
   double bulkDepth = 0;          // the bulk lies deeper than this [m]
-  double bulk = 0;               // its solid fraction (0 when the shape has no such core)
+  double bulk = 0;  // its solid fraction (0: the shape has no such core, or it is empty)
   // (fraction - bulk) / bulk for the layers shallower than bulkDepth, and the one of them
   // farthest from 0 (signed)
   std::vector<double> deviation;

@@ -104,6 +104,49 @@ TEST(PackConfig, BadBoxes) {
               {"pack.box = [0.07, 0.14, 0.004]", "smaller than a sphere"});
 }
 
+TEST(PackConfig, Shapes) {
+  // the experiments' cylinder by default, at the prism's sphere sizes: 10,000 pi / 4 spheres
+  PackConfig c = readPackConfig(writeConfig("[pack]\nshape = \"cylinder\"\n"));
+  EXPECT_EQ(c.settings.shape, (SampleShape{ShapeKind::cylinder, 1, 0.07, 0.14}));
+  EXPECT_EQ(c.settings.n_particles, 7854);
+  EXPECT_EQ(c.generationKeys, std::vector<std::string>{"shape"});
+  c = readPackConfig(writeConfig(
+      "[pack]\nshape = \"disc\"\ndiameter = \"70 mm\"\nthickness = \"35 mm\"\n"
+      "compacity = 0.59\n"));
+  EXPECT_EQ(c.settings.shape.kind, ShapeKind::disc);
+  EXPECT_EQ(c.settings.shape.axis, 2);
+  EXPECT_DOUBLE_EQ(c.settings.shape.diameter, 0.07);
+  EXPECT_DOUBLE_EQ(c.settings.shape.length, 0.035);
+  EXPECT_EQ(c.settings.n_particles, 1884);  // 10,000 x volume ratio x 0.59 / 0.615
+  c = readPackConfig(writeConfig("[pack]\nshape = \"cylinder\"\nn_particles = 500\n"));
+  EXPECT_EQ(c.settings.n_particles, 500);
+  // a box keeps today's keys and defaults
+  c = readPackConfig(writeConfig("[pack]\nshape = \"box\"\n"));
+  EXPECT_EQ(c.settings.shape, SampleShape{});
+  EXPECT_EQ(c.settings.n_particles, 10000);
+  EXPECT_EQ(c.settings.box, paperBox);
+}
+
+TEST(PackConfig, KeysOfAnotherShape) {
+  expectError("shape = \"cylinder\"\nbox = [0.07, 0.14, 0.07]",
+              {"pack.box = [0.07, 0.14, 0.07]", "not with pack.shape = \"cylinder\"",
+               "allowed: diameter and height"});
+  expectError("shape = \"cylinder\"\nthickness = 0.03",
+              {"pack.thickness = 0.03", "not with pack.shape = \"cylinder\""});
+  expectError("shape = \"disc\"\nheight = 0.03",
+              {"pack.height = 0.03", "allowed: diameter and thickness"});
+  expectError("diameter = 0.07", {"pack.diameter = 0.07", "not with pack.shape = \"box\"",
+                                  "allowed: box = [x, y, z]"});
+  expectError("shape = \"sphere\"", {"pack.shape = \"sphere\"", "box", "cylinder", "disc"});
+  expectError("shape = \"cylinder\"\ndiameter = 0", {"pack.diameter = 0", "> 0"});
+  expectError("shape = \"disc\"\nthickness = \"-1 mm\"", {"pack.thickness", "> 0"});
+  expectError("shape = \"cylinder\"\ndiameter = 0.004\nn_particles = 2",
+              {"pack.diameter = 0.004", "smaller than a sphere", "2 R_max"});
+  expectError("shape = \"disc\"\nthickness = 0.004\nr_min = 0.001\nr_max = 0.0021\n"
+              "n_particles = 10",
+              {"pack.thickness = 0.004", "smaller than a sphere"});
+}
+
 TEST(PackConfig, OtherBadValues) {
   expectError("mean_links = 0", {"pack.mean_links = 0", "> 0"});
   expectError("overlap_tolerance = 0", {"pack.overlap_tolerance = 0", "(0, 0.1]"});

@@ -134,10 +134,59 @@ TEST(SampleFile, RefusesTruncatedFiles) {
                 {"count 400752821041379330", "more spheres than the file's", "bytes can hold"});
 }
 
+TEST(SampleFile, ShapesRoundTripAsVersion2) {
+  for (const SampleShape& shape : {SampleShape{ShapeKind::cylinder, 1, 0.07, 0.14},
+                                   SampleShape{ShapeKind::disc, 2, 1.0 / 3.0, 0.035}}) {
+    Sample s = awkwardSample();
+    s.box = {{0, 0, 0}, {shape.diameter, shape.diameter, shape.diameter}};
+    component(s.box.hi, shape.axis) = shape.length;
+    s.shape = shape;
+    const auto file = tempFile("shape.sample");
+    writeSample(file, s);
+    const std::string text = readText(file);
+    EXPECT_EQ(text.substr(0, 18), "demcrete-sample 2\n");
+    EXPECT_NE(text.find(shape.kind == ShapeKind::disc ? "\nshape disc z 0.33333333333333331 "
+                                                      : "\nshape cylinder y 0.070000000000000007 "),
+              std::string::npos)
+        << text.substr(0, 200);
+    const Sample back = readSample(file);
+    expectSameBits(s, back);
+    EXPECT_EQ(back.shape, shape);
+    EXPECT_EQ(back.box.hi, s.box.hi);
+  }
+}
+
+TEST(SampleFile, ReadsVersion1AsABoxAndWritesABoxAsVersion1) {
+  const auto file = tempFile("old.sample");
+  writeText(file, good);  // version 1: no shape line
+  const Sample s = readSample(file);
+  EXPECT_EQ(s.shape, SampleShape{});
+  writeSample(file, s);
+  EXPECT_EQ(readText(file).substr(0, 18), "demcrete-sample 1\n");
+  // version 2 with a box
+  std::string box2 = good;
+  box2.replace(0, 17, "demcrete-sample 2");
+  box2.insert(box2.find("seed"), "shape box\n");
+  writeText(file, box2);
+  EXPECT_EQ(readSample(file).shape, SampleShape{});
+}
+
+TEST(SampleFile, RefusesBadShapeLines) {
+  const std::string v2 = "demcrete-sample 2\nbox 0 0 0 1 2 1\n";
+  const std::string rest = "seed 5\ncount 3\n" + rows + "end\n";
+  expectRefused(v2 + rest, {"line 3", "expected 'shape box' or"});
+  expectRefused(v2 + "shape cone y 1 2\n" + rest, {"line 3", "'shape cone y 1 2'"});
+  expectRefused(v2 + "shape cylinder w 1 2\n" + rest, {"line 3", "axis w", "x, y or z"});
+  expectRefused(v2 + "shape cylinder y 1 -2\n" + rest, {"length -2", "> 0"});
+  expectRefused(v2 + "shape cylinder y 1.5 2\n" + rest, {"does not fit its box"});
+  expectRefused(v2 + "shape disc y 1 2.5\n" + rest, {"does not fit its box"});
+  expectRefused(v2, {"truncated", "'shape'"});
+}
+
 TEST(SampleFile, RefusesOtherVersionsAndFormats) {
-  std::string v2 = good;
-  v2.replace(0, 17, "demcrete-sample 2");
-  expectRefused(v2, {"version 2", "reads version 1"});
+  std::string v3 = good;
+  v3.replace(0, 17, "demcrete-sample 3");
+  expectRefused(v3, {"version 3", "reads versions 1 and 2"});
   expectRefused("0.5 0.5 0.5 0.1\n", {"not a demcrete sample", "line 1"});
   expectRefused("demcrete-sample 1\nseed 5\n", {"line 2", "expected 'box"});
 }
