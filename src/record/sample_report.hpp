@@ -42,7 +42,7 @@ struct SampleReport {
   double compacity = 0;                     // solid volume / the shape's volume
   double r_min = 0, r_max = 0, r_mean = 0;  // [m]
   double max_overlap = 0;                   // the largest sphere-sphere overlap / r_min
-  double max_wall_overlap = 0;  // the largest overlap of a sphere over a wall / r_min
+  double max_wall_overlap = 0;              // the largest overlap of a sphere over a wall / r_min
   double mean_links_requested = 0;
   double interaction_range = 0;  // gamma giving at least mean_links_requested
   std::size_t links = 0;         // pairs with D <= gamma (R_a + R_b)
@@ -50,7 +50,7 @@ struct SampleReport {
   FabricTensor fabric{};
   double isotropy = 0;  // fabricDeviator(fabric): 0 for an isotropic sample
   Histogram radius_histogram;
-  Histogram orientation_histogram;  // of |cos theta|, theta the angle of a link to y
+  Histogram orientation_histogram;     // of |cos theta|, theta the angle of a link to y
   CompacityProfile compacity_profile;  // layers one mean diameter thick
   double generation_seconds = 0;
   std::int64_t relaxation_iterations = 0;

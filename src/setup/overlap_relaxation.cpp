@@ -59,9 +59,9 @@ double cylinderWallForces(const Box& walls, const SampleShape& shape,
 }
 
 // harmonic overlap forces (unit stiffness: force = overlap); returns the largest overlap
-double overlapForces(const Box& walls, const SampleShape& shape,
-                     const std::vector<double>& radius, const std::vector<Vec3>& position,
-                     const std::vector<IndexPair>& pairs, std::vector<Vec3>& force) {
+double overlapForces(const Box& walls, const SampleShape& shape, const std::vector<double>& radius,
+                     const std::vector<Vec3>& position, const std::vector<IndexPair>& pairs,
+                     std::vector<Vec3>& force) {
   double maxOverlap = 0;
   const std::size_t n = position.size();
 

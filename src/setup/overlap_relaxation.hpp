@@ -1,6 +1,6 @@
 #pragma once
-// Overlap relaxation: moves spheres of fixed radii inside a box or a cylinder until no two overlap by
-// more than a tolerance and none overlaps a wall by more than it. It minimises the harmonic
+// Overlap relaxation: moves spheres of fixed radii inside a box or a cylinder until no two overlap
+// by more than a tolerance and none overlaps a wall by more than it. It minimises the harmonic
 // overlap energy E = 1/2 sum (overlap)^2 over sphere pairs and sphere-wall pairs with FIRE
 // (Bitzek et al. 2006, Phys. Rev. Lett. 97, 170201; the semi-implicit Euler form of
 // Guenole et al. 2020), unit masses and unit stiffness, so time and force are in units of

@@ -13,9 +13,9 @@ namespace {
 
 constexpr std::int64_t maxParticles = 100'000'000;  // indices are 32-bit; memory runs out first
 
-const char* const generationOnly[] = {"n_particles", "radius_ratio", "compacity", "r_min",
-                                      "r_max",       "seed",         "overlap_tolerance",
-                                      "shape",       "diameter",     "height",    "thickness"};
+const char* const generationOnly[] = {"n_particles", "radius_ratio", "compacity",         "r_min",
+                                      "r_max",       "seed",         "overlap_tolerance", "shape",
+                                      "diameter",    "height",       "thickness"};
 
 // the size keys of each shape
 struct ShapeKeys {
@@ -60,9 +60,8 @@ PackConfig readPackTable(const toml::table* table) {
 
   // the shape, and no size key of another shape
   const std::string shapeName = r.choice("shape", "box", {"box", "cylinder", "disc"});
-  const ShapeKeys& shape =
-      *std::find_if(std::begin(shapeKeys), std::end(shapeKeys),
-                    [&](const ShapeKeys& k) { return shapeName == k.name; });
+  const ShapeKeys& shape = *std::find_if(std::begin(shapeKeys), std::end(shapeKeys),
+                                         [&](const ShapeKeys& k) { return shapeName == k.name; });
   for (const char* key : sizeKeys)
     if (r.has(key) && std::find(shape.keys.begin(), shape.keys.end(), key) == shape.keys.end())
       throw ConfigError(fmt::format("pack.{} = {}: not with pack.shape = \"{}\"; allowed: {}", key,
@@ -73,9 +72,9 @@ PackConfig readPackTable(const toml::table* table) {
     const char* lengthKey = cylinder ? "height" : "thickness";
     s.shape.axis = cylinder ? cylinderAxis : discAxis;
     s.shape.diameter = r.quantity("diameter", Dimension::length, experimentDiameter, positive());
-    s.shape.length = r.quantity(
-        lengthKey, Dimension::length,
-        cylinder ? experimentCylinderHeight : experimentDiscThickness, positive());
+    s.shape.length =
+        r.quantity(lengthKey, Dimension::length,
+                   cylinder ? experimentCylinderHeight : experimentDiscThickness, positive());
   }
 
   // count and box
@@ -116,8 +115,8 @@ PackConfig readPackTable(const toml::table* table) {
           fmt::format("pack.r_min = {}: larger than pack.r_max = {}; allowed: r_min "
                       "<= r_max",
                       written("r_min"), written("r_max")));
-    const double filled = expectedSolidVolume(s.n_particles, s.r_min, s.r_max) /
-                          shapeVolume(packingBox(s), s.shape);
+    const double filled =
+        expectedSolidVolume(s.n_particles, s.r_min, s.r_max) / shapeVolume(packingBox(s), s.shape);
     if (filled > maxCompacity)
       throw ConfigError(fmt::format(
           "pack.r_max = {}: {} spheres with radii in [r_min, r_max] would fill {:.3f} of the {}; "
@@ -142,11 +141,10 @@ PackConfig readPackTable(const toml::table* table) {
         "pack.{} = {}: smaller than a sphere (R_max = {:.4g} m); allowed: a diameter and a {} "
         "> 2 R_max",
         key,
-        r.has(key) ? written(key)
-                   : fmt::format("{}", key == std::string("diameter") ? s.shape.diameter
-                                                                      : s.shape.length),
-        rMax,
-        shape.keys[1]));
+        r.has(key)
+            ? written(key)
+            : fmt::format("{}", key == std::string("diameter") ? s.shape.diameter : s.shape.length),
+        rMax, shape.keys[1]));
   }
   if (!s.shape.round() && std::min({s.box.x, s.box.y, s.box.z}) <= 2 * rMax)
     throw ConfigError(fmt::format(

@@ -23,7 +23,8 @@ void check(const PackSettings& s) {
     if (!(s.shape.diameter > 0 && s.shape.length > 0) ||
         !std::isfinite(s.shape.diameter + s.shape.length))
       fail("the diameter and the length must be finite lengths > 0");
-    if (s.shape.axis < 0 || s.shape.axis > 2) fail(fmt::format("axis {}: must be 0, 1 or 2", s.shape.axis));
+    if (s.shape.axis < 0 || s.shape.axis > 2)
+      fail(fmt::format("axis {}: must be 0, 1 or 2", s.shape.axis));
   } else if (!(s.box.x > 0 && s.box.y > 0 && s.box.z > 0) ||
              !std::isfinite(s.box.x + s.box.y + s.box.z)) {
     fail("every box side must be a finite length > 0");
@@ -58,8 +59,7 @@ void drawInCylinder(const Box& box, const SampleShape& shape, const std::vector<
     } while (db * db + dc * dc > reach * reach);
     component(position[i], b) = centreB + db;
     component(position[i], c) = centreC + dc;
-    component(position[i], a) =
-        random.uniform(component(box.lo, a) + r, component(box.hi, a) - r);
+    component(position[i], a) = random.uniform(component(box.lo, a) + r, component(box.hi, a) - r);
   }
 }
 
@@ -106,16 +106,16 @@ Sample generatePacking(const PackSettings& settings, PackingLog* log) {
   const double tolerance = settings.overlap_tolerance * rMin;
   const Vec3 size = box.size();
   if (std::min({size.x, size.y, size.z}) <= 2 * (rMax + tolerance))
-    throw std::invalid_argument(fmt::format(
-        "packing: the {} {} x {} x {} m is smaller than a sphere of radius {:.4g} m",
-        shapeName(shape.kind), size.x, size.y, size.z, rMax));
+    throw std::invalid_argument(
+        fmt::format("packing: the {} {} x {} x {} m is smaller than a sphere of radius {:.4g} m",
+                    shapeName(shape.kind), size.x, size.y, size.z, rMax));
   double solid = 0;
   for (double u : relative) solid += sphereVolumeFactor * std::pow(rMin * u, 3);
   const double compacity = solid / volume;
   if (settings.explicitRadii() && compacity > maxCompacity)
     throw std::invalid_argument(
-        fmt::format("packing: these radii fill {:.4f} of the shape; the method reaches {}", compacity,
-                    maxCompacity));
+        fmt::format("packing: these radii fill {:.4f} of the shape; the method reaches {}",
+                    compacity, maxCompacity));
 
   // positions uniform in the shape, each sphere inside it at its final size
   std::vector<Vec3> position(n);

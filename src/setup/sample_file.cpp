@@ -122,8 +122,8 @@ SampleShape shapeLine(LineReader& in, std::string& line, const Box& box) {
   shape.axis = int(axis - std::begin(axisNames));
   const auto diameter = number<double>(w[3]), length = number<double>(w[4]);
   if (!diameter || !length || !(*diameter > 0) || !(*length > 0))
-    in.failHere(fmt::format("shape diameter {} and length {}: allowed: finite numbers > 0", w[3],
-                            w[4]));
+    in.failHere(
+        fmt::format("shape diameter {} and length {}: allowed: finite numbers > 0", w[3], w[4]));
   shape.diameter = *diameter;
   shape.length = *length;
   const Vec3 size = box.size();
@@ -143,8 +143,8 @@ std::string row(const Vec3& p, double r) {
 
 void writeSample(const std::filesystem::path& file, const Sample& sample) {
   const SampleShape& shape = sample.shape;
-  std::string text = fmt::format("{} {}\n", magic,
-                                 shape.round() ? sampleFormatVersion : boxSampleFormatVersion);
+  std::string text =
+      fmt::format("{} {}\n", magic, shape.round() ? sampleFormatVersion : boxSampleFormatVersion);
   const Box& b = sample.box;
   text += fmt::format("box {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", b.lo.x, b.lo.y,
                       b.lo.z, b.hi.x, b.hi.y, b.hi.z);

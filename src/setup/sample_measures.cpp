@@ -66,8 +66,7 @@ SampleReport measureSample(const Sample& sample, double meanLinks) {
 
   // the compacity by depth from the wall, in layers one mean diameter thick
   const double meanDiameter = 2 * r.r_mean;
-  r.compacity_profile =
-      compacityProfile(sample, meanDiameter, profileWallLayers * meanDiameter);
+  r.compacity_profile = compacityProfile(sample, meanDiameter, profileWallLayers * meanDiameter);
   return r;
 }
 

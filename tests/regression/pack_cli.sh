@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # `demcrete pack` end to end: the small example generates a sample and its report, the same
 # config gives the same file, export and import round trip, bad configs exit 2 with a
-# one-line error naming the key, and a failed run leaves an existing output untouched.
+# one-line error naming the key, and a failed run leaves an existing output untouched; the
+# experiments' cylinder packs with its shape in the file and a compacity profile in the
+# report, and a box key beside shape = "cylinder" is refused.
 set -u
 bin=$1
 root=$2
@@ -48,4 +50,29 @@ printf '0.1 0.2\n' > "$work/bad.txt"
   fail "accepted a bad text file"
 grep -q "bad.txt: line 1" "$work/stderr" || fail "bad text message: $(cat "$work/stderr")"
 [ -e "$work/d.sample" ] && fail "a failed import still wrote output"
+# the experiments' cylinder: its shape in the file (format 2), the profile in the report
+"$bin" pack "$root/examples/pack/cylinder.toml" --out "$work/cyl.sample" > "$work/cyl.json" ||
+  fail "the cylinder example did not run"
+head -1 "$work/cyl.sample" | grep -qx 'demcrete-sample 2' || fail "cylinder sample header"
+sed -n 3p "$work/cyl.sample" | grep -q '^shape cylinder y 0.07' || fail "cylinder shape line"
+[ "$(wc -l < "$work/cyl.sample")" -eq 7860 ] || fail "cylinder sample: $(wc -l < "$work/cyl.sample") lines"
+/usr/bin/python3 - "$work/cyl.json" <<'PY' || fail "cylinder report"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["shape"] == {"kind": "cylinder", "axis": "y", "diameter": 0.07, "height": 0.14}, r["shape"]
+assert r["n_particles"] == 7854 and abs(r["compacity"] - 0.615) < 1e-12, r["compacity"]
+assert r["max_wall_overlap"] == 0.0 and r["mean_links"] >= 12, r
+p = r["compacity_profile"]
+assert len(p["fraction"]) == len(p["edges"]) - 1 >= 8, p["edges"]
+assert abs(p["bin_width"] - 2 * r["r_mean"]) < 1e-15 and 0.6 < p["bulk"] < 0.66, p
+# the first layer is the loosest (the wall effect, docs/SAMPLE.md)
+assert len(p["deviation"]) == 3 and p["worst_deviation"] == max(p["deviation"], key=abs), p
+assert p["worst_deviation"] == p["deviation"][0] < 0, p
+PY
+printf '[pack]\nshape = "cylinder"\nbox = [0.07, 0.14, 0.07]\n' > "$work/shape.toml"
+expect_refused "$work/a.sample" 'pack.box = [0.07, 0.14, 0.07]' 'not with pack.shape = "cylinder"' \
+  'allowed: diameter and height' -- "$bin" pack "$work/shape.toml" --out "$work/a.sample"
+"$bin" pack "$work/shape.toml" --out "$work/e.sample" 2> /dev/null
+[ $? -eq 2 ] || fail "a box key with a cylinder: exit status not 2"
+[ -e "$work/e.sample" ] && fail "a refused shape still wrote output"
 echo "cli.pack: ok"

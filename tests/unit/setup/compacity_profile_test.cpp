@@ -12,7 +12,7 @@ namespace demcrete {
 namespace {
 
 constexpr double sphere = 4.0 / 3.0 * std::numbers::pi;  // the unit sphere's volume
-constexpr double exact = 1e-9;                            // relative
+constexpr double exact = 1e-9;                           // relative
 
 // the volume of a unit sphere's cap of height h
 double cap(double h) { return std::numbers::pi * h * h * (3 - h) / 3; }

@@ -110,9 +110,9 @@ TEST(PackConfig, Shapes) {
   EXPECT_EQ(c.settings.shape, (SampleShape{ShapeKind::cylinder, 1, 0.07, 0.14}));
   EXPECT_EQ(c.settings.n_particles, 7854);
   EXPECT_EQ(c.generationKeys, std::vector<std::string>{"shape"});
-  c = readPackConfig(writeConfig(
-      "[pack]\nshape = \"disc\"\ndiameter = \"70 mm\"\nthickness = \"35 mm\"\n"
-      "compacity = 0.59\n"));
+  c = readPackConfig(
+      writeConfig("[pack]\nshape = \"disc\"\ndiameter = \"70 mm\"\nthickness = \"35 mm\"\n"
+                  "compacity = 0.59\n"));
   EXPECT_EQ(c.settings.shape.kind, ShapeKind::disc);
   EXPECT_EQ(c.settings.shape.axis, 2);
   EXPECT_DOUBLE_EQ(c.settings.shape.diameter, 0.07);
@@ -142,9 +142,10 @@ TEST(PackConfig, KeysOfAnotherShape) {
   expectError("shape = \"disc\"\nthickness = \"-1 mm\"", {"pack.thickness", "> 0"});
   expectError("shape = \"cylinder\"\ndiameter = 0.004\nn_particles = 2",
               {"pack.diameter = 0.004", "smaller than a sphere", "2 R_max"});
-  expectError("shape = \"disc\"\nthickness = 0.004\nr_min = 0.001\nr_max = 0.0021\n"
-              "n_particles = 10",
-              {"pack.thickness = 0.004", "smaller than a sphere"});
+  expectError(
+      "shape = \"disc\"\nthickness = 0.004\nr_min = 0.001\nr_max = 0.0021\n"
+      "n_particles = 10",
+      {"pack.thickness = 0.004", "smaller than a sphere"});
 }
 
 TEST(PackConfig, OtherBadValues) {
