@@ -33,6 +33,9 @@ add_library(demcrete_lib
   src/detect/contact_detection.cpp
   src/detect/incidence.cpp
   src/detect/plate_detection.cpp
+  src/detect/mesh_topology.cpp
+  src/detect/mesh_contact.cpp
+  src/detect/mesh_grid.cpp
   src/sim/simulation.cpp
   src/sim/simulation_state.cpp
   src/sim/motion_check.cpp
@@ -57,6 +60,7 @@ add_library(demcrete_lib
   src/setup/pack_config.cpp
   src/setup/packing.cpp
   src/setup/sample_file.cpp
+  src/setup/stl_file.cpp
   src/setup/sample_measures.cpp
   src/setup/sample_making.cpp
   src/setup/units.cpp

@@ -27,6 +27,11 @@ demcrete_test(sample_tests unit
   unit/setup/sample_file_test.cpp
   unit/setup/sample_measures_test.cpp
 )
+demcrete_test(mesh_tests unit
+  unit/detect/mesh_contact_test.cpp
+  unit/detect/mesh_grid_test.cpp
+  unit/setup/stl_file_test.cpp
+)
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
   unit/boundary/axis_control_test.cpp
