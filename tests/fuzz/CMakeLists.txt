@@ -3,7 +3,7 @@
 # inputs that once crashed it): ctest fuzz.NAME. With DEMCRETE_FUZZ (the `fuzz` preset: clang,
 # libFuzzer, ASan and UBSan on the whole library), NAME_fuzz is the libFuzzer binary, and the
 # target `fuzzers` builds them all; tests/fuzz/fuzz.sh runs each for a while.
-set(fuzz_targets config units sample_file target_curves checkpoint)
+set(fuzz_targets config units sample_file target_curves checkpoint stl)
 option(DEMCRETE_FUZZ "Build the libFuzzer binaries (clang; the fuzz preset)" OFF)
 if(DEMCRETE_FUZZ)
   add_custom_target(fuzzers)
@@ -11,14 +11,14 @@ if(DEMCRETE_FUZZ)
   set(fuzz_sources
     setup/config_reader setup/units setup/material_config setup/run_config setup/pack_config
     setup/protocol_config setup/protocol_presets setup/stage_table setup/sample_file
-    setup/packing setup/overlap_relaxation
+    setup/packing setup/overlap_relaxation setup/stl_file
     record/atomic_file record/binary_sections record/durable_file record/vtk_polydata
     calibrate/target_curves
     core/simd_path
     sim/simulation sim/simulation_state sim/motion_check sim/link_loop sim/lanes_avx2
     sim/lanes_avx512 sim/integrator sim/time_step
     detect/cell_grid detect/contact_detection detect/incidence detect/plate_detection
-    detect/link_detection detect/spatial_order laws/material_laws
+    detect/link_detection detect/spatial_order detect/mesh_topology laws/material_laws
     protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots
     protocol/runner protocol/runner_state protocol/stage_run protocol/run_checkpoint)
   list(TRANSFORM fuzz_sources PREPEND ${CMAKE_SOURCE_DIR}/src/)
