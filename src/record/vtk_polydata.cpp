@@ -26,7 +26,7 @@ std::vector<char> bytesOf(const T* data, std::size_t count) {
 VtkPolyData::VtkPolyData(std::vector<Vec3> points) : points_(std::move(points)) {}
 
 void VtkPolyData::verticesForAllPoints() {
-  vertices_ = true;
+  cellKind_ = CellKind::vertices;
   connectivity_.resize(points_.size());
   offsets_.resize(points_.size());
   for (std::size_t i = 0; i < points_.size(); ++i) {
@@ -38,7 +38,7 @@ void VtkPolyData::verticesForAllPoints() {
 
 void VtkPolyData::lines(std::vector<std::int64_t> from, std::vector<std::int64_t> to) {
   if (from.size() != to.size()) throw std::logic_error("VtkPolyData::lines: unequal ends");
-  vertices_ = false;
+  cellKind_ = CellKind::lines;
   connectivity_.clear();
   offsets_.clear();
   for (std::size_t k = 0; k < from.size(); ++k) {
@@ -47,6 +47,17 @@ void VtkPolyData::lines(std::vector<std::int64_t> from, std::vector<std::int64_t
     offsets_.push_back(std::int64_t(2 * (k + 1)));
   }
   cellCount_ = from.size();
+}
+
+void VtkPolyData::triangles(const std::vector<std::array<std::int64_t, 3>>& corners) {
+  cellKind_ = CellKind::polygons;
+  connectivity_.clear();
+  offsets_.clear();
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    connectivity_.insert(connectivity_.end(), corners[k].begin(), corners[k].end());
+    offsets_.push_back(std::int64_t(3 * (k + 1)));
+  }
+  cellCount_ = corners.size();
 }
 
 VtkPolyData::Array VtkPolyData::make(std::string name, const std::vector<double>& v) {
@@ -75,6 +86,9 @@ void VtkPolyData::pointArray(std::string name, std::vector<std::int32_t> values)
   pointArrays_.push_back(make(std::move(name), values));
 }
 void VtkPolyData::cellArray(std::string name, std::vector<double> values) {
+  cellArrays_.push_back(make(std::move(name), values));
+}
+void VtkPolyData::cellArray(std::string name, std::vector<Vec3> values) {
   cellArrays_.push_back(make(std::move(name), values));
 }
 void VtkPolyData::cellArray(std::string name, std::vector<std::int32_t> values) {
@@ -109,8 +123,10 @@ void VtkPolyData::write(const std::filesystem::path& file) const {
       "header_type=\"UInt64\">\n  <PolyData>\n";
   xml += fmt::format(
       "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\" "
-      "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-      points_.size(), vertices_ ? cellCount_ : 0, vertices_ ? 0 : cellCount_);
+      "NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n",
+      points_.size(), cellKind_ == CellKind::vertices ? cellCount_ : 0,
+      cellKind_ == CellKind::lines ? cellCount_ : 0,
+      cellKind_ == CellKind::polygons ? cellCount_ : 0);
   xml += "      <PointData>\n";
   for (const Array& a : pointArrays_) declare(a, "        ");
   xml += "      </PointData>\n      <CellData>\n";
@@ -118,7 +134,9 @@ void VtkPolyData::write(const std::filesystem::path& file) const {
   xml += "      </CellData>\n      <Points>\n";
   declare(points, "        ");
   xml += "      </Points>\n";
-  const char* cellTag = vertices_ ? "Verts" : "Lines";
+  const char* cellTag = cellKind_ == CellKind::vertices ? "Verts"
+                        : cellKind_ == CellKind::lines  ? "Lines"
+                                                        : "Polys";
   xml += fmt::format("      <{}>\n", cellTag);
   declare(connectivity, "        ");
   declare(offsets, "        ");
