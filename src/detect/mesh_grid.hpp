@@ -24,7 +24,8 @@ struct SphereTriangle {
 class MeshGrid {
  public:
   // reach [m]: the farthest a sphere's centre may be from a triangle it is to find, at least
-  // the largest radius + the skin of any later `candidates` call
+  // the largest radius + the skin of any later `candidates` call. The grid refers to the
+  // mesh, which must outlive it; once the vertices move, build a new grid.
   MeshGrid(const TriangleMesh& mesh, double reach);
 
   // every (sphere, triangle) whose gap, distance from the centre to the triangle minus the
