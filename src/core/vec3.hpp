@@ -48,4 +48,15 @@ inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 // the part of v orthogonal to the unit vector n
 constexpr Vec3 tangentialPart(const Vec3& v, const Vec3& n) { return v - dot(v, n) * n; }
 
+// a vector's component along axis 0 (x), 1 (y) or 2 (z), and that axis' unit vector
+constexpr double component(const Vec3& v, int axis) {
+  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
+constexpr double& component(Vec3& v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+constexpr Vec3 axisVector(int axis) {
+  Vec3 e;
+  component(e, axis) = 1.0;
+  return e;
+}
+
 }  // namespace demcrete

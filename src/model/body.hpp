@@ -54,15 +54,6 @@ constexpr int boxPlaneAxis(int n) { return n / 2; }
 constexpr int boxPlaneSide(int n) { return n % 2 == 0 ? -1 : 1; }
 constexpr const char* boxPlaneNames[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
 
-inline double component(const Vec3& v, int axis) {
-  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
-}
-inline Vec3 axisVector(int axis) {
-  Vec3 e;
-  (axis == 0 ? e.x : (axis == 1 ? e.y : e.z)) = 1.0;
-  return e;
-}
-
 // where a sphere's centre x stands to a body: the distance from x to the body's surface
 // (negative once x is past it) and the unit normal from x toward the surface
 struct BodySurface {

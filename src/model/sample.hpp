@@ -48,10 +48,6 @@ struct Sample {
   std::size_t size() const { return radius.size(); }
 };
 
-// a vector's component along axis 0 (x), 1 (y) or 2 (z)
-inline double component(const Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
-inline double& component(Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
-
 // the volume inside the walls [m^3]
 inline double shapeVolume(const Box& box, const SampleShape& shape) {
   if (!shape.round()) return box.volume();

@@ -7,8 +7,6 @@ namespace demcrete {
 
 namespace {
 
-double component(const Vec3& v, int i) { return i == 0 ? v.x : (i == 1 ? v.y : v.z); }
-
 // the inverse of a symmetric positive definite 3x3 matrix, by cofactors
 Mat3 inverse(const Mat3& m) {
   Mat3 c;

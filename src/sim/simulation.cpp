@@ -182,8 +182,7 @@ void Simulation::addBoxPlates(const Box& box, double lateralFriction, double pla
     b.normal = double(side) * axisVector(axis);
     // the face's centre
     b.position = centre;
-    const double face = component(side > 0 ? box.hi : box.lo, axis);
-    (axis == 0 ? b.position.x : (axis == 1 ? b.position.y : b.position.z)) = face;
+    component(b.position, axis) = component(side > 0 ? box.hi : box.lo, axis);
     b.friction = axis == loadingAxis ? platenFriction : lateralFriction;
     planes.push_back(b);
   }
