@@ -27,7 +27,19 @@ endif()
 # library boundary
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -Wno-psabi)
 
+# the build record (core/build_info.hpp): the version and compiler at configure time, the
+# git commit at every build (rewritten only when it changed)
+set(demcrete_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+configure_file(cmake/build_values.hpp.in ${demcrete_generated}/core/build_values.hpp @ONLY)
+add_custom_target(demcrete_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUT=${demcrete_generated}/build_commit.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${demcrete_generated}/build_commit.cpp
+  COMMENT "the git commit of the build record")
+
 add_library(demcrete_lib
+  ${demcrete_generated}/build_commit.cpp
+  src/core/build_info.cpp
   src/core/simd_path.cpp
   src/detect/cell_grid.cpp
   src/detect/contact_detection.cpp
@@ -89,6 +101,7 @@ add_library(demcrete_lib
   src/campaign/campaign.cpp
   src/launch/captured_command.cpp
   src/launch/child_runs.cpp
+  src/launch/installed_files.cpp
   src/launch/launcher.cpp
   src/launch/python_scripts.cpp
   src/launch/slurm_jobs.cpp
@@ -96,9 +109,9 @@ add_library(demcrete_lib
   src/protocol/lab_test.cpp
   src/protocol/bench.cpp
 )
-target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# where the plot and report scripts are (launch/python_scripts.cpp; DEMCRETE_SCRIPTS overrides)
-target_compile_definitions(demcrete_lib PRIVATE DEMCRETE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+target_include_directories(demcrete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
+                           PRIVATE ${demcrete_generated})
+add_dependencies(demcrete_lib demcrete_build_commit)
 target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
                       NLopt::nlopt_cxx)
 if(DEMCRETE_OPENMP)
@@ -106,18 +119,9 @@ if(DEMCRETE_OPENMP)
 endif()
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
-  app/run_command.cpp app/folder_commands.cpp)
+  app/run_command.cpp app/folder_commands.cpp app/completion.cpp)
 target_include_directories(demcrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(demcrete PRIVATE DEMCRETE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(demcrete PRIVATE demcrete_lib CLI11::CLI11)
-
-if(DEMCRETE_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-endif()
-if(DEMCRETE_BENCH)
-  add_subdirectory(bench)
-endif()
 
 # the Python module (python/, docs/PYTHON.md): off by default in Debug and sanitizer builds,
 # whose module a plain interpreter cannot load (the ASan runtime must come first)
@@ -127,6 +131,24 @@ else()
   set(demcrete_python_default ON)
 endif()
 option(DEMCRETE_PYTHON_MODULE "Build the Python module (python/)" ${demcrete_python_default})
+
+# the build tree laid out as an installed prefix, so that the binary, the tests and the Python
+# module find the scripts and the examples as they do when installed (launch/installed_files.hpp)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/share/demcrete ${CMAKE_CURRENT_BINARY_DIR}/bin)
+foreach(folder scripts examples)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder}
+       ${CMAKE_CURRENT_BINARY_DIR}/share/demcrete/${folder} SYMBOLIC)
+endforeach()
+file(CREATE_LINK ../demcrete ${CMAKE_CURRENT_BINARY_DIR}/bin/demcrete SYMBOLIC)
+
+if(DEMCRETE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DEMCRETE_BENCH)
+  add_subdirectory(bench)
+endif()
+
 if(DEMCRETE_PYTHON_MODULE)
   add_subdirectory(python)
 endif()

@@ -8,13 +8,24 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/completion.hpp"
+#include "core/build_info.hpp"
 #include "launch/launcher.hpp"
 #include "setup/config_reader.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"demcrete: discrete element simulation of concrete under extreme confinement"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(DEMCRETE_VERSION));
+  // the build record (docs/CLI.md): version, git commit, compiler, SIMD paths
+  app.set_version_flag("--version", demcrete::buildInfoText(),
+                       "print the version, git commit, compiler and SIMD paths, and exit");
+  app.add_flag_callback(
+      "--bash-completion",
+      [&app] {
+        std::fputs(demcrete::bashCompletion(app).c_str(), stdout);
+        throw CLI::Success();
+      },
+      "print the bash completion script, and exit");
 
   std::string lawConfig, lawOut;
   CLI::App* law = app.add_subcommand(

@@ -27,10 +27,12 @@ set_target_properties(demcrete_python PROPERTIES OUTPUT_NAME _demcrete
 target_link_libraries(demcrete_python PRIVATE demcrete_lib)
 # the library's symbols stay inside the module
 target_link_options(demcrete_python PRIVATE -Wl,--exclude-libs,ALL)
-# child runs of campaigns and calibrations start this binary (launch/child_runs.hpp)
-target_compile_definitions(demcrete_python PRIVATE DEMCRETE_PROGRAM_PATH="$<TARGET_FILE:demcrete>")
+# child runs of campaigns and calibrations start the binary beside the module, found at run
+# time (launch/installed_files.hpp: build/release/bin/demcrete here, PREFIX/bin/demcrete
+# installed)
 add_dependencies(demcrete_python demcrete)
 configure_file(demcrete/__init__.py ${package}/__init__.py COPYONLY)
+
 
 if(DEMCRETE_TESTS)
   # pytest, one ctest test per file; OMP_NUM_THREADS=1 as every test here

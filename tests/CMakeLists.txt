@@ -36,6 +36,7 @@ demcrete_test(unit_tests unit
   unit/setup/launcher_config_test.cpp
   unit/launch/slurm_jobs_test.cpp
   unit/launch/child_runs_test.cpp
+  unit/launch/installed_files_test.cpp
   unit/protocol/interior_strain_test.cpp
 )
 demcrete_test(calibrate_tests unit

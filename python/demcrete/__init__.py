@@ -19,6 +19,8 @@ from ._demcrete import (  # noqa: F401
     Simulation,
     SimulationError,
     StoredArrays,
+    __version__,
+    build,
     calibrate,
     make_targets,
     pack,
@@ -32,5 +34,5 @@ from ._demcrete import (  # noqa: F401
 __all__ = [
     "ConfigError", "SimulationError", "Material", "Sample", "pack", "Simulation", "StoredArrays",
     "run_test", "Result", "run_campaign", "calibrate", "make_targets", "set_threads", "threads",
-    "STATES", "PLATES", "program",
+    "STATES", "PLATES", "program", "build", "__version__",
 ]

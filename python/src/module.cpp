@@ -1,19 +1,29 @@
 // The demcrete Python module (docs/PYTHON.md): the library's commands as calls, the time
 // loop under Python's control, the state as numpy arrays. A thin front end: it translates
 // arguments, calls the library (src/) and converts what it returns.
-#include <stdlib.h>
+#include <stdexcept>
 
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
+#include "config_table.hpp"
+#include "core/build_info.hpp"
 #include "errors.hpp"
+#include "launch/child_runs.hpp"
+#include "protocol/run_outputs.hpp"
 
 PYBIND11_MODULE(_demcrete, m) {
   namespace py = pybind11;
-  // campaigns and calibrations run `demcrete run` processes: the binary built beside the
-  // module, unless the environment names another (here /proc/self/exe is the interpreter)
-  setenv("DEMCRETE_PROGRAM", DEMCRETE_PROGRAM_PATH, 0);
-  m.attr("program") = py::str(getenv("DEMCRETE_PROGRAM"));
+  // campaigns and calibrations run `demcrete run` processes: $DEMCRETE_PROGRAM, else the
+  // binary installed or built beside the module (launch/installed_files.hpp); None if none
+  try {
+    m.attr("program") = py::str(demcrete::demcreteProgram());
+  } catch (const std::runtime_error&) {
+    m.attr("program") = py::none();
+  }
+  // the build record of summary.json's "build" (core/build_info.hpp)
+  m.attr("build") = demcrete::python::objectOf(demcrete::buildJson());
+  m.attr("__version__") = py::str(demcrete::buildInfo().version);
   demcrete::python::addErrors(m);
   demcrete::python::addSamples(m);
   demcrete::python::addCommands(m);

@@ -17,6 +17,8 @@
 
 #include <fmt/format.h>
 
+#include "launch/installed_files.hpp"
+
 extern char** environ;
 
 namespace demcrete {
@@ -55,7 +57,15 @@ int usableCores() {
 
 std::string demcreteProgram() {
   if (const char* program = std::getenv("DEMCRETE_PROGRAM"); program && *program) return program;
-  return fs::read_symlink("/proc/self/exe").string();
+  if (codeIsExecutable()) return fs::read_symlink("/proc/self/exe").string();
+  // a module (the Python one): the demcrete installed or built beside it
+  if (const std::optional<fs::path> prefix = installPrefix())
+    if (fs::exists(*prefix / "bin/demcrete"))
+      return fs::canonical(*prefix / "bin/demcrete").string();
+  throw std::runtime_error(fmt::format(
+      "cannot find the demcrete program beside {}; allowed: an installed demcrete, a build "
+      "tree, or DEMCRETE_PROGRAM naming the program",
+      codeFile().string()));
 }
 
 namespace {

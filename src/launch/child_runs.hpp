@@ -38,9 +38,10 @@ struct GrowOnFreeCores {
 // the cores this process may run on (its affinity), at least 1
 int usableCores();
 
-// the demcrete executable that child runs start: $DEMCRETE_PROGRAM when set (a front end
-// that is not the demcrete binary itself, such as the Python module, sets it), else this
-// process's own executable
+// the demcrete executable that child runs start: $DEMCRETE_PROGRAM when set, else this
+// process's own executable, else (in a module loaded by another program, such as the Python
+// module) PREFIX/bin/demcrete beside it (launch/installed_files.hpp); throws
+// std::runtime_error when there is none
 std::string demcreteProgram();
 
 // runs every child, `parallel` at a time; `started(i)` and `finished(i)` are told of each

@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "launch/installed_files.hpp"
+
 extern char** environ;
 
 namespace demcrete {
@@ -26,7 +28,7 @@ std::string fromEnvironment(const char* name, const std::string& fallback) {
 // runs SCRIPT ARG with the interpreter
 void runScript(const std::string& name, const std::string& arg) {
   const std::string python = fromEnvironment("DEMCRETE_PYTHON", "/usr/bin/python3");
-  const std::string script = fromEnvironment("DEMCRETE_SCRIPTS", DEMCRETE_SCRIPT_DIR) + "/" + name;
+  const std::string script = (scriptsFolder() / name).string();
   std::vector<std::string> args = {python, script, arg};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());

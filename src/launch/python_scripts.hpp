@@ -1,7 +1,8 @@
 #pragma once
 // The Python scripts behind the plots and reports (scripts/plot_run.py, scripts/report.py,
 // scripts/calibration_report.py), run with Debian's /usr/bin/python3 and matplotlib.
-// DEMCRETE_PYTHON and DEMCRETE_SCRIPTS override the interpreter and the scripts folder.
+// DEMCRETE_PYTHON and DEMCRETE_SCRIPTS override the interpreter and the scripts folder (else
+// the installed or build tree's share/demcrete/scripts: launch/installed_files.hpp).
 // Each throws std::runtime_error when the script cannot run or fails.
 #include <string>
 

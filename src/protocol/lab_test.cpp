@@ -273,6 +273,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["broken_links"] = sim.brokenLinks();
   summary["snapshots"] = snapshots ? snapshots->taken() : 0;
   summary["state_hash"] = fmt::format("{:016x}", stateHash(sim));
+  summary["build"] = buildJson();
 
   // the curve is whole; the other files go to temporaries first, and the set is renamed
   // only once all are written (the sample file is the same bits for the same config)

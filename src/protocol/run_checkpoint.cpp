@@ -1,6 +1,5 @@
 #include "protocol/run_checkpoint.hpp"
 
-#include <link.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -12,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/hash.hpp"
+#include "launch/installed_files.hpp"
 #include "record/durable_file.hpp"
 
 namespace demcrete {
@@ -33,37 +33,6 @@ std::uint64_t hashBits(T v, std::uint64_t h) {
   char bytes[sizeof v];
   std::memcpy(bytes, &v, sizeof v);
   return fnv1a(std::string_view(bytes, sizeof v), h);
-}
-
-// the file of the loaded object (the executable or a shared module) whose code holds `address`
-struct CodeSearch {
-  std::uintptr_t address = 0;
-  std::string file;
-  bool found = false;
-};
-
-int findCode(dl_phdr_info* info, std::size_t, void* data) {
-  auto* search = static_cast<CodeSearch*>(data);
-  for (int k = 0; k < info->dlpi_phnum; ++k) {
-    const ElfW(Phdr)& segment = info->dlpi_phdr[k];
-    if (segment.p_type != PT_LOAD) continue;
-    const std::uintptr_t lo = info->dlpi_addr + segment.p_vaddr;
-    if (search->address >= lo && search->address < lo + segment.p_memsz) {
-      search->file = info->dlpi_name ? info->dlpi_name : "";
-      search->found = true;
-      return 1;
-    }
-  }
-  return 0;
-}
-
-fs::path codeFile() {
-  CodeSearch search;
-  search.address = reinterpret_cast<std::uintptr_t>(&findCode);
-  dl_iterate_phdr(findCode, &search);
-  // the executable itself has no name in the list
-  if (!search.found || search.file.empty()) return "/proc/self/exe";
-  return search.file;
 }
 
 std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
@@ -116,7 +85,9 @@ std::uint64_t sampleHash(const Sample& s) {
 std::uint64_t programHash(const fs::path& program) { return fnv1a(readWholeFile(program)); }
 
 std::uint64_t buildHash() {
-  static const std::uint64_t hash = programHash(codeFile());
+  // the running executable's bits even when its file was replaced since it started
+  static const std::uint64_t hash =
+      programHash(codeIsExecutable() ? fs::path("/proc/self/exe") : codeFile());
   return hash;
 }
 

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "core/build_info.hpp"
+
 namespace demcrete {
 
 namespace {
@@ -94,6 +96,15 @@ std::string curveCsv(const Protocol& protocol, const RunLog& log) {
   std::string out = curveHeader();
   for (std::size_t k = 0; k < log.rows.size(); ++k) out += curveRow(protocol, log, k);
   return out;
+}
+
+nlohmann::ordered_json buildJson() {
+  const BuildInfo& b = buildInfo();
+  return {{"version", b.version},
+          {"commit", b.commit},
+          {"compiler", b.compiler},
+          {"build_type", b.buildType},
+          {"simd_paths", b.simdPaths}};
 }
 
 nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,

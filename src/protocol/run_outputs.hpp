@@ -32,6 +32,10 @@ std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor);
 // the test's results, the stages they were read from, and each stage's name, steps, what
 // stopped it, its cycle (in a repeated group) and its end state (the curve's columns at its
 // last row); the caller adds the run's facts (sizes, dt, timing)
+// the build record (core/build_info.hpp) as summary.json's "build": version, commit,
+// compiler, build_type, simd_paths
+nlohmann::ordered_json buildJson();
+
 nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
                                    const TestResults& results);
 
