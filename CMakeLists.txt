@@ -152,3 +152,6 @@ endif()
 if(DEMCRETE_PYTHON_MODULE)
   add_subdirectory(python)
 endif()
+
+# cmake --install and cpack -G DEB (docs/INSTALL.md)
+include(cmake/packaging.cmake)

@@ -33,6 +33,12 @@ target_link_options(demcrete_python PRIVATE -Wl,--exclude-libs,ALL)
 add_dependencies(demcrete_python demcrete)
 configure_file(demcrete/__init__.py ${package}/__init__.py COPYONLY)
 
+# installed where Debian's /usr/bin/python3 looks (its dist-packages), four folders below
+# the prefix as installed_files.hpp expects
+set(DEMCRETE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "where the demcrete package is installed, relative to the prefix")
+install(TARGETS demcrete_python LIBRARY DESTINATION ${DEMCRETE_PYTHON_INSTALL_DIR}/demcrete)
+install(FILES demcrete/__init__.py DESTINATION ${DEMCRETE_PYTHON_INSTALL_DIR}/demcrete)
 
 if(DEMCRETE_TESTS)
   # pytest, one ctest test per file; OMP_NUM_THREADS=1 as every test here

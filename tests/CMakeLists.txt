@@ -86,6 +86,15 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   endforeach()
 endif()
 
+# the Debian package (cpack -G DEB) unpacked into a scratch root and run from there: the
+# command, its plots, the quick campaign and the Python module (docs/INSTALL.md); the
+# release build only (the package is made from it, with its Python module)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug" AND DEMCRETE_PYTHON_MODULE)
+  add_test(NAME cli.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/package_cli.sh
+           $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(cli.package PROPERTIES LABELS regression TIMEOUT 900)
+endif()
+
 # the identifiability calibration runs about a hundred lab tests (a few minutes): once, in
 # the optimized gcc build (the clang preset turns it off: the same code)
 option(DEMCRETE_SLOW_TESTS "Run the identifiability calibration test" ON)
