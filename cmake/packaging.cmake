@@ -101,4 +101,14 @@ else()
 endif()
 list(JOIN demcrete_depends ", " CPACK_DEBIAN_PACKAGE_DEPENDS)
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "bash-completion")
+# removal takes the __pycache__ folders Python made beside the package's files
+set(demcrete_python_dir ${CPACK_PACKAGING_INSTALL_PREFIX}/lib/python3/dist-packages)
+if(DEFINED DEMCRETE_PYTHON_INSTALL_DIR)
+  set(demcrete_python_dir ${CPACK_PACKAGING_INSTALL_PREFIX}/${DEMCRETE_PYTHON_INSTALL_DIR})
+endif()
+set(demcrete_share_dir ${CPACK_PACKAGING_INSTALL_PREFIX}/share/demcrete)
+configure_file(cmake/debian/prerm.in ${demcrete_share}/debian/prerm @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${demcrete_share}/debian/prerm)
 include(CPack)

@@ -25,6 +25,8 @@ depends=$(dpkg-deb -f "$deb" Depends)
 for d in libc6 libgomp1 libstdc++6 libfmt python3-numpy python3-matplotlib 'python3 (<<'; do
   grep -qF "$d" <<< "$depends" || fail "Depends lacks $d: $depends"
 done
+# its prerm takes the byte code Python writes beside its files (apt-get remove leaves nothing)
+dpkg-deb -I "$deb" prerm | grep -q 'dist-packages/demcrete/__pycache__' || fail "no prerm"
 # what it holds
 dpkg-deb -c "$deb" > "$work/contents"
 for f in ./usr/bin/demcrete ./usr/share/demcrete/scripts/plot_run.py \
