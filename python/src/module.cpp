@@ -10,12 +10,16 @@
 #include "core/build_info.hpp"
 #include "errors.hpp"
 #include "launch/child_runs.hpp"
+#include "launch/installed_files.hpp"
 #include "protocol/run_outputs.hpp"
 
 PYBIND11_MODULE(_demcrete, m) {
   namespace py = pybind11;
+  // the module's own file, found now: the interpreter may name it relative to the current
+  // folder, which a script may change later (launch/installed_files.hpp)
+  demcrete::codeFile();
   // campaigns and calibrations run `demcrete run` processes: $DEMCRETE_PROGRAM, else the
-  // binary installed or built beside the module (launch/installed_files.hpp); None if none
+  // binary installed or built beside the module; None if none
   try {
     m.attr("program") = py::str(demcrete::demcreteProgram());
   } catch (const std::runtime_error&) {
