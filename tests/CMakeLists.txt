@@ -44,6 +44,7 @@ demcrete_test(unit_tests unit
   unit/setup/launcher_config_test.cpp
   unit/launch/slurm_jobs_test.cpp
   unit/launch/child_runs_test.cpp
+  unit/launch/installed_files_test.cpp
   unit/protocol/interior_strain_test.cpp
 )
 demcrete_test(calibrate_tests unit
@@ -91,6 +92,15 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   foreach(name golden campaign checkpoint)
     demcrete_cli_test(${name})
   endforeach()
+endif()
+
+# the Debian package (cpack -G DEB) unpacked into a scratch root and run from there: the
+# command, its plots, the quick campaign and the Python module (docs/INSTALL.md); the
+# release build only (the package is made from it, with its Python module)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug" AND DEMCRETE_PYTHON_MODULE)
+  add_test(NAME cli.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/package_cli.sh
+           $<TARGET_FILE:demcrete> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(cli.package PROPERTIES LABELS regression TIMEOUT 900)
 endif()
 
 # the identifiability calibration runs about a hundred lab tests (a few minutes): once, in
