@@ -77,6 +77,7 @@ add_library(demcrete_lib
   src/setup/sample_measures.cpp
   src/setup/sample_making.cpp
   src/setup/units.cpp
+  src/setup/body_config.cpp
   src/sim/pair_driver.cpp
   src/setup/protocol_config.cpp
   src/setup/run_config.cpp

@@ -64,7 +64,7 @@ add_subdirectory(fuzz)
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp
-                protocol/quasistatic_test.cpp
+                protocol/quasistatic_test.cpp protocol/cylinder_test.cpp
                 protocol/checkpoint_test.cpp)
 endif()
 

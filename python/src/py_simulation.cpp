@@ -10,6 +10,7 @@
 #include "arrays.hpp"
 #include "boundary/axis_control.hpp"
 #include "boundary/servo.hpp"
+#include "boundary/specimen_bodies.hpp"
 #include "config_table.hpp"
 #include "detect/link_detection.hpp"
 #include "errors.hpp"
@@ -122,7 +123,7 @@ PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, p
     if (!material.interactionRangeGiven()) m.interaction_range = interactionRangeFor(s, meanLinks);
     sim_ = std::make_unique<Simulation>(s, m, c.simulation);
     sim_->servo = c.servo;
-    if (plates) sim_->addBoxPlates(s.box, 0.0, m.platen_friction, 1);
+    if (plates) sim_->setBodies(specimenBodies(s, 0.0, m.platen_friction, 1), 1);
   }
   gamma_ = m.interaction_range;
   box_ = s.box;

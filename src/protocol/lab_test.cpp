@@ -20,6 +20,7 @@
 #include "record/atomic_file.hpp"
 #include "record/durable_file.hpp"
 #include "record/folder_lock.hpp"
+#include "setup/body_config.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
@@ -122,7 +123,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
 
   Simulation sim(sample, material, c.simulation);
   sim.servo = c.servo;
-  sim.addBoxPlates(sample.box, 0.0, material.platen_friction, 1);
+  sim.setBodies(runBodies(sample, c.bodies, 0.0, material.platen_friction, 1), 1);
   test.protocol = buildProtocol(c.protocol);
   const double rMax = largestRadius(sample);
   RunSettings settings;

@@ -1,13 +1,16 @@
 #include "protocol/runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
 
+#include "boundary/axis_control.hpp"
 #include "boundary/specimen_geometry.hpp"
 #include "protocol/stage_run.hpp"
+#include "setup/config_reader.hpp"
 #include "sim/motion_check.hpp"
 
 namespace demcrete {
@@ -17,8 +20,22 @@ ProtocolRunner::ProtocolRunner(Simulation& sim, const Protocol& protocol,
                                std::function<void(const Progress&)> progress)
     : sim_(sim), protocol_(protocol), settings_(settings), progress_(std::move(progress)) {
   const bool wall = radialWall(sim.bodies) >= 0;
+  const int loading = sim.loadingAxis();
+  const std::array<int, 3> axes{loading, loading == 0 ? 1 : 0, loading == 2 ? 1 : 2};
   for (std::size_t s = 0; s < protocol.stages.size(); ++s) {
     const Stage& stage = protocol.stages[s];
+    // every goal that moves something must have a body to move
+    for (int d = 0; d < 3; ++d) {
+      const AxisGoal& g = d == 0 ? stage.axial : stage.lateral[d - 1];
+      if (g.drive == AxisGoal::Drive::fixed || g.drive == AxisGoal::Drive::removed) continue;
+      bool taken = false;
+      for (const Body& b : sim.bodies) taken = taken || drivenAlong(b, axes[d], loading);
+      if (!taken)
+        throw ConfigError(fmt::format(
+            "protocol stage {} \"{}\": its {} goal drives no body of the specimen; allowed: "
+            "goals for the axes its bodies take (fixed or removed elsewhere)",
+            s + 1, stage.name, d == 0 ? "axial" : std::string(1, char('x' + axes[d]))));
+    }
     if ((stage.lateralShared || wall) && !(stage.lateral[0] == stage.lateral[1]))
       throw std::invalid_argument(fmt::format(
           "stage {} \"{}\": x and z goals differ, but {} takes both; allowed: one lateral goal",

@@ -8,6 +8,8 @@
 //   [material]   SPEC section 10 keys (setup/material_config.hpp); file = "calibrated.toml"
 //                reads the [material] of that file first, the other keys overriding it
 //   [protocol]   the lab test (setup/protocol_config.hpp)
+//   [[body]]     rigid bodies beside the specimen's own, or replacing them by name
+//                (setup/body_config.hpp)
 //   [simulation] time_step_safety (1.6: the results within 1 % of 0.8's and 0.25 of the
 //                rates', docs/QUASISTATIC.md), density_scaling (false), record_interval
 //                (100 steps), servo_gain (0.2), servo_max_speed ("1 m/s"), interior_margin (3, in
@@ -22,10 +24,12 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
 #include "boundary/servo.hpp"
+#include "model/body.hpp"
 #include "model/material.hpp"
 #include "model/simulation_settings.hpp"
 #include "setup/pack_config.hpp"
@@ -59,6 +63,7 @@ struct RunConfig {
   bool interactionRangeGiven = false;
   Material material;
   ProtocolConfig protocol;
+  std::vector<Body> bodies;  // [[body]]: merged with the specimen's (setup/body_config.hpp)
   SimulationSettings simulation = labTestSimulation();
   ServoSettings servo;
   std::int64_t recordInterval = 100;

@@ -8,6 +8,7 @@
 
 #include "boundary/body_motion.hpp"
 #include "boundary/held_layer.hpp"
+#include "boundary/specimen_bodies.hpp"
 #include "detect/link_detection.hpp"
 #include "detect/spatial_order.hpp"
 #include "laws/material_laws.hpp"
@@ -171,22 +172,7 @@ void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
 
 void Simulation::addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
                               int loadingAxis) {
-  std::vector<Body> planes;
-  const Vec3 centre = 0.5 * (box.lo + box.hi);
-  for (int n = 0; n < 6; ++n) {
-    const int axis = boxPlaneAxis(n), side = boxPlaneSide(n);
-    Body b;
-    b.name = boxPlaneNames[n];
-    b.shape = BodyShape::plane;
-    b.goal = BodyGoal(axis);
-    b.normal = double(side) * axisVector(axis);
-    // the face's centre
-    b.position = centre;
-    component(b.position, axis) = component(side > 0 ? box.hi : box.lo, axis);
-    b.friction = axis == loadingAxis ? platenFriction : lateralFriction;
-    planes.push_back(b);
-  }
-  setBodies(std::move(planes), loadingAxis);
+  setBodies(boxPlanes(box, lateralFriction, platenFriction, loadingAxis), loadingAxis);
 }
 
 std::size_t Simulation::holdEndLayer(int body, double thickness) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary/specimen_bodies.hpp"
 #include "core/hash.hpp"
 #include "lab_test_fixture.hpp"
 #include "protocol/quasistatic.hpp"
@@ -28,7 +29,7 @@ class LabInMemory {
   LabInMemory(const ProtocolConfig& config, const Material& m, const Sample& sample,
               std::int64_t recordInterval = 20)
       : protocol_(buildProtocol(config)), sim_(sample, withRange(m, sample), labTestSimulation()) {
-    sim_.addBoxPlates(sample.box, 0.0, m.platen_friction, 1);
+    sim_.setBodies(specimenBodies(sample, 0.0, m.platen_friction, 1), 1);
     const double rMax = *std::max_element(sample.radius.begin(), sample.radius.end());
     settings_.recordInterval = recordInterval;
     settings_.interiorMargin = 2 * rMax;

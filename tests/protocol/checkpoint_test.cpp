@@ -28,8 +28,8 @@ struct Whole {
   std::vector<std::int64_t> reductions, stageChanges;
 };
 
-Whole runWhole(const ProtocolConfig& config, const Material& m) {
-  LabInMemory a(config, m, tinyPack());
+Whole runWhole(const ProtocolConfig& config, const Material& m, const Sample& sample = tinyPack()) {
+  LabInMemory a(config, m, sample);
   a.start();
   Whole w;
   std::size_t rebuilds = a.sim().detection().rebuilds(), reductions = 0, stages = 0;
@@ -73,11 +73,12 @@ std::string firstDifference(const std::string& a, const std::string& b) {
 // the run stopped at each of `splits` in turn, each segment restored from the last one's
 // checkpoint bytes in a fresh object; the last one runs to the end on `threadsAfter` threads
 void expectSameAsWhole(const Whole& whole, const ProtocolConfig& config, const Material& m,
-                       const std::vector<std::int64_t>& splits, int threadsAfter = 1) {
+                       const std::vector<std::int64_t>& splits, int threadsAfter = 1,
+                       const Sample& sample = tinyPack()) {
   std::string bytes;
   for (std::size_t k = 0; k <= splits.size(); ++k) {
     if (k == splits.size()) omp_set_num_threads(threadsAfter);
-    LabInMemory x(config, m, tinyPack());
+    LabInMemory x(config, m, sample);
     if (k == 0)
       x.start();
     else
@@ -114,6 +115,15 @@ TEST(SplitRuns, HydrostaticHalfway) {
   std::printf("hydrostatic: %lld steps\n", (long long)whole.steps);
   expectSameAsWhole(whole, hydrostaticTest(), Material{}, {whole.steps / 2});
   expectSameAsWhole(whole, hydrostaticTest(), Material{}, {1});
+}
+
+// the cylinder between its platens in its servoed wall (the radial servo's state, the
+// wall's radius and the body contacts on a curved surface)
+TEST(SplitRuns, TriaxialOnTheCylinderInItsWall) {
+  const Whole whole = runWhole(triaxialTest(), Material{}, tinyCylinder());
+  std::printf("cylinder triaxial: %lld steps\n", (long long)whole.steps);
+  expectSameAsWhole(whole, triaxialTest(), Material{}, {whole.steps / 3, 2 * whole.steps / 3}, 2,
+                    tinyCylinder());
 }
 
 TEST(SplitRuns, ServoTriaxialWithTheRateControlNextToTheStageChange) {

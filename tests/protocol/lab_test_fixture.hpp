@@ -4,6 +4,7 @@
 // them, for the protocol checks.
 #include <algorithm>
 
+#include "boundary/specimen_bodies.hpp"
 #include "detect/link_detection.hpp"
 #include "protocol/analysis.hpp"
 #include "protocol/runner.hpp"
@@ -19,6 +20,20 @@ inline const Sample& smallPack() {
     s.n_particles = 800;
     s.compacity = 0.58;
     s.seed = 3;
+    return generatePacking(s);
+  }();
+  return sample;
+}
+
+// a cylinder 20 mm across and 40 mm high, axis y, at the tiny sample's sphere sizes
+inline const Sample& tinyCylinder() {
+  static const Sample sample = [] {
+    PackSettings s;
+    s.shape = {ShapeKind::cylinder, 1, 0.02, 0.04};
+    s.box = {0.02, 0.04, 0.02};
+    s.n_particles = 236;  // 300 x pi / 4
+    s.compacity = 0.55;
+    s.seed = 2;
     return generatePacking(s);
   }();
   return sample;
@@ -56,7 +71,7 @@ inline LabRun runLab(const ProtocolConfig& config, Material m, std::int64_t reco
                      const Sample& sample = smallPack()) {
   m.interaction_range = interactionRangeFor(sample, 12);
   Simulation sim(sample, m, SimulationSettings{});
-  sim.addBoxPlates(sample.box, 0.0, m.platen_friction, 1);
+  sim.setBodies(specimenBodies(sample, 0.0, m.platen_friction, 1), 1);
   const Protocol protocol = buildProtocol(config);
   RunSettings settings;
   settings.recordInterval = recordInterval;

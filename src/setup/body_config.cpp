@@ -1,0 +1,139 @@
+#include "setup/body_config.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "boundary/specimen_bodies.hpp"
+#include "setup/config_reader.hpp"
+
+namespace demcrete {
+
+namespace {
+
+const std::vector<std::string> shapeNames = {"plane", "cylinder", "sphere"};
+const std::vector<std::string> goalNames = {"none", "x", "y", "z", "radial"};
+
+std::string shapeName(BodyShape s) { return shapeNames[std::size_t(s)]; }
+std::string goalName(BodyGoal g) { return goalNames[std::size_t(int(g) + 1)]; }
+
+// a unit vector from a nonzero one
+Vec3 unit(TableReader& r, std::string_view key, Vec3 fallback) {
+  const Vec3 v = r.vector(key, Dimension::none, fallback);
+  const double n = norm(v);
+  if (!(n > 0))
+    throw ConfigError(fmt::format("{} = [{}, {}, {}]: allowed: a nonzero direction", r.name(key),
+                                  v.x, v.y, v.z));
+  return v * (1.0 / n);
+}
+
+Body readBody(const toml::table& t, const std::string& where) {
+  TableReader r(t, where);
+  Body b;
+  b.name = r.text("name", "");
+  if (b.name.empty() || b.name.find_first_of(", \t\n\"") != std::string::npos)
+    throw ConfigError(fmt::format("{} = \"{}\": allowed: a name without spaces or commas (it "
+                                  "names curve.csv's columns)",
+                                  r.name("name"), b.name));
+  const std::string shape = r.choice("shape", "plane", shapeNames);
+  b.shape = BodyShape(std::find(shapeNames.begin(), shapeNames.end(), shape) - shapeNames.begin());
+  const std::string goal = r.choice("goal", "none", goalNames);
+  b.goal = BodyGoal(int(std::find(goalNames.begin(), goalNames.end(), goal) - goalNames.begin()) -
+                    1);
+  b.position = r.vector("position", Dimension::length, {});
+  b.friction = r.quantity("friction", Dimension::none, 0.0, nonNegative());
+  b.velocity = r.vector("velocity", Dimension::speed, {});
+  b.angularVelocity = r.vector("angular_velocity", Dimension::rate, {});
+  switch (b.shape) {
+    case BodyShape::plane: b.normal = unit(r, "normal", {0, 1, 0}); break;
+    case BodyShape::cylinder:
+      b.normal = unit(r, "axis", {0, 1, 0});
+      b.length = r.quantity("length", Dimension::length, 0.0, nonNegative());
+      b.inside = r.flag("inside", true);
+      [[fallthrough]];
+    case BodyShape::sphere:
+      b.radius = r.requiredQuantity("radius", Dimension::length, positive());
+      b.radialVelocity = r.quantity("radial_velocity", Dimension::speed, 0.0, anyFinite());
+      break;
+  }
+  // what the specimen's geometry reads (boundary/specimen_geometry.hpp) must hold
+  const bool axial = b.goal == BodyGoal::x || b.goal == BodyGoal::y || b.goal == BodyGoal::z;
+  if (axial && (b.shape != BodyShape::plane ||
+                std::abs(component(b.normal, int(b.goal))) != 1.0))
+    throw ConfigError(fmt::format("{} = \"{}\": allowed for a plane normal to {} only", r.name("goal"),
+                                  goal, goal));
+  if (b.goal == BodyGoal::radial && (b.shape != BodyShape::cylinder || !b.inside))
+    throw ConfigError(fmt::format("{} = \"radial\": allowed for a cylinder with the spheres "
+                                  "inside only",
+                                  r.name("goal")));
+  r.finish();
+  return b;
+}
+
+toml::array vectorNode(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
+
+}  // namespace
+
+std::vector<Body> readBodyTables(const toml::array* bodies) {
+  std::vector<Body> out;
+  if (!bodies) return out;
+  for (std::size_t k = 0; k < bodies->size(); ++k) {
+    const std::string where = fmt::format("body[{}]", k + 1);
+    const toml::table* t = bodies->get(k)->as_table();
+    if (!t) throw ConfigError(fmt::format("{}: allowed: a table ([[body]])", where));
+    out.push_back(readBody(*t, where));
+    for (std::size_t j = 0; j + 1 < out.size(); ++j)
+      if (out[j].name == out.back().name)
+        throw ConfigError(fmt::format("{}.name = \"{}\": allowed: a name no other body has",
+                                      where, out.back().name));
+  }
+  return out;
+}
+
+toml::array bodyTables(const std::vector<Body>& bodies) {
+  toml::array out;
+  for (const Body& b : bodies) {
+    toml::table t{{"name", b.name},
+                  {"shape", shapeName(b.shape)},
+                  {"goal", goalName(b.goal)},
+                  {"position", vectorNode(b.position)},
+                  {"friction", b.friction},
+                  {"velocity", vectorNode(b.velocity)},
+                  {"angular_velocity", vectorNode(b.angularVelocity)}};
+    if (b.shape == BodyShape::plane) t.insert("normal", vectorNode(b.normal));
+    if (b.shape == BodyShape::cylinder) {
+      t.insert("axis", vectorNode(b.normal));
+      t.insert("length", b.length);
+      t.insert("inside", b.inside);
+    }
+    if (b.shape != BodyShape::plane) {
+      t.insert("radius", b.radius);
+      t.insert("radial_velocity", b.radialVelocity);
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::vector<Body> runBodies(const Sample& sample, const std::vector<Body>& extra,
+                            double lateralFriction, double platenFriction, int loadingAxis) {
+  std::vector<Body> bodies = specimenBodies(sample, lateralFriction, platenFriction, loadingAxis);
+  for (const Body& b : extra) {
+    auto same = std::find_if(bodies.begin(), bodies.end(),
+                             [&](const Body& o) { return o.name == b.name; });
+    if (same != bodies.end())
+      *same = b;
+    else
+      bodies.push_back(b);
+  }
+  for (const Body& b : bodies)
+    for (std::size_t i = 0; i < sample.size(); ++i)
+      if (surfaceOf(b, sample.position[i]).distance < 0 && withinLength(b, sample.position[i]))
+        throw ConfigError(fmt::format(
+            "body \"{}\": sphere {} at ({:.6g}, {:.6g}, {:.6g}) m lies beyond its surface: the "
+            "body cuts through the specimen; allowed: a body clear of every sphere's centre",
+            b.name, i, sample.position[i].x, sample.position[i].y, sample.position[i].z));
+  return bodies;
+}
+
+}  // namespace demcrete
