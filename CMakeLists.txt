@@ -74,6 +74,7 @@ add_library(demcrete_lib
   src/setup/packing.cpp
   src/setup/sample_file.cpp
   src/setup/stl_file.cpp
+  src/setup/membrane_mesh.cpp
   src/setup/sample_measures.cpp
   src/setup/sample_making.cpp
   src/setup/units.cpp

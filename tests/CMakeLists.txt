@@ -35,6 +35,9 @@ demcrete_test(mesh_tests unit
   unit/setup/stl_file_test.cpp
   unit/record/mesh_polydata_test.cpp
 )
+demcrete_test(membrane_tests unit
+  unit/setup/membrane_mesh_test.cpp
+)
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
   unit/boundary/axis_control_test.cpp
