@@ -75,6 +75,7 @@ add_library(demcrete_lib
   src/setup/sample_file.cpp
   src/setup/stl_file.cpp
   src/setup/membrane_mesh.cpp
+  src/boundary/membrane_pressure.cpp
   src/setup/sample_measures.cpp
   src/setup/sample_making.cpp
   src/setup/units.cpp

@@ -37,6 +37,9 @@ demcrete_test(mesh_tests unit
 )
 demcrete_test(membrane_tests unit
   unit/setup/membrane_mesh_test.cpp
+  unit/laws/membrane_law_test.cpp
+  unit/boundary/membrane_pressure_test.cpp
+  unit/boundary/membrane_relaxation_test.cpp
 )
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
