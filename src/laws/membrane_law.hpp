@@ -26,10 +26,14 @@
 // edges (tension k_e c eps_theta, resultant 2 k_e c eps_theta sin(pi / n)) and the pressure
 // on its six triangles (p 2 h R sin(pi / n) (1 + 2 cos(pi / n)) / 3) gives
 //   eps_theta = (p R / E_m t) (2 / sqrt(3)) (h / c) (1 + 2 cos(pi / n)) / 3,
-// so the hoop stiffness is E_m t to within the anisotropy h / h0 - 1 (at most 1 / (2 m)),
-// h0 / c - sqrt(3) / 2 (about -(pi / 2n)^2 / 6 relative) and the faceting,
-// -pi^2 / (3 n^2): 0.66 % for R = 50 mm, H = 100 mm, s = 5 mm (n = 63, m = 23), tested in
-// tests/unit/boundary/membrane_relaxation_test.cpp.
+// so the hoop strain is p R / (E_m t) to within the anisotropy h / h0 - 1 (at most
+// 1 / (2 m)), h0 / c - sqrt(3) / 2 (about -(pi / 2n)^2 / 6 relative) and the faceting,
+// -pi^2 / (3 n^2): +0.64 % for R = 50 mm, H = 100 mm, s = 5 mm (n = 63, m = 23; tested in
+// tests/unit/boundary/membrane_relaxation_test.cpp), +0.43 % for R = 55 mm, H = 220 mm,
+// s = 2.5 mm (n = 138, m = 101). With both ends held axially the sheet's plane stress gives
+// eps_theta + nu eps_z = (1 - nu^2) p R / (E_m t), with the same errors; eps_z is small at
+// mid-height but not zero (the end rings, with half a node's load on full hoop edges,
+// stretch less and lengthen: eps_z = -0.7 % of eps_theta at mid-height for m = 23).
 #include <numbers>
 #include <span>
 
