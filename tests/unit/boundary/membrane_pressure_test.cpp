@@ -121,6 +121,10 @@ TEST(MembranePressure, RingTakesTheLatticeShareOfTheCylinder) {
   const double cylinder = pressure * 2 * pi * radius * l.ringSpacing;
   const double lattice = cylinder * staggeredVolumeFactor(l.around);
   EXPECT_NEAR(radialSum / lattice, 1, 1e-12);
+  RecordProperty("ring_over_lattice_minus_1", fmt::format("{:.3g}", radialSum / lattice - 1));
+  RecordProperty(
+      "ring_over_cylinder_minus_1",
+      fmt::format("{:.4g}", radialSum / (pressure * 2 * pi * radius * l.ringSpacing) - 1));
   // the cylinder's within the discretisation error pi^2 / (2 n^2) (0.12 % at n = 63)
   const double error = pi * pi / (2.0 * l.around * l.around);
   EXPECT_NEAR(radialSum / cylinder, 1, 1.01 * error);
@@ -137,6 +141,10 @@ TEST(MembranePressure, VolumeOfTheStaggeredRingsThenOfTheCylinder) {
     const double staggered =
         height * n * radius * radius * std::sin(pi / n) * (1 + 2 * std::cos(pi / n)) / 3;
     EXPECT_NEAR(v / staggered, 1, 1e-12);
+    RecordProperty("volume_over_staggered_minus_1_axis" + std::to_string(a),
+                   fmt::format("{:.3g}", v / staggered - 1));
+    RecordProperty("volume_over_cylinder_minus_1_axis" + std::to_string(a),
+                   fmt::format("{:.4g}", v / cylinder - 1));
     EXPECT_NEAR(staggered / cylinder, staggeredVolumeFactor(l.around), 1e-15);
     // more than the prism on the rings' n-gons (unstaggered), less than the cylinder
     const double prism = cylinder * n / (2 * pi) * std::sin(2 * pi / n);
