@@ -46,6 +46,7 @@ demcrete_test(unit_tests unit
   unit/boundary/axis_control_test.cpp
   unit/setup/config_test.cpp
   unit/setup/run_config_test.cpp
+  unit/setup/body_config_test.cpp
   unit/setup/path_config_test.cpp
   unit/setup/launcher_config_test.cpp
   unit/launch/slurm_jobs_test.cpp

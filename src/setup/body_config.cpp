@@ -22,8 +22,8 @@ Vec3 unit(TableReader& r, std::string_view key, Vec3 fallback) {
   const Vec3 v = r.vector(key, Dimension::none, fallback);
   const double n = norm(v);
   if (!(n > 0))
-    throw ConfigError(fmt::format("{} = [{}, {}, {}]: allowed: a nonzero direction", r.name(key),
-                                  v.x, v.y, v.z));
+    throw ConfigError(
+        fmt::format("{} = [{}, {}, {}]: allowed: a nonzero direction", r.name(key), v.x, v.y, v.z));
   return v * (1.0 / n);
 }
 
@@ -32,14 +32,15 @@ Body readBody(const toml::table& t, const std::string& where) {
   Body b;
   b.name = r.text("name", "");
   if (b.name.empty() || b.name.find_first_of(", \t\n\"") != std::string::npos)
-    throw ConfigError(fmt::format("{} = \"{}\": allowed: a name without spaces or commas (it "
-                                  "names curve.csv's columns)",
-                                  r.name("name"), b.name));
+    throw ConfigError(
+        fmt::format("{} = \"{}\": allowed: a name without spaces or commas (it "
+                    "names curve.csv's columns)",
+                    r.name("name"), b.name));
   const std::string shape = r.choice("shape", "plane", shapeNames);
   b.shape = BodyShape(std::find(shapeNames.begin(), shapeNames.end(), shape) - shapeNames.begin());
   const std::string goal = r.choice("goal", "none", goalNames);
-  b.goal = BodyGoal(int(std::find(goalNames.begin(), goalNames.end(), goal) - goalNames.begin()) -
-                    1);
+  b.goal =
+      BodyGoal(int(std::find(goalNames.begin(), goalNames.end(), goal) - goalNames.begin()) - 1);
   b.position = r.vector("position", Dimension::length, {});
   b.friction = r.quantity("friction", Dimension::none, 0.0, nonNegative());
   b.velocity = r.vector("velocity", Dimension::speed, {});
@@ -58,14 +59,14 @@ Body readBody(const toml::table& t, const std::string& where) {
   }
   // what the specimen's geometry reads (boundary/specimen_geometry.hpp) must hold
   const bool axial = b.goal == BodyGoal::x || b.goal == BodyGoal::y || b.goal == BodyGoal::z;
-  if (axial && (b.shape != BodyShape::plane ||
-                std::abs(component(b.normal, int(b.goal))) != 1.0))
-    throw ConfigError(fmt::format("{} = \"{}\": allowed for a plane normal to {} only", r.name("goal"),
-                                  goal, goal));
+  if (axial && (b.shape != BodyShape::plane || std::abs(component(b.normal, int(b.goal))) != 1.0))
+    throw ConfigError(fmt::format("{} = \"{}\": allowed for a plane normal to {} only",
+                                  r.name("goal"), goal, goal));
   if (b.goal == BodyGoal::radial && (b.shape != BodyShape::cylinder || !b.inside))
-    throw ConfigError(fmt::format("{} = \"radial\": allowed for a cylinder with the spheres "
-                                  "inside only",
-                                  r.name("goal")));
+    throw ConfigError(
+        fmt::format("{} = \"radial\": allowed for a cylinder with the spheres "
+                    "inside only",
+                    r.name("goal")));
   r.finish();
   return b;
 }
@@ -84,8 +85,8 @@ std::vector<Body> readBodyTables(const toml::array* bodies) {
     out.push_back(readBody(*t, where));
     for (std::size_t j = 0; j + 1 < out.size(); ++j)
       if (out[j].name == out.back().name)
-        throw ConfigError(fmt::format("{}.name = \"{}\": allowed: a name no other body has",
-                                      where, out.back().name));
+        throw ConfigError(fmt::format("{}.name = \"{}\": allowed: a name no other body has", where,
+                                      out.back().name));
   }
   return out;
 }
@@ -119,8 +120,8 @@ std::vector<Body> runBodies(const Sample& sample, const std::vector<Body>& extra
                             double lateralFriction, double platenFriction, int loadingAxis) {
   std::vector<Body> bodies = specimenBodies(sample, lateralFriction, platenFriction, loadingAxis);
   for (const Body& b : extra) {
-    auto same = std::find_if(bodies.begin(), bodies.end(),
-                             [&](const Body& o) { return o.name == b.name; });
+    auto same =
+        std::find_if(bodies.begin(), bodies.end(), [&](const Body& o) { return o.name == b.name; });
     if (same != bodies.end())
       *same = b;
     else

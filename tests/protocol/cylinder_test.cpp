@@ -31,8 +31,8 @@ TEST(CylinderTests, TheWallHoldsTheConfinementWhileThePlatensLoad) {
   const MacroState& start = run.log.rows.front();
   // the bodies: y_lo, y_hi, wall
   ASSERT_EQ(start.bodies.size(), 3u);
-  const double r0 = start.bodies[2].radius, h0 = start.bodies[1].position.y -
-                                                  start.bodies[0].position.y;
+  const double r0 = start.bodies[2].radius,
+               h0 = start.bodies[1].position.y - start.bodies[0].position.y;
   for (std::size_t k = dev.firstRow + dev.rows / 10; k < dev.firstRow + dev.rows; ++k) {
     const MacroState& m = run.log.rows[k];
     EXPECT_EQ(m.stress[1], m.stress[2]) << "row " << k;
@@ -68,7 +68,8 @@ TEST(CylinderTests, BitwiseTheSameForOneAndTwoThreads) {
   omp_set_num_threads(1);
   EXPECT_EQ(one.hash, two.hash);
   ASSERT_EQ(one.log.rows.size(), two.log.rows.size());
-  for (std::size_t k = 0; k < one.log.rows.size(); ++k) EXPECT_EQ(one.log.rows[k].q, two.log.rows[k].q);
+  for (std::size_t k = 0; k < one.log.rows.size(); ++k)
+    EXPECT_EQ(one.log.rows[k].q, two.log.rows[k].q);
 }
 
 // x and z apart on a cylinder: one wall cannot take two goals; a lateral goal on a specimen
