@@ -64,6 +64,7 @@ add_library(demcrete_lib
   src/record/durable_file.cpp
   src/record/folder_lock.cpp
   src/record/pair_csv.cpp
+  src/record/broken_link_csv.cpp
   src/record/compacity_profile.cpp
   src/record/sample_report.cpp
   src/setup/config_reader.cpp
@@ -92,6 +93,8 @@ add_library(demcrete_lib
   src/protocol/run_checkpoint.cpp
   src/protocol/stop_request.cpp
   src/protocol/analysis.cpp
+  src/protocol/splitting.cpp
+  src/protocol/crack_record.cpp
   src/protocol/run_outputs.cpp
   src/protocol/snapshots.cpp
   src/record/vtk_polydata.cpp

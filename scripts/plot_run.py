@@ -5,7 +5,9 @@ q_eps1, p_ev (fig. 13), ev_eps1, states (interaction-state counts and broken lin
 eps1, figs. 20-21), unbalanced (the unbalanced-force ratio), stress_path (q against p, one
 colour per stage: the loading path), stress_ratios (s2/s1 and s3/s1 against eps1: K0 on an
 oedometric path, k on a proportional one), and overview.png with stress_strain, p_ev,
-ev_eps1 and states (stress_path instead of ev_eps1 for a path of several stages).
+ev_eps1 and states (stress_path instead of ev_eps1 for a path of several stages); where
+the folder has broken_links.csv (a disc loaded across its diameter: the splitting test),
+crack_pattern and splitting_load too (scripts/crack_pattern.py).
 Plate-based strains solid, interior strains dashed; compression positive.
 Usage: /usr/bin/python3 scripts/plot_run.py DIR"""
 import csv
@@ -17,6 +19,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+import crack_pattern  # noqa: E402
 
 STATES = ["tension", "softening", "compression_linear", "compression_hardening", "contact",
           "broken"]
@@ -146,6 +150,17 @@ def main():
         for ext in ("png", "svg"):
             fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
         plt.close(fig)
+    if os.path.exists(os.path.join(folder, "broken_links.csv")):
+        for name, size, draw in [("crack_pattern", (6, 5.5), lambda ax: crack_pattern.draw_cracks(
+                ax, folder, s)), ("splitting_load", (6, 4.5),
+                                  lambda ax: crack_pattern.draw_splitting_load(ax, c, s))]:
+            fig, ax = plt.subplots(figsize=size)
+            draw(ax)
+            fig.suptitle(title, fontsize=9)
+            fig.tight_layout()
+            for ext in ("png", "svg"):
+                fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
+            plt.close(fig)
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
     third = PLOTS[6] if s.get("protocol") == "path" and len(stages(c)) > 1 else PLOTS[3]
     for ax, (_, draw) in zip(axes.flat, [PLOTS[0], PLOTS[2], third, PLOTS[4]]):

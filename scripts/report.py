@@ -29,7 +29,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TEST_PLOTS = ["stress_strain", "q_eps1", "p_ev", "states", "stress_path"]
 MAX_STEPS = 3  # the exit status of a run whose stage ended at max_steps (results written)
 RESULTS = [("young", "E [GPa]", 1e-9), ("poisson", "nu [-]", 1), ("sigma_c", "sigma_c [MPa]", 1e-6),
-           ("sigma_t", "sigma_t [MPa]", 1e-6), ("confinement", "p_c [MPa]", 1e-6),
+           ("sigma_t", "sigma_t [MPa]", 1e-6),
+           ("splitting_strength", "splitting strength [MPa]", 1e-6), ("confinement", "p_c [MPa]", 1e-6),
            ("peak_q", "peak q [MPa]", 1e-6), ("eps1_at_peak", "eps1 at peak [%]", 100),
            ("transition_p", "transition p [MPa]", 1e-6), ("transition_q", "transition q [MPa]", 1e-6),
            ("p_reached", "p reached [MPa]", 1e-6), ("ev_at_p_reached", "ev there [%]", 100),
@@ -298,6 +299,10 @@ def main():
         out += stages_table(t["summary"])
         for plot in TEST_PLOTS:
             out.append(f"<img alt='{plot}' src='{embed(os.path.join(folder, 'plots', plot + '.png'))}'>")
+        # the splitting test's crack pattern (scripts/crack_pattern.py)
+        cracks = os.path.join(folder, "plots", "crack_pattern.png")
+        if os.path.exists(cracks):
+            out.append(f"<img alt='crack_pattern' src='{embed(cracks)}'>")
         if t.get("reference"):
             uri = reference_figure(t["name"], folder, t["reference"])
             out.append(f"<img alt='reference' src='{uri}'>")

@@ -46,6 +46,7 @@ demcrete_test(unit_tests unit
   unit/launch/child_runs_test.cpp
   unit/launch/installed_files_test.cpp
   unit/protocol/interior_strain_test.cpp
+  unit/protocol/splitting_test.cpp
 )
 demcrete_test(calibrate_tests unit
   unit/calibrate/target_curves_test.cpp
@@ -82,7 +83,7 @@ set_tests_properties(architecture.floors PROPERTIES LABELS unit)
 add_test(NAME scripts.paper_findings COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/paper_findings_test.py)
 set_tests_properties(scripts.paper_findings PROPERTIES LABELS unit)
-foreach(name law pack bench run paths)
+foreach(name law pack bench run paths brazilian)
   demcrete_cli_test(${name})
 endforeach()
 # the golden curves (five lab tests), the campaigns and the checkpoints end to end (dozens

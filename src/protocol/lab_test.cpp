@@ -13,11 +13,14 @@
 #include "core/hash.hpp"
 #include "detect/link_detection.hpp"
 #include "launch/python_scripts.hpp"
+#include "protocol/crack_record.hpp"
 #include "protocol/quasistatic.hpp"
 #include "protocol/run_outputs.hpp"
 #include "protocol/snapshots.hpp"
+#include "protocol/splitting.hpp"
 #include "protocol/stop_request.hpp"
 #include "record/atomic_file.hpp"
+#include "record/broken_link_csv.hpp"
 #include "record/durable_file.hpp"
 #include "record/folder_lock.hpp"
 #include "setup/config_reader.hpp"
@@ -117,6 +120,14 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
 
   // the sample, and gamma for the requested mean link count unless the material gives it
   const Sample sample = c.pack ? generatePacking(c.pack->settings) : readSample(c.sampleFile);
+  // the splitting test loads a disc across its diameter, and nothing else
+  if (c.protocol.type == "brazilian" && !loadedAcrossDiameter(sample.shape, 1))
+    throw ConfigError(fmt::format(
+        "protocol.type = \"brazilian\": the sample is a {}{}; allowed: a disc sample ([pack] "
+        "shape = \"disc\", its axis along z) loaded across its diameter by the y platens",
+        shapeName(sample.shape.kind),
+        sample.shape.round() && sample.shape.axis == 1 ? " with its axis along the loading axis y"
+                                                       : ""));
   Material material = c.material;
   material.interaction_range = interactionRangeOf(c, sample);
 
@@ -166,12 +177,17 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   } else {
     // no result of an earlier run in this folder stays beside the new curve
     std::filesystem::remove(dir / "summary.json", ignored);
+    std::filesystem::remove(dir / "broken_links.csv", ignored);
     removeCheckpoints(dir);
     saved.initialTimeStep = sim.timeStep();
     curve = AppendFile::create(curvePath);
     curve.append(curveHeader(sim.bodies));
     runner.start();
   }
+  // a disc loaded across its diameter: its broken links as they break (the crack pattern)
+  const bool splitting = loadedAcrossDiameter(sample.shape, sim.loadingAxis());
+  CrackRecord cracks;
+  if (splitting) cracks.observe(sim);
   std::size_t rowsWritten = options.resume ? runner.log().rows.size() : 0;
   auto writeRows = [&] {
     const RunLog& log = runner.log();
@@ -222,6 +238,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     auto due = Clock::now() + std::chrono::duration<double>(c.checkpointInterval);
     while (!runner.done()) {
       runner.advance();
+      if (splitting) cracks.observe(sim);
       writeRows();
       if (runner.done()) break;
       const bool stop =
@@ -247,8 +264,31 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   test.results = analyse(test.protocol, test.log);
   const double wall = elapsed();
 
+  // a disc across its diameter: the platens' stress is nominal (force / D t), not a uniaxial
+  // stress, so no sigma_c, E or nu is read off it; the splitting strength instead
+  const auto split =
+      readSplitting(test.log, test.results, sim.bodies, sample.shape, sim.loadingAxis());
+  if (split) {
+    test.results.sigma_c.reset();
+    test.results.young.reset();
+    test.results.youngPlatens.reset();
+    test.results.poisson.reset();
+    test.results.modulusBasis.clear();
+  }
   nlohmann::ordered_json& summary = test.summary;
   summary = resultsJson(test.protocol, test.log, test.results);
+  if (split) {
+    summary["splitting_load"] = split->peakLoad;
+    summary["splitting_strength"] = split->strength;
+    summary["splitting_eps1_at_peak"] = split->eps1AtPeak;
+    summary["splitting_peak_found"] = split->peakFound;
+  }
+  if (splitting) {
+    summary["crack_links"] = cracks.links().size();
+    summary["crack_band_fraction"] =
+        crackBandFraction(cracks.links(), sample.box, sample.shape, sim.loadingAxis());
+    summary["crack_band_width"] = crackBandWidthFraction * sample.shape.diameter;
+  }
   summary["n_particles"] = sample.size();
   summary["n_links"] = sim.initialLinks();
   summary["interaction_range"] = material.interaction_range;
@@ -295,8 +335,15 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   AtomicFile resolvedFile(dir / "config.resolved.toml"), summaryFile(dir / "summary.json");
   resolvedFile.stream() << resolved.str();
   summaryFile.stream() << summary.dump(2) << "\n";
-  for (AtomicFile* f : {&summaryFile, &resolvedFile}) f->close();
-  for (AtomicFile* f : {&summaryFile, &resolvedFile}) f->commit();
+  std::vector<AtomicFile*> files = {&summaryFile, &resolvedFile};
+  std::optional<AtomicFile> cracksFile;
+  if (splitting) {
+    cracksFile.emplace(dir / "broken_links.csv");
+    cracksFile->stream() << brokenLinksCsv(cracks.links());
+    files.push_back(&*cracksFile);
+  }
+  for (AtomicFile* f : files) f->close();
+  for (AtomicFile* f : files) f->commit();
   // the test is done: its checkpoints have nothing more to give
   removeCheckpoints(dir);
   test.checkpoint.clear();

@@ -10,8 +10,8 @@ namespace demcrete {
 
 namespace {
 
-const std::vector<std::string> protocolTypes = {"uniaxial-compression", "uniaxial-tension",
-                                                "hydrostatic", "triaxial", "path"};
+const std::vector<std::string> protocolTypes = {
+    "uniaxial-compression", "uniaxial-tension", "brazilian", "hydrostatic", "triaxial", "path"};
 
 // the presets' loading rates unless given: the fastest that keep every result of the
 // convergence study within 1 % of a run at a quarter of today's rates and within half the
@@ -22,7 +22,11 @@ constexpr double uniaxialStrainRate = 0.25;
 constexpr double triaxialStrainRate = 2.0;
 constexpr double presetPressureRate = 200e9;
 
-bool uniaxial(const ProtocolConfig& c) { return c.type.rfind("uniaxial", 0) == 0; }
+// the tests loaded along one axis only, their lateral plates removed: the uniaxial ones and
+// the splitting test (a disc compressed across a diameter)
+bool uniaxial(const ProtocolConfig& c) {
+  return c.type.rfind("uniaxial", 0) == 0 || c.type == "brazilian";
+}
 
 }  // namespace
 
@@ -30,14 +34,14 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
   if (!table)
     throw ConfigError(
         "protocol is missing; allowed: a [protocol] table with type = one of "
-        "\"uniaxial-compression\", \"uniaxial-tension\", \"hydrostatic\", \"triaxial\", "
-        "\"path\"");
+        "\"uniaxial-compression\", \"uniaxial-tension\", \"brazilian\", \"hydrostatic\", "
+        "\"triaxial\", \"path\"");
   TableReader r(*table, "protocol");
   ProtocolConfig c;
   if (!r.has("type"))
     throw ConfigError(
         "protocol.type is missing; allowed: one of \"uniaxial-compression\", "
-        "\"uniaxial-tension\", \"hydrostatic\", \"triaxial\", \"path\"");
+        "\"uniaxial-tension\", \"brazilian\", \"hydrostatic\", \"triaxial\", \"path\"");
   c.type = r.choice("type", "", protocolTypes);
 
   c.stress_tolerance =

@@ -9,6 +9,8 @@
 //               platens start at full speed)
 //   uniaxial-compression, uniaxial-tension: peak_fraction (0.5), axial_strain_limit
 //               (0.01 / 0.002); tension: held_layer (0: one mean sphere diameter)
+//   brazilian:  strain_rate ("0.25 1/s"), peak_fraction (0.5), axial_strain_limit (0.01),
+//               on a disc sample whose axis is across y (protocol/lab_test.cpp checks it)
 //   hydrostatic: p_max ("650 MPa"), pressure_rate ("200 GPa/s"), unload (false)
 //   triaxial:   confinement, pressure_rate ("200 GPa/s"), loading ("strain" | "stress"),
 //               axial_stress_rate ("100 GPa/s", with loading = "stress"),
@@ -30,8 +32,9 @@
 namespace demcrete {
 
 struct ProtocolConfig {
-  std::string type;  // uniaxial-compression | uniaxial-tension | hydrostatic | triaxial | path
-  double strain_rate = 1.0;      // axial, compression positive magnitude [1/s]
+  std::string type;          // uniaxial-compression | uniaxial-tension | brazilian | hydrostatic |
+                             // triaxial | path
+  double strain_rate = 1.0;  // axial, compression positive magnitude [1/s]
   double modulus_strain = 1e-3;  // E and nu from the slope up to this axial strain [-]
   double stress_tolerance = 0.01;
   double unbalanced_max = 0;  // > 0: adapt the loading rates to keep the ratio under it

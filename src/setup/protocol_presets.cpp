@@ -47,6 +47,9 @@ std::vector<Stage> presetStages(const ProtocolConfig& c) {
     stages.push_back(sharedStage("compression", strainRate(c.strain_rate), removed(), loadingStop));
   } else if (c.type == "uniaxial-tension") {
     stages.push_back(sharedStage("tension", strainRate(-c.strain_rate), removed(), loadingStop));
+  } else if (c.type == "brazilian") {
+    // the disc's flat faces (z) and its sides (x) free: every lateral plate removed
+    stages.push_back(sharedStage("splitting", strainRate(c.strain_rate), removed(), loadingStop));
   } else if (c.type == "hydrostatic") {
     const AxisGoal up = stress(c.p_max, c.pressure_rate);
     stages.push_back(sharedStage("hydrostatic", up, up, whenStressReached()));

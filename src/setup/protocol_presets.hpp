@@ -5,6 +5,8 @@
 //   uniaxial-compression  compression: axial strain rate, lateral plates removed, until past
 //                         the peak or the axial strain limit
 //   uniaxial-tension      tension: the same pulling (the end layers glued to the platens)
+//   brazilian             splitting: a disc compressed across its diameter as in
+//                         uniaxial compression (every lateral plate removed)
 //   hydrostatic           hydrostatic: every plate to p_max at pressure_rate; unloading to
 //                         0 when asked
 //   triaxial              hydrostatic to the confinement (when > 0), deviatoric (axial

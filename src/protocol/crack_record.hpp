@@ -1,0 +1,29 @@
+#pragma once
+// The links of a run as they break, each once, with the step and where (its midpoint): what
+// a crack pattern is drawn from (record/broken_link_csv.hpp). Observed after every step: a
+// broken link stays in the list at least to the start of the next step (compaction comes
+// with the next detection), so none is missed. Not part of a checkpoint: after a resume it
+// holds the links that broke from then on, and those still listed as broken at the resume.
+#include <cstdint>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "record/broken_link_csv.hpp"
+#include "sim/simulation.hpp"
+
+namespace demcrete {
+
+class CrackRecord {
+ public:
+  // the links broken since the last call (none when the count of broken links is the same)
+  void observe(const Simulation& sim);
+  const std::vector<BrokenLink>& links() const { return links_; }
+
+ private:
+  std::size_t counted_ = 0;                                 // sim.brokenLinks() at the last call
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen_;  // sample indices
+  std::vector<BrokenLink> links_;
+};
+
+}  // namespace demcrete
