@@ -1,5 +1,7 @@
 #include "protocol/crack_record.hpp"
 
+#include <utility>
+
 #include <algorithm>
 
 namespace demcrete {
@@ -17,6 +19,13 @@ void CrackRecord::observe(const Simulation& sim) {
     if (!seen_.insert({a, b}).second) continue;
     links_.push_back({sim.steps(), a, b, 0.5 * (p.position[l.a[k]] + p.position[l.b[k]])});
   }
+}
+
+void CrackRecord::restore(std::vector<BrokenLink> links, const Simulation& sim) {
+  links_ = std::move(links);
+  seen_.clear();
+  for (const BrokenLink& l : links_) seen_.insert({l.a, l.b});
+  counted_ = sim.brokenLinks();
 }
 
 }  // namespace demcrete

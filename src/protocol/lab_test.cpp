@@ -188,6 +188,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   // a disc loaded across its diameter: its broken links as they break (the crack pattern)
   const bool splitting = loadedAcrossDiameter(sample.shape, sim.loadingAxis());
   CrackRecord cracks;
+  if (splitting && options.resume) cracks.restore(std::move(saved.cracks), sim);
   if (splitting) cracks.observe(sim);
   std::size_t rowsWritten = options.resume ? runner.log().rows.size() : 0;
   auto writeRows = [&] {
@@ -206,7 +207,8 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   };
   auto writeCheckpoint = [&] {
     curve.sync();
-    CheckpointOutputs now{curve.length(), curve.hash(), {}, {}, elapsed(), saved.initialTimeStep};
+    CheckpointOutputs now{curve.length(),        curve.hash(),  {}, {}, elapsed(),
+                          saved.initialTimeStep, cracks.links()};
     if (snapshots) {
       now.spheres = snapshots->sphereEntries();
       now.interactions = snapshots->interactionEntries();

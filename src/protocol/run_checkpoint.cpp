@@ -111,6 +111,12 @@ std::string checkpointBytes(const RunIdentity& identity, const Simulation& sim,
   writeEntries(out, outputs.interactions);
   out.f64(outputs.wallSeconds);
   out.f64(outputs.initialTimeStep);
+  out.list(outputs.cracks, [&](const BrokenLink& l) {
+    out.i64(l.step);
+    out.u32(l.a);
+    out.u32(l.b);
+    out.vec3(l.midpoint);
+  });
   return sections.file(checkpointMagic, checkpointVersion);
 }
 
@@ -145,6 +151,14 @@ void CheckpointReader::restore(Simulation& sim, ProtocolRunner& runner,
   outputs.interactions = readEntries(out);
   outputs.wallSeconds = out.f64();
   outputs.initialTimeStep = out.f64();
+  outputs.cracks = out.list<BrokenLink>(8 + 4 + 4 + 24, [&] {
+    BrokenLink l;
+    l.step = out.i64();
+    l.a = out.u32();
+    l.b = out.u32();
+    l.midpoint = out.vec3();
+    return l;
+  });
   out.finish();
 }
 

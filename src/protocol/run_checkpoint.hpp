@@ -23,6 +23,7 @@
 #include "protocol/runner.hpp"
 #include "protocol/snapshots.hpp"
 #include "record/binary_sections.hpp"
+#include "record/broken_link_csv.hpp"
 #include "sim/simulation.hpp"
 
 namespace demcrete {
@@ -54,6 +55,7 @@ struct CheckpointOutputs {
   Snapshots::Entries spheres, interactions;      // the .pvd collections so far
   double wallSeconds = 0;                        // the run's wall time so far [s]
   double initialTimeStep = 0;                    // summary.json's dt [s]
+  std::vector<BrokenLink> cracks;                // a splitting test's links broken so far
 };
 
 class CheckpointError : public std::runtime_error {
