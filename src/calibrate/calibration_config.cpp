@@ -252,6 +252,11 @@ CalibrationConfig readCalibrationTable(const toml::table& root, const fs::path& 
   c.meanLinks = source.meanLinks;
   c.materialTable = expandMaterialTable(top.subtable("material"), dir);
   c.start = readMaterial(&c.materialTable);
+  // its targets (T, C, the compaction curve) are those of a cohesive material
+  if (!c.start.links)
+    throw ConfigError(
+        "material.links = false: not for calibrate (its stages fit the link parameters); "
+        "allowed: true");
   if (const toml::table* sim = top.subtable("simulation")) c.simulationTable = *sim;
   if (const toml::table* launcher = top.subtable("launcher")) c.launcherTable = *launcher;
   c.targets = readTargets(top.subtable("targets"), dir);

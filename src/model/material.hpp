@@ -11,6 +11,7 @@ enum class LinkShearFailure { slide, breakLink };  // config: "slide" | "break"
 enum class CompactionUnloading { plastic, elastic };
 
 struct Material {
+  bool links = true;  // cohesive links (false: a granular material, contacts only)
   double young = 25e9;                              // E [Pa]
   double alpha = 1.0;                               // Kn = alpha E R_avg [-]
   double beta = 0.25;                               // Ks = beta Kn [-]

@@ -60,8 +60,10 @@ double largestRadius(const Sample& s) {
   return *std::max_element(s.radius.begin(), s.radius.end());
 }
 
-// gamma for the requested mean link count unless the material gives it
+// gamma for the requested mean link count unless the material gives it; a granular
+// material has no links, so mean_links is not solved for (its gamma is never read)
 double interactionRangeOf(const RunConfig& c, const Sample& sample) {
+  if (!c.material.links) return c.material.interaction_range;
   return c.interactionRangeGiven ? c.material.interaction_range
                                  : interactionRangeFor(sample, c.meanLinks);
 }
@@ -251,7 +253,11 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary = resultsJson(test.protocol, test.log, test.results);
   summary["n_particles"] = sample.size();
   summary["n_links"] = sim.initialLinks();
-  summary["interaction_range"] = material.interaction_range;
+  summary["links"] = material.links;
+  if (material.links)
+    summary["interaction_range"] = material.interaction_range;
+  else
+    summary["interaction_range"] = nullptr;  // no links: no gamma
   summary["mean_links"] = 2.0 * double(sim.initialLinks()) / double(sample.size());
   summary["dt"] = saved.initialTimeStep;
   summary["dt_final"] = sim.timeStep();

@@ -20,8 +20,12 @@ LawConfig readLawConfig(const std::string& file) {
   c.pair.radius1 = p.requiredQuantity("r1", Dimension::length, positive());
   c.pair.radius2 = p.requiredQuantity("r2", Dimension::length, positive());
   c.pair.distance = p.requiredQuantity("distance", Dimension::length, positive());
-  c.pair.kind =
-      p.choice("kind", "link", {"link", "contact"}) == "link" ? PairKind::link : PairKind::contact;
+  // a granular material has contacts only: its pair is one unless it says otherwise
+  const std::string kind = p.choice("kind", c.material.links ? "link" : "contact", {"link", "contact"});
+  if (kind == "link" && !c.material.links)
+    throw ConfigError(
+        "pair.kind = \"link\": not with material.links = false (no links); allowed: \"contact\"");
+  c.pair.kind = kind == "link" ? PairKind::link : PairKind::contact;
   p.finish();
 
   const toml::array* segments = top.array("path");

@@ -1,15 +1,41 @@
 #include "setup/material_config.hpp"
 
+#include <array>
+#include <string_view>
+
 #include <fmt/format.h>
 
 #include "setup/config_reader.hpp"
 
 namespace demcrete {
 
+namespace {
+
+// the keys that only links read (SPEC 4.1, 4.3's link cap, section 3's gamma)
+constexpr std::array<std::string_view, 12> linkKeys = {
+    "eps_max", "tensile_strength", "cohesion", "softening", "friction_angle_link", "zeta1",
+    "zeta2",   "zeta3",            "lambda",   "interaction_range", "link_shear_failure",
+    "compaction_unloading"};
+
+// a granular material has no links: a link key would be a value that changes nothing
+void refuseLinkKeys(const toml::table& table) {
+  for (std::string_view key : linkKeys)
+    if (const toml::node* node = table.get(key))
+      throw ConfigError(fmt::format(
+          "material.{} = {}: not with material.links = false (no links); allowed: young, alpha, "
+          "beta, friction_angle_contact, rolling_plasticity, rolling_stiffness, density, "
+          "damping, platen_friction",
+          key, describe(*node)));
+}
+
+}  // namespace
+
 Material readMaterial(const toml::table* table) {
   Material m;
   if (!table) return m;
   TableReader r(*table, "material");
+  m.links = r.flag("links", m.links);
+  if (!m.links) refuseLinkKeys(*table);
   const Allowed angle = halfOpen(0, 90);
   m.young = r.quantity("young", Dimension::stress, m.young, positive());
   m.alpha = r.quantity("alpha", Dimension::none, m.alpha, positive());
@@ -83,6 +109,21 @@ toml::table expandMaterialTable(const toml::table* table, const std::filesystem:
 }
 
 toml::table materialTable(const Material& m) {
+  // a granular material: its contact keys only, so that the table reads back
+  if (!m.links)
+    return toml::table{
+        {"links", false},
+        {"young", m.young},
+        {"alpha", m.alpha},
+        {"beta", m.beta},
+        {"friction_angle_contact", m.friction_angle_contact},
+        {"rolling_plasticity", m.rolling_plasticity},
+        {"rolling_stiffness", m.rolling_stiffness},
+        {"density", m.density},
+        {"damping", m.damping},
+        {"platen_friction", m.platen_friction},
+    };
+  // with links, `links = true` is left out: the tables of today, bit for bit
   return toml::table{
       {"young", m.young},
       {"alpha", m.alpha},

@@ -86,7 +86,7 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
 toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string& sampleFile,
                              double slicePosition, double sliceThickness) {
   toml::table material = materialTable(c.material);
-  material.insert_or_assign("interaction_range", gamma);
+  if (c.material.links) material.insert_or_assign("interaction_range", gamma);
   toml::table root{
       {"sample", toml::table{{"file", sampleFile}, {"mean_links", c.meanLinks}}},
       {"material", material},

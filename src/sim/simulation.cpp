@@ -41,11 +41,12 @@ Particles particlesOf(const Sample& sample, const std::vector<Index>& order, dou
   return p;
 }
 
-Links linksOf(const Sample& sample, double interactionRange) {
+// the links of SPEC section 3; none for a granular material (material.links = false)
+Links linksOf(const Sample& sample, const Material& material) {
   Links links;
-  {
+  if (material.links) {
     // the pairs go before the states come (memory: docs/PERFORMANCE.md)
-    const std::vector<IndexPair> pairs = linkPairs(sample, interactionRange);
+    const std::vector<IndexPair> pairs = linkPairs(sample, material.interaction_range);
     links.a.reserve(pairs.size());
     links.b.reserve(pairs.size());
     for (const IndexPair& pair : pairs) {
@@ -86,7 +87,7 @@ Simulation::Simulation(Sample&& sample, const Material& material,
 Simulation::Simulation(StoredSample&& stored, const Material& material,
                        const SimulationSettings& settings)
     : particles(particlesOf(stored.sample, stored.order, material.density)),
-      links(linksOf(stored.sample, material.interaction_range)),
+      links(linksOf(stored.sample, material)),
       linkLaw_(linkLawOf(material)),
       contactLaw_(contactLawOf(material)),
       detection_(settings.skinFraction *
@@ -102,8 +103,10 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
   initialLinks_ = links.size();
   removedPerSphere_.assign(particles.size(), 0);
   detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
+  // a granular packing may not touch yet: its first estimate counts every candidate
   std::vector<double> critical =
-      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
+      material.links ? criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_)
+                     : contactTimeSteps(particles, contacts, contactLaw_);
   if (critical.empty()) throw std::runtime_error("the sample has no sphere");
   criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
   if (settings.timeStep > 0) {

@@ -29,6 +29,16 @@ void addStiffness(const List& list, const Particles& p, const StiffnessCoefficie
   }
 }
 
+// sqrt(m / K) and sqrt(I / K_rot), the smaller; +infinity without stiffness
+std::vector<double> stepsOf(const Particles& p, const Stiffness& k) {
+  std::vector<double> dt(p.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (k.translation[i] > 0) dt[i] = std::sqrt(p.mass[i] / k.translation[i]);
+    if (k.rotation[i] > 0) dt[i] = std::min(dt[i], std::sqrt(p.inertia[i] / k.rotation[i]));
+  }
+  return dt;
+}
+
 }  // namespace
 
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
@@ -57,12 +67,22 @@ std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
     k.translation[i] += pc.kn;
     k.rotation[i] += pc.ks * p.radius[i] * p.radius[i];
   }
-  std::vector<double> dt(p.size(), std::numeric_limits<double>::infinity());
+  return stepsOf(p, k);
+}
+
+std::vector<double> contactTimeSteps(const Particles& p, const Contacts& contacts,
+                                     const ContactLaw& contactLaw) {
+  Stiffness k{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
+  addStiffness(
+      contacts, p, contactLaw.stiffness, [](std::size_t, double, double) { return 1.0; }, k);
+  // a sphere without candidates: one contact with a sphere of its own radius
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (k.translation[i] > 0) dt[i] = std::sqrt(p.mass[i] / k.translation[i]);
-    if (k.rotation[i] > 0) dt[i] = std::min(dt[i], std::sqrt(p.inertia[i] / k.rotation[i]));
+    if (k.translation[i] > 0) continue;
+    const PairConstants pc = pairConstants(contactLaw.stiffness, p.radius[i], p.radius[i]);
+    k.translation[i] = std::max(pc.kn, pc.ks);
+    k.rotation[i] = pc.ks * p.radius[i] * p.radius[i] + pc.kr;
   }
-  return dt;
+  return stepsOf(p, k);
 }
 
 DensityScaling scaleDensity(Particles& p, const std::vector<double>& critical, double safety,

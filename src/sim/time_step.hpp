@@ -18,6 +18,13 @@ std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const ContactLaw& contactLaw,
                                       const BodyContacts& bodyContacts = {});
 
+// the first estimate for a material without links (granular, docs/CONFIG.md): every contact
+// candidate (a pair within the skin) counted as touching, and a sphere without one as
+// touching one sphere of its own size, so that a packing whose spheres do not touch yet
+// gets the step it needs once they do; never +infinity
+std::vector<double> contactTimeSteps(const Particles& p, const Contacts& contacts,
+                                     const ContactLaw& contactLaw);
+
 struct DensityScaling {
   double maxFactor = 1, meanFactor = 1;
 };
