@@ -19,6 +19,7 @@ demcrete_test(sim_tests unit
   sim/bodies_test.cpp
   sim/link_loop_test.cpp
   sim/integrator_test.cpp
+  sim/granular_test.cpp
 )
 demcrete_test(sample_tests unit
   unit/detect/cell_grid_test.cpp
@@ -40,6 +41,7 @@ demcrete_test(unit_tests unit
   unit/boundary/axis_control_test.cpp
   unit/setup/config_test.cpp
   unit/setup/run_config_test.cpp
+  unit/setup/granular_config_test.cpp
   unit/setup/path_config_test.cpp
   unit/setup/launcher_config_test.cpp
   unit/launch/slurm_jobs_test.cpp
@@ -82,7 +84,7 @@ set_tests_properties(architecture.floors PROPERTIES LABELS unit)
 add_test(NAME scripts.paper_findings COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/paper_findings_test.py)
 set_tests_properties(scripts.paper_findings PROPERTIES LABELS unit)
-foreach(name law pack bench run paths)
+foreach(name law pack bench run paths granular)
   demcrete_cli_test(${name})
 endforeach()
 # the golden curves (five lab tests), the campaigns and the checkpoints end to end (dozens
