@@ -119,7 +119,8 @@ PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, p
   Material m = material.material;
   {
     py::gil_scoped_release release;
-    if (m.links && !material.interactionRangeGiven()) m.interaction_range = interactionRangeFor(s, meanLinks);
+    if (m.links && !material.interactionRangeGiven())
+      m.interaction_range = interactionRangeFor(s, meanLinks);
     sim_ = std::make_unique<Simulation>(s, m, c.simulation);
     sim_->servo = c.servo;
     if (plates) sim_->addBoxPlates(s.box, 0.0, m.platen_friction, 1);

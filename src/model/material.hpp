@@ -11,7 +11,6 @@ enum class LinkShearFailure { slide, breakLink };  // config: "slide" | "break"
 enum class CompactionUnloading { plastic, elastic };
 
 struct Material {
-  bool links = true;  // cohesive links (false: a granular material, contacts only)
   double young = 25e9;                              // E [Pa]
   double alpha = 1.0;                               // Kn = alpha E R_avg [-]
   double beta = 0.25;                               // Ks = beta Kn [-]
@@ -31,6 +30,9 @@ struct Material {
   double platen_friction = 0.1;     // mu_platen [-] (choice)
   LinkShearFailure link_shear_failure = LinkShearFailure::slide;
   CompactionUnloading compaction_unloading = CompactionUnloading::plastic;
+
+  // cohesive links; false: a granular material, the contact law alone (docs/CONFIG.md)
+  bool links = true;
 };
 
 constexpr std::string_view name(LinkShearFailure f) {

@@ -21,7 +21,8 @@ LawConfig readLawConfig(const std::string& file) {
   c.pair.radius2 = p.requiredQuantity("r2", Dimension::length, positive());
   c.pair.distance = p.requiredQuantity("distance", Dimension::length, positive());
   // a granular material has contacts only: its pair is one unless it says otherwise
-  const std::string kind = p.choice("kind", c.material.links ? "link" : "contact", {"link", "contact"});
+  const std::string kind =
+      p.choice("kind", c.material.links ? "link" : "contact", {"link", "contact"});
   if (kind == "link" && !c.material.links)
     throw ConfigError(
         "pair.kind = \"link\": not with material.links = false (no links); allowed: \"contact\"");

@@ -12,10 +12,18 @@ namespace demcrete {
 namespace {
 
 // the keys that only links read (SPEC 4.1, 4.3's link cap, section 3's gamma)
-constexpr std::array<std::string_view, 12> linkKeys = {
-    "eps_max", "tensile_strength", "cohesion", "softening", "friction_angle_link", "zeta1",
-    "zeta2",   "zeta3",            "lambda",   "interaction_range", "link_shear_failure",
-    "compaction_unloading"};
+constexpr std::array<std::string_view, 12> linkKeys = {"eps_max",
+                                                       "tensile_strength",
+                                                       "cohesion",
+                                                       "softening",
+                                                       "friction_angle_link",
+                                                       "zeta1",
+                                                       "zeta2",
+                                                       "zeta3",
+                                                       "lambda",
+                                                       "interaction_range",
+                                                       "link_shear_failure",
+                                                       "compaction_unloading"};
 
 // a granular material has no links: a link key would be a value that changes nothing
 void refuseLinkKeys(const toml::table& table) {

@@ -59,7 +59,8 @@ TEST(GranularConfig, WrongType) {
 }
 
 TEST(GranularConfig, ResolvedTableReadsBack) {
-  Material m = materialOf("[material]\nlinks = false\nfriction_angle_contact = 35\ndamping = 0.2\n");
+  Material m =
+      materialOf("[material]\nlinks = false\nfriction_angle_contact = 35\ndamping = 0.2\n");
   const toml::table t = toml::table{{"material", materialTable(m)}};
   EXPECT_FALSE(t["material"]["links"].value_or(true));
   EXPECT_FALSE(t["material"].as_table()->contains("interaction_range"));
