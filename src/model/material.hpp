@@ -30,6 +30,9 @@ struct Material {
   double platen_friction = 0.1;     // mu_platen [-] (choice)
   LinkShearFailure link_shear_failure = LinkShearFailure::slide;
   CompactionUnloading compaction_unloading = CompactionUnloading::plastic;
+
+  // cohesive links; false: a granular material, the contact law alone (docs/CONFIG.md)
+  bool links = true;
 };
 
 constexpr std::string_view name(LinkShearFailure f) {
