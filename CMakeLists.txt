@@ -48,6 +48,7 @@ add_library(demcrete_lib
   src/detect/mesh_topology.cpp
   src/detect/mesh_contact.cpp
   src/detect/mesh_grid.cpp
+  src/detect/body_mesh.cpp
   src/sim/simulation.cpp
   src/sim/simulation_state.cpp
   src/sim/motion_check.cpp

@@ -17,6 +17,7 @@ demcrete_test(law_tests law
 demcrete_test(sim_tests unit
   sim/simulation_test.cpp
   sim/bodies_test.cpp
+  sim/mesh_body_test.cpp
   sim/link_loop_test.cpp
   sim/integrator_test.cpp
 )

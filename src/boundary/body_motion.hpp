@@ -2,7 +2,7 @@
 // Body motion: each body's pose advances by its velocities over a step, after the spheres
 // (sim/simulation.cpp): its position by its velocity, its radius by its radius rate, its
 // normal (axis) turned by its angular velocity about `position` (Rodrigues' formula for the
-// rotation by the angle |w| dt about w / |w|).
+// rotation by the angle |w| dt about w / |w|), and its orientation by the same rotation.
 #include <cmath>
 #include <vector>
 
@@ -26,6 +26,7 @@ inline void moveBodies(std::vector<Body>& bodies, double dt) {
     if (!(b.angularVelocity == Vec3{})) {
       const Vec3 n = rotated(b.normal, dt * b.angularVelocity);
       b.normal = n * (1.0 / norm(n));  // unit to the last bit it can be
+      b.orientation = normalized(rotationQuaternion(dt * b.angularVelocity) * b.orientation);
     }
   }
 }

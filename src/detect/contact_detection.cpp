@@ -11,8 +11,10 @@
 namespace demcrete {
 
 double bodyMoved(const Body& b, const BodyPose& pose) {
-  return norm(b.position - pose.position) + std::abs(b.radius - pose.radius) +
-         norm(b.normal - pose.normal) * pose.reach;
+  const double moved = norm(b.position - pose.position) + std::abs(b.radius - pose.radius) +
+                       norm(b.normal - pose.normal) * pose.reach;
+  if (b.shape != BodyShape::mesh) return moved;
+  return moved + chordOfTurn(pose.orientation, b.orientation) * pose.reach;
 }
 
 bool ContactDetection::stale(const Particles& particles, const std::vector<Body>& bodies) const {
@@ -30,7 +32,8 @@ bool ContactDetection::stale(const Particles& particles, const std::vector<Body>
 }
 
 void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts,
-                               const std::vector<Body>& bodies, BodyContacts& bodyContacts) {
+                               const std::vector<Body>& bodies, std::vector<BodyMesh>& meshes,
+                               BodyContacts& bodyContacts) {
   const std::vector<IndexPair> near = pairsWithin(particles.position, particles.radius, 1.0, skin_);
   Contacts next;
   std::size_t l = 0, c = 0;  // cursors in the sorted link and old contact lists
@@ -48,7 +51,7 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   next.results.resize(next.size());
   next.incidence = buildIncidence(particles.size(), next.a, next.b);
   contacts = std::move(next);
-  rebuildBodyContacts(particles, bodies, skin_, bodyContacts);
+  rebuildBodyContacts(particles, bodies, meshes, skin_, bodyContacts);
   positionAtBuild_ = particles.position;
   bodyPoseAtBuild_.clear();
   if (!bodies.empty()) {
@@ -58,7 +61,8 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
     for (const Body& b : bodies) {
       farthest = 0;
       for (const Vec3& x : particles.position) farthest = std::max(farthest, norm(x - b.position));
-      bodyPoseAtBuild_.push_back({b.position, b.normal, b.radius, farthest + largest});
+      bodyPoseAtBuild_.push_back(
+          {b.position, b.normal, b.radius, farthest + largest, b.orientation});
     }
   }
   ++rebuilds_;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "detect/body_mesh.hpp"
 #include "model/body.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
@@ -21,6 +22,7 @@ namespace demcrete {
 struct BodyPose {
   Vec3 position, normal;
   double radius = 0, reach = 0;
+  Quaternion orientation;  // counted for a mesh only (the others' normal says their turn)
 };
 
 // how far any point of body b within `reach` of it may have moved since `pose` [m]
@@ -34,9 +36,11 @@ class ContactDetection {
   // stale once the largest sphere displacement plus the largest body displacement since
   // the last build exceeds half the skin (then no gap can have closed unseen)
   bool stale(const Particles& particles, const std::vector<Body>& bodies) const;
-  // the sphere-sphere candidates and the sphere-body candidates (bodies may be empty)
+  // the sphere-sphere candidates and the sphere-body candidates (bodies may be empty; the
+  // mesh bodies' triangles in `meshes`)
   void rebuild(const Particles& particles, const Links& links, Contacts& contacts,
-               const std::vector<Body>& bodies, BodyContacts& bodyContacts);
+               const std::vector<Body>& bodies, std::vector<BodyMesh>& meshes,
+               BodyContacts& bodyContacts);
   std::size_t rebuilds() const { return rebuilds_; }
 
   // what staleness is measured from (the positions at the last build), for checkpoints

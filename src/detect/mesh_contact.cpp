@@ -8,13 +8,6 @@ namespace demcrete {
 
 namespace {
 
-// the feature seen from one candidate triangle, before the rule
-struct FoundFeature {
-  MeshFeature feature;
-  Index triangle;
-  Vec3 point;
-};
-
 bool contains(const std::array<Index, 3>& ids, Index id) {
   return ids[0] == id || ids[1] == id || ids[2] == id;
 }
@@ -24,6 +17,42 @@ Vec3 triangleNormal(const TriangleMesh& mesh, Index t) {
   const auto& [i, j, k] = mesh.triangle[t];
   const Vec3 n = cross(mesh.vertex[j] - mesh.vertex[i], mesh.vertex[k] - mesh.vertex[i]);
   return n * (1.0 / norm(n));
+}
+
+// whether a centre whose nearest point on an edge (or vertex) feature is `point` lies in that
+// feature's own region: for an edge, c - point points into none of the triangles on it (their
+// in-plane directions away from the edge); for a vertex, along none of the edges from it. A
+// feature whose point a sphere reaches only from beside it (a flat mesh's edge or vertex
+// next to the face under the sphere, but not on that face) is not the surface's nearest point
+// there, and gives no contact.
+bool inFeatureRegion(const TriangleMesh& mesh, const MeshTopology& topology, const MeshFeature& f,
+                     const Vec3& centre, const Vec3& point) {
+  const Vec3 d = centre - point;
+  const double length = norm(d);
+  auto away = [&](const Vec3& direction) {
+    return dot(d, direction) > featureTolerance * length * norm(direction);
+  };
+  if (f.kind == MeshFeatureKind::edge) {
+    const Vec3& a = mesh.vertex[topology.edge[f.id][0]];
+    const Vec3 ab = mesh.vertex[topology.edge[f.id][1]] - a;
+    const MeshAdjacency& on = topology.edgeTriangles;
+    for (Index e = on.offsets[f.id]; e < on.offsets[f.id + 1]; ++e) {
+      const auto& ids = mesh.triangle[on.entries[e]];
+      for (Index v : ids) {
+        if (v == topology.edge[f.id][0] || v == topology.edge[f.id][1]) continue;
+        const Vec3 w = mesh.vertex[v] - a;
+        if (away(w - (dot(w, ab) / squaredNorm(ab)) * ab)) return false;
+      }
+    }
+    return true;
+  }
+  if (f.kind == MeshFeatureKind::vertex) {
+    const MeshAdjacency& around = topology.vertexTriangles;
+    for (Index e = around.offsets[f.id]; e < around.offsets[f.id + 1]; ++e)
+      for (Index v : mesh.triangle[around.entries[e]])
+        if (v != f.id && away(mesh.vertex[v] - mesh.vertex[f.id])) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -74,8 +103,19 @@ double distanceToTriangle(const Vec3& p, const TriangleMesh& mesh, Index t) {
 std::vector<MeshContact> sphereMeshContacts(const TriangleMesh& mesh, const MeshTopology& topology,
                                             const Vec3& centre, double radius,
                                             std::span<const Index> candidates, double maxGap) {
-  // each candidate's feature within reach, named by mesh-wide ids
-  std::vector<FoundFeature> found;
+  MeshContactScratch scratch;
+  std::vector<MeshContact> contacts;
+  sphereMeshContacts(mesh, topology, centre, radius, candidates, maxGap, scratch, contacts);
+  return contacts;
+}
+
+void sphereMeshContacts(const TriangleMesh& mesh, const MeshTopology& topology, const Vec3& centre,
+                        double radius, std::span<const Index> candidates, double maxGap,
+                        MeshContactScratch& scratch, std::vector<MeshContact>& contacts) {
+  // each candidate's feature within reach, named by mesh-wide ids (point only, so far)
+  using FoundFeature = MeshContact;
+  std::vector<FoundFeature>& found = scratch.found;
+  found.clear();
   for (Index t : candidates) {
     const auto& ids = mesh.triangle[t];
     const TriangleClosestPoint c = closestPointOnTriangle(centre, mesh.vertex[ids[0]],
@@ -84,7 +124,7 @@ std::vector<MeshContact> sphereMeshContacts(const TriangleMesh& mesh, const Mesh
     MeshFeature feature{c.kind, t};
     if (c.kind == MeshFeatureKind::edge) feature.id = topology.triangleEdge[t][c.local];
     if (c.kind == MeshFeatureKind::vertex) feature.id = ids[c.local];
-    found.push_back({feature, t, c.point});
+    found.push_back({feature, t, c.point, {}, 0.0});
   }
 
   // the rule: an edge yields to a face on it, a vertex to a face or an edge through it
@@ -104,13 +144,14 @@ std::vector<MeshContact> sphereMeshContacts(const TriangleMesh& mesh, const Mesh
       return false;
     });
   };
-  std::vector<FoundFeature> kept;
+  std::vector<FoundFeature>& kept = scratch.kept;
+  kept.clear();
   for (const FoundFeature& f : found) {
     const bool keep =
         f.feature.kind == MeshFeatureKind::face ||
         (f.feature.kind == MeshFeatureKind::edge && !faceOnEdge(f.feature.id)) ||
         (f.feature.kind == MeshFeatureKind::vertex && !faceOrEdgeAtVertex(f.feature.id));
-    if (keep) kept.push_back(f);
+    if (keep && inFeatureRegion(mesh, topology, f.feature, centre, f.point)) kept.push_back(f);
   }
   // once per feature, from its lowest triangle, in feature order
   std::sort(kept.begin(), kept.end(), [](const FoundFeature& x, const FoundFeature& y) {
@@ -122,8 +163,7 @@ std::vector<MeshContact> sphereMeshContacts(const TriangleMesh& mesh, const Mesh
                          }),
              kept.end());
 
-  std::vector<MeshContact> contacts;
-  contacts.reserve(kept.size());
+  contacts.clear();
   for (const FoundFeature& f : kept) {
     Vec3 point = f.point;
     // an edge's point from its canonical direction, the same whichever triangle found it
@@ -137,7 +177,6 @@ std::vector<MeshContact> sphereMeshContacts(const TriangleMesh& mesh, const Mesh
                                                               : (point - centre) * (1.0 / distance);
     contacts.push_back({f.feature, f.triangle, point, normal, distance});
   }
-  return contacts;
 }
 
 }  // namespace demcrete

@@ -15,6 +15,11 @@
 //     face contact with the sphere;
 //   - a vertex contact is kept once per vertex, and only if no triangle around that vertex
 //     has a face contact, nor an edge contact on an edge through that vertex.
+//   - an edge or vertex contact is kept only when the centre lies in that feature's own
+//     region: c - point points into none of the triangles on the edge (their in-plane
+//     directions away from it), or along none of the edges from the vertex (within the
+//     tolerance): a flat mesh's edge beside the face under a sphere, reached from the side,
+//     is not where the surface is nearest, and would push the sphere sideways.
 // So a sphere over the shared edge of two coplanar triangles gets one contact (an edge
 // contact with the plane's normal, not two face contacts), one over a vertex of a flat fan
 // gets one, one beyond a convex ridge gets one edge contact along the bisector, and one in a
@@ -80,5 +85,14 @@ struct MeshContact {
 std::vector<MeshContact> sphereMeshContacts(const TriangleMesh& mesh, const MeshTopology& topology,
                                             const Vec3& centre, double radius,
                                             std::span<const Index> candidates, double maxGap);
+
+// the same into `contacts`, with the working lists in `scratch`: no allocation once both
+// have grown to the largest size they need (the time loop's form)
+struct MeshContactScratch {
+  std::vector<MeshContact> found, kept;
+};
+void sphereMeshContacts(const TriangleMesh& mesh, const MeshTopology& topology, const Vec3& centre,
+                        double radius, std::span<const Index> candidates, double maxGap,
+                        MeshContactScratch& scratch, std::vector<MeshContact>& contacts);
 
 }  // namespace demcrete

@@ -34,6 +34,9 @@ class MeshGrid {
   std::vector<SphereTriangle> candidates(const std::vector<Vec3>& position,
                                          const std::vector<double>& radius, double skin) const;
 
+  // the grid of a copy of its mesh (the same vertices and triangles, at another address)
+  void refer(const TriangleMesh& mesh) { mesh_ = &mesh; }
+
   double reach() const { return reach_; }
   std::size_t cellCount() const { return start_.size() - 1; }
 

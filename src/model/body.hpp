@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <limits>
+
+#include "core/quaternion.hpp"
 #include "model/interactions.hpp"
 
 namespace demcrete {
@@ -18,8 +21,10 @@ enum class BodyShape : std::uint8_t {
   cylinder,  // `position` the centre of its axis, `normal` the unit axis, `radius`,
              // `length` (0: unbounded); the spheres inside it (`inside`) or outside
   sphere,    // `position` its centre, `radius`; the spheres outside it
+  mesh,      // `position` and `orientation` its frame, `mesh` its triangles (the simulation's
+             // meshes[mesh], in that frame: detect/body_mesh.hpp)
 };
-constexpr int bodyShapeCount = 3;
+constexpr int bodyShapeCount = 4;
 
 // which goal of a loading path drives a body (model/stage.hpp): the goal of a coordinate
 // axis (a plane normal to it), the lateral goal as a radial servo (a cylinder wall around
@@ -35,6 +40,9 @@ struct Body {
   double radius = 0;          // [m]
   double length = 0;          // [m]
   bool inside = true;         // cylinder: the spheres lie inside it
+  Index mesh = 0;             // mesh: its index in the simulation's meshes
+  Quaternion orientation;     // of its frame, turned by angularVelocity (every shape; a
+                              // plane's or cylinder's `normal` turns on its own) [-]
   Vec3 velocity;              // of `position` [m/s]
   Vec3 angularVelocity;       // about `position` [rad/s]
   double radialVelocity = 0;  // d radius / dt (cylinder, sphere) [m/s]
@@ -92,6 +100,8 @@ inline BodySurface surfaceOf(const Body& b, const Vec3& x) {
       const Radial r = radialAt(b, x);
       return {r.rho - b.radius, -r.direction};
     }
+    // a mesh's surface is its triangles' (detect/mesh_contact.hpp): no analytic distance
+    case BodyShape::mesh: return {std::numeric_limits<double>::infinity(), {}};
   }
   return {};
 }
@@ -107,12 +117,17 @@ inline bool withinLength(const Body& b, const Vec3& x) {
 inline Vec3 bodyVelocityAt(const Body& b, const Vec3& x) {
   Vec3 v = b.velocity;
   if (!(b.angularVelocity == Vec3{})) v += cross(b.angularVelocity, x - b.position);
-  if (b.radialVelocity != 0 && b.shape != BodyShape::plane)
+  if (b.radialVelocity != 0 && (b.shape == BodyShape::cylinder || b.shape == BodyShape::sphere))
     v += b.radialVelocity * radialAt(b, x).direction;
   return v;
 }
 
-// contacts of spheres with bodies: a = sphere, b = body index; incidence over spheres
-using BodyContacts = PairList<TangentialState>;
+// contacts of spheres with bodies: a = sphere, b = body index, sorted by (a, b, feature);
+// incidence over spheres. `feature` keys a mesh's contacts, one per face, edge or vertex
+// (detect/body_mesh.hpp: meshFeatureKey); 0 for the analytic shapes, which touch a sphere
+// once
+struct BodyContacts : PairList<TangentialState> {
+  std::vector<std::uint64_t> feature;
+};
 
 }  // namespace demcrete

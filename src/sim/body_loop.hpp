@@ -3,19 +3,24 @@
 // rest at D = R (the sphere's centre at its radius from the body's surface), Coulomb
 // friction with the body's coefficient, no rolling moment. Each contact writes its own
 // result slot; each body then sums its contacts in list order: its force, its torque about
-// its position, its normal force and the stiffness it pushes on.
+// its position, its normal force and the stiffness it pushes on. A mesh's contacts take
+// their geometry from the step's seam rule (sim/mesh_body_loop.hpp): the distance to the
+// feature's point and the normal toward it; a slot whose feature does not touch this step
+// writes nothing and forgets its history.
 #include <vector>
 
 #include "detect/body_detection.hpp"
 #include "laws/contact_law.hpp"
 #include "model/body.hpp"
 #include "model/particles.hpp"
+#include "sim/mesh_body_loop.hpp"
 
 namespace demcrete {
 
-inline PairKinematics bodyKinematics(const Particles& p, Index i, const Body& body, double dt) {
+// s: where the sphere's centre stands to the body's surface (surfaceOf, or a mesh feature's)
+inline PairKinematics bodyKinematics(const Particles& p, Index i, const Body& body,
+                                     const BodySurface& s, double dt) {
   PairKinematics k;
-  const BodySurface s = surfaceOf(body, p.position[i]);
   k.normal = s.normal;  // from the sphere toward the body
   k.distance = s.distance;
   k.radiusA = k.radiusB = p.radius[i];
@@ -29,12 +34,26 @@ inline PairKinematics bodyKinematics(const Particles& p, Index i, const Body& bo
   return k;
 }
 
+inline PairKinematics bodyKinematics(const Particles& p, Index i, const Body& body, double dt) {
+  return bodyKinematics(p, i, body, surfaceOf(body, p.position[i]), dt);
+}
+
+// where the sphere of body contact k stands to its body's surface this step
+inline BodySurface contactSurface(const BodyContacts& list, std::size_t k, const Body& body,
+                                  const Particles& p, const MeshContactGeometry& mesh) {
+  return body.shape == BodyShape::mesh ? mesh.surface[k] : surfaceOf(body, p.position[list.a[k]]);
+}
+
+// mesh: the mesh contacts' geometry of this step (meshContactGeometry)
 inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
-                                 const ContactLaw& sphereLaw, const Particles& p, double dt) {
+                                 const ContactLaw& sphereLaw, const Particles& p, double dt,
+                                 const MeshContactGeometry& mesh) {
   InteractionResults& out = list.results;
   for (std::size_t k = 0; k < list.size(); ++k) {
     Body& body = bodies[list.b[k]];
-    if (!body.active) {  // removed since the last rebuild: it pushes on nothing
+    // removed since the last rebuild, or a mesh feature that does not touch this step:
+    // it pushes on nothing and carries nothing
+    if (!body.active || (body.shape == BodyShape::mesh && !mesh.touching[k])) {
       out.forceOnB[k] = out.torqueOnA[k] = out.torqueOnB[k] = {};
       out.normalForce[k] = 0;
       out.state[k] = InteractionState::none;
@@ -44,7 +63,8 @@ inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
     ContactLaw law = sphereLaw;
     law.tanPhi = body.friction;
     law.rollingPlasticity = 0;
-    const PairKinematics kin = bodyKinematics(p, list.a[k], body, dt);
+    const PairKinematics kin =
+        bodyKinematics(p, list.a[k], body, contactSurface(list, k, body, p, mesh), dt);
     const PairConstants c = pairConstants(law.stiffness, kin.radiusA, kin.radiusB);
     advanceTangential(kin, c, list.state[k]);
     const LawResult r = law.settle(kin, c, list.state[k], kin.radiusA);
@@ -66,7 +86,8 @@ inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
     Body& body = bodies[list.b[k]];
     const Index i = list.a[k];
     body.force += out.forceOnB[k];
-    const BodySurface s = surfaceOf(body, p.position[i]);
+    if (!body.active) continue;  // nothing written
+    const BodySurface s = contactSurface(list, k, body, p, mesh);
     body.torque += cross(p.position[i] + s.distance * s.normal - body.position, out.forceOnB[k]);
     body.normalForce += out.normalForce[k];
     if (out.normalForce[k] > 0)

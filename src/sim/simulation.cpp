@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "boundary/body_motion.hpp"
@@ -101,7 +102,7 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
   stored.sample = Sample{};  // the particles hold it now (memory: docs/PERFORMANCE.md)
   initialLinks_ = links.size();
   removedPerSphere_.assign(particles.size(), 0);
-  detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
+  detection_.rebuild(particles, links, contacts, bodies, meshes_, bodyContacts);
   std::vector<double> critical =
       criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_);
   if (critical.empty()) throw std::runtime_error("the sample has no sphere");
@@ -132,13 +133,14 @@ void Simulation::step() {
   // refresh the contact candidates once spheres or bodies moved more than half the skin
   if (detection_.stale(particles, bodies)) {
     removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_);
-    detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
+    detection_.rebuild(particles, links, contacts, bodies, meshes_, bodyContacts);
   }
 
   // forces: every interaction writes its own result, then every sphere gathers its own
   evaluateLinks(links, linkLaw_, particles, dt_, simdPath_);
   evaluatePairs(contacts, contactLaw_, particles, dt_);
-  evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_);
+  meshContactGeometry(bodyContacts, bodies, meshes_, particles, meshGeometry_);
+  evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_, meshGeometry_);
   gatherForces(particles, contacts, bodyContacts);
   if (anyHeld_) addHeldLayerForces(bodies, particles);
 
@@ -162,11 +164,26 @@ void Simulation::checkTimeStep() {
   }
 }
 
+Index Simulation::addMesh(TriangleMesh mesh) {
+  meshes_.emplace_back(std::move(mesh));
+  return Index(meshes_.size() - 1);
+}
+
+std::vector<Vec3> Simulation::triangleForces(Index body) const {
+  if (body >= bodies.size() || bodies[body].shape != BodyShape::mesh)
+    throw std::invalid_argument("triangleForces: not a mesh body");
+  return meshTriangleForces(bodyContacts, body, meshes_[bodies[body].mesh]);
+}
+
 void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
+  for (const Body& b : next)
+    if (b.shape == BodyShape::mesh && b.mesh >= meshes_.size())
+      throw std::invalid_argument("a mesh body refers to mesh " + std::to_string(b.mesh) +
+                                  ": only " + std::to_string(meshes_.size()) + " were added");
   bodies = std::move(next);
   loadingAxis_ = loadingAxis;
   bodyControls.assign(bodies.size(), BodyControl{});
-  detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
+  detection_.rebuild(particles, links, contacts, bodies, meshes_, bodyContacts);
 }
 
 void Simulation::addBoxPlates(const Box& box, double lateralFriction, double platenFriction,

@@ -17,6 +17,7 @@
 #include "model/particles.hpp"
 #include "model/sample.hpp"
 #include "model/simulation_settings.hpp"
+#include "sim/mesh_body_loop.hpp"
 #include "sim/time_step.hpp"
 
 namespace demcrete {
@@ -35,6 +36,14 @@ class Simulation {
   // the bodies around the specimen, in place of any before, each fixed until controlled;
   // `loadingAxis` is the coordinate axis of the axial goal (its bodies are the platens)
   void setBodies(std::vector<Body> bodies, int loadingAxis = 1);
+  // a mesh for mesh bodies (Body::mesh: the index returned), its triangles in the body's
+  // frame; before the setBodies that refers to it
+  Index addMesh(TriangleMesh mesh);
+  const std::vector<BodyMesh>& meshes() const { return meshes_; }
+  // the force of the spheres on each triangle of mesh body `body` at the last step
+  // (sim/mesh_body_loop.hpp)
+  std::vector<Vec3> triangleForces(Index body) const;
+
   // six planes at the faces of `box` (x-, x+, y-, y+, z-, z+), each driven by the goal of
   // its axis; the two normal to `loadingAxis` (the platens) carry platenFriction, the
   // others lateralFriction
@@ -94,6 +103,8 @@ class Simulation {
   LinkLaw linkLaw_;
   ContactLaw contactLaw_;
   ContactDetection detection_;
+  std::vector<BodyMesh> meshes_;
+  MeshContactGeometry meshGeometry_;
   void checkTimeStep();
 
   bool anyHeld_ = false;

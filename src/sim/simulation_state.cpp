@@ -20,8 +20,22 @@ constexpr std::size_t tangentialBytes = 3 * vec3Bytes + 8;
 constexpr std::size_t linkStateBytes = 5 * 8 + tangentialBytes + 1;
 constexpr std::size_t resultBytes = 3 * vec3Bytes + 8 + 1;
 constexpr std::size_t sphereBytes = 5 * vec3Bytes + 4 * 8 + 4 + 1 + 4;
-constexpr std::size_t bodyBytes = 2 + 6 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8;
-constexpr std::size_t poseBytes = 2 * vec3Bytes + 2 * 8;
+constexpr std::size_t quaternionBytes = 4 * 8;
+constexpr std::size_t bodyBytes = 2 + 6 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8 + 4 + quaternionBytes;
+constexpr std::size_t poseBytes = 2 * vec3Bytes + 2 * 8 + quaternionBytes;
+
+void write(ByteWriter& w, const Quaternion& q) {
+  for (double c : {q.w, q.x, q.y, q.z}) w.f64(c);
+}
+
+Quaternion readQuaternion(ByteReader& r) {
+  Quaternion q;
+  q.w = r.f64();
+  q.x = r.f64();
+  q.y = r.f64();
+  q.z = r.f64();
+  return q;
+}
 
 void write(ByteWriter& w, const TangentialState& t) {
   w.vec3(t.shear);
@@ -57,14 +71,17 @@ void read(ByteReader& r, LinkState& s) {
   s.broken = r.flag();
 }
 
-// a pair list in its order: each pair, its law state and its last result
+// a pair list in its order: each pair (and its feature, for body contacts), its law state
+// and its last result
 template <class State>
-void writePairs(ByteWriter& w, const PairList<State>& list) {
+void writePairs(ByteWriter& w, const PairList<State>& list,
+                const std::vector<std::uint64_t>* feature = nullptr) {
   const InteractionResults& out = list.results;
   w.u64(list.size());
   for (std::size_t k = 0; k < list.size(); ++k) {
     w.u32(list.a[k]);
     w.u32(list.b[k]);
+    if (feature) w.u64((*feature)[k]);
     write(w, list.state[k]);
     w.vec3(out.forceOnB[k]);
     w.vec3(out.torqueOnA[k]);
@@ -125,12 +142,16 @@ void readLinks(ByteReader& r, Links& links, std::size_t spheres) {
 }
 
 // the pairs must be sorted by (a, b), a below `aLimit` and b below `bLimit` (and above a
-// for two spheres); the incidence is rebuilt from them
-template <class State>
-void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::size_t bLimit,
-               bool spherePairs, std::size_t stateBytes) {
-  const std::size_t n = r.count(8 + stateBytes + resultBytes);
-  PairList<State> next;
+// for two spheres); the incidence is rebuilt from them. With `feature` (body contacts), each
+// pair's feature follows it, and the list is sorted by (a, b, feature): `validFeature` says
+// whether a feature fits body b
+template <class List, class FeatureCheck>
+void readPairs(ByteReader& r, List& list, std::size_t aLimit, std::size_t bLimit, bool spherePairs,
+               std::size_t stateBytes, std::vector<std::uint64_t>* feature,
+               const FeatureCheck& validFeature) {
+  const std::size_t n = r.count(8 + (feature ? 8 : 0) + stateBytes + resultBytes);
+  List next;
+  std::vector<std::uint64_t> features(feature ? n : 0);
   next.a.resize(n);
   next.b.resize(n);
   next.state.resize(n);
@@ -138,9 +159,27 @@ void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::si
   InteractionResults& out = next.results;
   for (std::size_t k = 0; k < n; ++k) {
     const IndexPair before{k > 0 ? next.a[k - 1] : 0, k > 0 ? next.b[k - 1] : 0};
-    const IndexPair ab = readPair(r, k, k > 0 ? &before : nullptr, aLimit, bLimit, spherePairs);
+    IndexPair ab;
+    if (feature) {  // one pair for several features: checked with the features below
+      ab = {r.u32(), r.u32()};
+      if (ab.a >= aLimit || ab.b >= bLimit)
+        r.fail(fmt::format("pair {} is ({}, {}): out of range", k, ab.a, ab.b));
+      if (k > 0 && ab < before)
+        r.fail(fmt::format("pair {} is ({}, {}): not after the pair before it", k, ab.a, ab.b));
+    } else {
+      ab = readPair(r, k, k > 0 ? &before : nullptr, aLimit, bLimit, spherePairs);
+    }
     next.a[k] = ab.a;
     next.b[k] = ab.b;
+    if (feature) {
+      features[k] = r.u64();
+      if (!validFeature(ab.b, features[k]))
+        r.fail(fmt::format("pair {} is ({}, {}) with feature {:#x}: no such feature of the body", k,
+                           ab.a, ab.b, features[k]));
+      if (k > 0 && before == ab && !(features[k - 1] < features[k]))
+        r.fail(fmt::format("pair {} is ({}, {}) with feature {:#x}: not after the one before it", k,
+                           ab.a, ab.b, features[k]));
+    }
     read(r, next.state[k]);
     out.forceOnB[k] = r.vec3();
     out.torqueOnA[k] = r.vec3();
@@ -152,6 +191,7 @@ void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::si
   next.incidence =
       spherePairs ? buildIncidence(aLimit, next.a, next.b) : bodyIncidence(aLimit, next.a);
   list = std::move(next);
+  if (feature) *feature = std::move(features);
 }
 
 }  // namespace
@@ -197,6 +237,8 @@ void Simulation::writeState(SectionWriter& out) const {
     w.flag(b.active);
     w.u8(std::uint8_t(bodyControls[n].mode));
     w.f64(bodyControls[n].target);
+    w.u32(b.mesh);
+    write(w, b.orientation);
   }
   w.f64(servo.gain);
   w.f64(servo.maxSpeed);
@@ -219,7 +261,7 @@ void Simulation::writeState(SectionWriter& out) const {
 
   writeLinks(out.add("links"), links);
   writePairs(out.add("contacts"), contacts);
-  writePairs(out.add("body contacts"), bodyContacts);
+  writePairs(out.add("body contacts"), bodyContacts, &bodyContacts.feature);
 
   // what detection measures staleness from
   ByteWriter& d = out.add("detection");
@@ -229,6 +271,7 @@ void Simulation::writeState(SectionWriter& out) const {
     d.vec3(pose.normal);
     d.f64(pose.radius);
     d.f64(pose.reach);
+    write(d, pose.orientation);
   });
   d.u64(detection_.rebuilds());
 }
@@ -285,6 +328,11 @@ void Simulation::readState(SectionReader& in) {
     b.active = w.flag();
     controls[n].mode = BodyControl::Mode(w.below(3, "body control"));
     controls[n].target = w.f64();
+    b.mesh = w.u32();
+    if (b.mesh != bodies[n].mesh)
+      w.fail(fmt::format("body {} of mesh {}; this simulation's is of mesh {}", n, b.mesh,
+                         bodies[n].mesh));
+    b.orientation = readQuaternion(w);
   }
   servo.gain = w.f64();
   servo.maxSpeed = w.f64();
@@ -324,9 +372,16 @@ void Simulation::readState(SectionReader& in) {
     l.fail(fmt::format("{} links and {} removed; this sample has {}", links.size(), removedLinks_,
                        initialLinks_));
   ByteReader c = in.next("contacts");
-  readPairs(c, contacts, n, n, true, tangentialBytes);
+  readPairs(c, contacts, n, n, true, tangentialBytes, nullptr,
+            [](Index, std::uint64_t) { return true; });
   ByteReader pc = in.next("body contacts");
-  readPairs(pc, bodyContacts, n, bodies.size(), false, tangentialBytes);
+  std::vector<std::uint64_t> features;
+  readPairs(pc, bodyContacts, n, bodies.size(), false, tangentialBytes, &features,
+            [&](Index body, std::uint64_t key) {
+              const Body& b = bodies[body];
+              return b.shape == BodyShape::mesh ? validFeature(meshes_[b.mesh], key) : key == 0;
+            });
+  bodyContacts.feature = std::move(features);
 
   ByteReader d = in.next("detection");
   std::vector<Vec3> positions = d.list<Vec3>(vec3Bytes, [&] { return d.vec3(); });
@@ -336,6 +391,7 @@ void Simulation::readState(SectionReader& in) {
     pose.normal = d.vec3();
     pose.radius = d.f64();
     pose.reach = d.f64();
+    pose.orientation = readQuaternion(d);
     return pose;
   });
   const std::size_t rebuilds = std::size_t(d.u64());
