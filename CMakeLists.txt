@@ -97,6 +97,7 @@ add_library(demcrete_lib
   src/protocol/snapshots.cpp
   src/record/vtk_polydata.cpp
   src/record/mesh_polydata.cpp
+  src/record/body_polydata.cpp
   src/calibrate/parameters.cpp
   src/calibrate/target_curves.cpp
   src/calibrate/calibration_config.cpp

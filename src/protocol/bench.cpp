@@ -35,6 +35,8 @@ void checkSettings(const BenchSettings& o) {
     fail("--interaction-range", fmt::format("{}", o.interactionRange), "a number >= 1");
   if (!std::isfinite(o.strainRate))
     fail("--strain-rate", fmt::format("{}", o.strainRate), "a finite number [1/s]");
+  if (o.meshTriangles < 0)
+    fail("--mesh-triangles", std::to_string(o.meshTriangles), "an integer >= 0");
   if (!o.sample.empty() && !o.importText.empty())
     fail("--import", o.importText, "either --sample or --import, not both");
 }
@@ -47,6 +49,43 @@ Sample benchSample(const BenchSettings& o) {
   pack.n_particles = o.particles;
   pack.seed = o.seed;
   return generatePacking(pack);
+}
+
+// n x n square cells of two triangles each, n^2 >= triangles / 2, over [lo, hi] in x and z
+// at height y
+TriangleMesh flatPlate(std::int64_t triangles, const Vec3& lo, const Vec3& hi, double y) {
+  const auto n = std::int64_t(std::ceil(std::sqrt(double(triangles) / 2.0)));
+  TriangleMesh m;
+  for (std::int64_t i = 0; i <= n; ++i)
+    for (std::int64_t j = 0; j <= n; ++j)
+      m.vertex.push_back({lo.x + (hi.x - lo.x) * double(i) / double(n), y,
+                          lo.z + (hi.z - lo.z) * double(j) / double(n)});
+  auto id = [&](std::int64_t i, std::int64_t j) { return Index(i * (n + 1) + j); };
+  for (std::int64_t i = 0; i < n; ++i)
+    for (std::int64_t j = 0; j < n; ++j) {
+      m.triangle.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      m.triangle.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+    }
+  return m;
+}
+
+// the plate on the sample's top: just touching its highest sphere, a cell beyond its sides
+void addTopPlate(Simulation& sim, std::int64_t triangles) {
+  const Particles& p = sim.particles;
+  Vec3 lo = p.position[0], hi = p.position[0];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    const double r = p.radius[i];
+    lo = {std::min(lo.x, x.x - r), std::min(lo.y, x.y - r), std::min(lo.z, x.z - r)};
+    hi = {std::max(hi.x, x.x + r), std::max(hi.y, x.y + r), std::max(hi.z, x.z + r)};
+  }
+  const double margin = 0.05 * (hi.x - lo.x);
+  const Vec3 grow{margin, 0, margin};
+  Body plate;
+  plate.name = "mesh";
+  plate.shape = BodyShape::mesh;
+  plate.mesh = sim.addMesh(flatPlate(triangles, lo - grow, hi + grow, hi.y));
+  sim.setBodies({plate});
 }
 
 }  // namespace
@@ -69,6 +108,7 @@ nlohmann::json runBench(const BenchSettings& o) {
   Simulation sim(std::move(sample), material, settings);  // the sample is freed once stored
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
     sim.particles.velocity[i].y = -o.strainRate * (sim.particles.position[i].y - yCentre);
+  if (o.meshTriangles > 0) addTopPlate(sim, o.meshTriangles);
 
   const std::size_t links = sim.links.size();
   const auto t1 = Clock::now();
@@ -84,6 +124,8 @@ nlohmann::json runBench(const BenchSettings& o) {
       {"n_particles", sim.particles.size()},
       {"n_links", links},
       {"n_contacts", sim.contacts.size()},
+      {"n_mesh_triangles", sim.meshes().empty() ? 0 : sim.meshes()[0].local().triangle.size()},
+      {"n_body_contacts", sim.bodyContacts.size()},
       {"steps", o.steps},
       {"threads", omp_get_max_threads()},
       {"simd_path", std::string(name(settings.simdPath))},

@@ -22,11 +22,15 @@ struct BenchSettings {
   double interactionRange = 0;
   double strainRate = 10.0;     // affine axial compression [1/s]
   bool densityScaling = false;  // per-sphere mass scaling to the median stable step
+  // a fixed mesh body of about this many triangles (0: none): a flat plate triangulated in
+  // square cells of two triangles, over the whole sample's top (y) face and touching it, that
+  // the compression pushes the spheres into (docs/PERFORMANCE.md)
+  std::int64_t meshTriangles = 0;
 };
 
-// the report (JSON): sizes, threads, simd_path, wall_s, cpu_s, link_updates_per_s, the
-// time step, gamma, broken links, state_hash, ...; a ConfigError naming the option, its
-// value and what is allowed for settings out of range
+// the report (JSON): sizes (with the mesh's triangles and the body contacts), threads, simd_path,
+// wall_s, cpu_s, link_updates_per_s, the time step, gamma, broken links, state_hash, ...; a
+// ConfigError naming the option, its value and what is allowed for settings out of range
 nlohmann::json runBench(const BenchSettings& settings);
 
 }  // namespace demcrete

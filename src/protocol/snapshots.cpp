@@ -4,7 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "detect/mesh_grid.hpp"
+#include "record/body_polydata.hpp"
 #include "record/durable_file.hpp"
+#include "record/mesh_polydata.hpp"
 #include "record/vtk_polydata.hpp"
 #include "sim/interaction_forces.hpp"
 
@@ -35,6 +38,35 @@ void addLines(const List& list, bool isLink, const std::vector<std::int64_t>& sh
     state.push_back(std::int32_t(s));
     link.push_back(isLink ? 1 : 0);
   }
+}
+
+constexpr const char* sphereFilePrefix = "snapshots/spheres_";
+
+std::string bodyFile(std::size_t body, const std::string& step) {
+  return fmt::format("snapshots/body{}_{}.vtp", body, step);
+}
+
+// the box of the spheres, what a plane or an unbounded wall is drawn across
+Box sphereExtent(const Particles& p) {
+  if (p.size() == 0) return {};
+  Box b{p.position[0], p.position[0]};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    const double r = p.radius[i];
+    b.lo = {std::min(b.lo.x, x.x - r), std::min(b.lo.y, x.y - r), std::min(b.lo.z, x.z - r)};
+    b.hi = {std::max(b.hi.x, x.x + r), std::max(b.hi.y, x.y + r), std::max(b.hi.z, x.z + r)};
+  }
+  return b;
+}
+
+// body n as drawn: a mesh at its pose now, with the force on each triangle
+VtkPolyData bodyPolyData(const Simulation& sim, std::size_t n, const Box& extent) {
+  const Body& b = sim.bodies[n];
+  if (b.shape != BodyShape::mesh) return analyticBodyPolyData(b, extent);
+  const TriangleMesh& local = sim.meshes()[b.mesh].local();
+  const TriangleMesh placed{placedVertices(local.vertex, rotationRows(b.orientation), b.position),
+                            local.triangle};
+  return meshPolyData(placed, sim.triangleForces(Index(n)));
 }
 
 }  // namespace
@@ -84,7 +116,7 @@ void Snapshots::take(const Simulation& sim, const MacroReference& ref) {
 
   std::filesystem::create_directories(dir_ / "snapshots");
   const std::string step = fmt::format("{:09d}", sim.steps());
-  const std::string sphereFile = "snapshots/spheres_" + step + ".vtp";
+  const std::string sphereFile = sphereFilePrefix + step + ".vtp";
   const std::string interactionFile = "snapshots/interactions_" + step + ".vtp";
   spheres.write(dir_ / sphereFile);
   interactions.write(dir_ / interactionFile);
@@ -94,6 +126,24 @@ void Snapshots::take(const Simulation& sim, const MacroReference& ref) {
   interactions_.emplace_back(sim.time(), interactionFile);
   writePvd(dir_ / "spheres.pvd", spheres_);
   writePvd(dir_ / "interactions.pvd", interactions_);
+
+  // the bodies, a file each, and their collection: every snapshot's, one part per body
+  const Box extent = sphereExtent(p);
+  for (std::size_t n = 0; n < sim.bodies.size(); ++n) {
+    const std::string file = bodyFile(n, step);
+    bodyPolyData(sim, n, extent).write(dir_ / file);
+    unsynced_.push_back(dir_ / file);
+  }
+  if (sim.bodies.empty()) return;
+  Entries bodies;
+  std::vector<int> parts;
+  const std::size_t prefix = std::string(sphereFilePrefix).size();
+  for (const auto& [time, file] : spheres_)
+    for (std::size_t n = 0; n < sim.bodies.size(); ++n) {
+      bodies.emplace_back(time, bodyFile(n, file.substr(prefix, file.size() - prefix - 4)));
+      parts.push_back(int(n));
+    }
+  writePvd(dir_ / "bodies.pvd", bodies, parts);
 }
 
 void Snapshots::restore(Entries spheres, Entries interactions) {

@@ -2,9 +2,13 @@
 // Snapshots for ParaView (SPEC section 9): at chosen steps, the spheres (radius,
 // displacement since the start, velocity, broken links, sample index) and the
 // interactions as lines between sphere centres (normal force, shear force, state, link or
-// contact), optionally only in a thin slice; each series with a .pvd collection.
+// contact), optionally only in a thin slice; each series with a .pvd collection; and each
+// body n (record/body_polydata.hpp: a mesh with the force on each triangle, the analytic
+// shapes tessellated with their force), all of them one collection, a part per body (listing
+// the bodies' files of every sphere snapshot; rewritten at each snapshot, so after a resume
+// at the next one).
 //   DIR/snapshots/spheres_<step>.vtp, DIR/snapshots/interactions_<step>.vtp,
-//   DIR/spheres.pvd, DIR/interactions.pvd
+//   DIR/snapshots/body<n>_<step>.vtp, DIR/spheres.pvd, DIR/interactions.pvd, DIR/bodies.pvd
 #include <cstdint>
 #include <filesystem>
 #include <string>

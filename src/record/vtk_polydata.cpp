@@ -158,11 +158,18 @@ void VtkPolyData::write(const std::filesystem::path& file) const {
 
 void writePvd(const std::filesystem::path& file,
               const std::vector<std::pair<double, std::string>>& entries) {
+  writePvd(file, entries, std::vector<int>(entries.size(), 0));
+}
+
+void writePvd(const std::filesystem::path& file,
+              const std::vector<std::pair<double, std::string>>& entries,
+              const std::vector<int>& parts) {
   std::string xml =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
       "byte_order=\"LittleEndian\">\n  <Collection>\n";
-  for (const auto& [time, name] : entries)
-    xml += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", time, name);
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    xml += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"{}\" file=\"{}\"/>\n",
+                       entries[k].first, parts.at(k), entries[k].second);
   xml += "  </Collection>\n</VTKFile>\n";
   writeFileAtomically(file, xml);
 }

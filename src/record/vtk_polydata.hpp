@@ -58,5 +58,9 @@ class VtkPolyData {
 // a .pvd collection: one dataset per (time, file), files relative to the .pvd's folder
 void writePvd(const std::filesystem::path& file,
               const std::vector<std::pair<double, std::string>>& entries);
+// the same with a part per entry (several datasets of one time: the bodies)
+void writePvd(const std::filesystem::path& file,
+              const std::vector<std::pair<double, std::string>>& entries,
+              const std::vector<int>& parts);
 
 }  // namespace demcrete

@@ -1,5 +1,7 @@
 """Checks the ParaView snapshots of a `demcrete run`: reads DIR/spheres.pvd and
-DIR/interactions.pvd and the last file of each, with ParaView when this runs under
+DIR/interactions.pvd and the last file of each (and DIR/bodies.pvd with the last
+snapshot's file of every body, by the XML parse: triangles with a finite force and a unit
+normal each), with ParaView when this runs under
 pvpython, else with a strict XML parse of the headers and a read of the raw appended
 arrays; then checks counts, array names and values against the run's summary.json.
 Usage: [pv]python3 vtk_check.py DIR [SLICE_AXIS SLICE_POSITION SLICE_THICKNESS]
@@ -47,7 +49,8 @@ def read_xml(path):
         n = int(array.get("NumberOfComponents"))
         arrays[array.get("Name")] = [values[i:i + n] for i in range(0, count, n)] if n > 1 \
             else list(values)
-    cells = int(piece.get("NumberOfVerts")) + int(piece.get("NumberOfLines"))
+    cells = sum(int(piece.get(kind, "0"))
+                for kind in ("NumberOfVerts", "NumberOfLines", "NumberOfPolys"))
     return int(piece.get("NumberOfPoints")), cells, arrays
 
 
@@ -116,7 +119,32 @@ def main():
         fail("interactions: forces not finite or a negative shear magnitude")
     if not sliced and sum(1 for s in b["state"] if s == 0) == 0:
         fail("interactions: no link in tension at the end of a tension test")
-    print(f"vtk ({READER}): {points} spheres, {icells} interactions, {len(a)} sphere arrays: ok")
+    bodies = check_bodies(run, summary["snapshots"])
+    print(f"vtk ({READER}): {points} spheres, {icells} interactions, {len(a)} sphere arrays, "
+          f"{bodies} bodies: ok")
+
+
+def check_bodies(run, snapshots):
+    """The bodies' collection: the same parts at every time, each file of the last parses."""
+    root = ET.parse(f"{run}/bodies.pvd").getroot()
+    entries = [(float(d.get("timestep")), int(d.get("part")), d.get("file"))
+               for d in root.iter("DataSet")]
+    parts = sorted({p for _, p, _ in entries})
+    if not parts or len(entries) != len(parts) * snapshots:
+        fail(f"bodies.pvd: {len(entries)} files for {len(parts)} bodies and {snapshots} snapshots")
+    last = max(t for t, _, _ in entries)
+    for _, part, file in (e for e in entries if e[0] == last):
+        points, cells, arrays = read_xml(f"{run}/{file}")
+        if points < 3 or cells < 1:
+            fail(f"body {part}: {points} points, {cells} triangles")
+        for key in ("force", "normal"):
+            if len(arrays.get(key, [])) != cells:
+                fail(f"body {part}: array {key} missing or of the wrong length")
+        if not all(math.isfinite(c) for f in arrays["force"] for c in f):
+            fail(f"body {part}: a force is not finite")
+        if any(abs(math.sqrt(sum(c * c for c in n)) - 1) > 1e-9 for n in arrays["normal"]):
+            fail(f"body {part}: a normal is not a unit vector")
+    return len(parts)
 
 
 if __name__ == "__main__":
