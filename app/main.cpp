@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
   benchCommand->add_option("--interaction-range", bench.interactionRange,
                            "gamma (instead of --mean-links)");
   benchCommand->add_option("--strain-rate", bench.strainRate, "affine axial compression [1/s]");
+  benchCommand->add_option("--mesh-triangles", bench.meshTriangles,
+                           "a fixed flat mesh plate of about N triangles on the sample's top");
   benchCommand->add_flag("--density-scaling", bench.densityScaling,
                          "scale each sphere's mass so that all are stable at the median step");
 
