@@ -48,6 +48,7 @@ add_library(demcrete_lib
   src/detect/mesh_topology.cpp
   src/detect/mesh_contact.cpp
   src/detect/mesh_grid.cpp
+  src/detect/body_mesh.cpp
   src/sim/simulation.cpp
   src/sim/simulation_state.cpp
   src/sim/motion_check.cpp
@@ -102,6 +103,7 @@ add_library(demcrete_lib
   src/protocol/snapshots.cpp
   src/record/vtk_polydata.cpp
   src/record/mesh_polydata.cpp
+  src/record/body_polydata.cpp
   src/calibrate/parameters.cpp
   src/calibrate/target_curves.cpp
   src/calibrate/calibration_config.cpp
