@@ -136,7 +136,8 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
 
   Simulation sim(sample, material, c.simulation);
   sim.servo = c.servo;
-  sim.setBodies(runBodies(sample, c.bodies, 0.0, material.platen_friction, 1), 1);
+  for (const TriangleMesh& mesh : c.bodies.meshes) sim.addMesh(mesh);
+  sim.setBodies(runBodies(sample, c.bodies.bodies, 0.0, material.platen_friction, 1), 1);
   test.protocol = buildProtocol(c.protocol);
   const double rMax = largestRadius(sample);
   RunSettings settings;

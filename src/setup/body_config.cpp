@@ -6,12 +6,13 @@
 
 #include "boundary/specimen_bodies.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/stl_file.hpp"
 
 namespace demcrete {
 
 namespace {
 
-const std::vector<std::string> shapeNames = {"plane", "cylinder", "sphere"};
+const std::vector<std::string> shapeNames = {"plane", "cylinder", "sphere", "mesh"};
 const std::vector<std::string> goalNames = {"none", "x", "y", "z", "radial"};
 
 std::string shapeName(BodyShape s) { return shapeNames[std::size_t(s)]; }
@@ -27,7 +28,8 @@ Vec3 unit(TableReader& r, std::string_view key, Vec3 fallback) {
   return v * (1.0 / n);
 }
 
-Body readBody(const toml::table& t, const std::string& where) {
+Body readBody(const toml::table& t, const std::string& where, const std::filesystem::path& dir,
+              BodyTables& tables) {
   TableReader r(t, where);
   Body b;
   b.name = r.text("name", "");
@@ -56,6 +58,21 @@ Body readBody(const toml::table& t, const std::string& where) {
       b.radius = r.requiredQuantity("radius", Dimension::length, positive());
       b.radialVelocity = r.quantity("radial_velocity", Dimension::speed, 0.0, anyFinite());
       break;
+    case BodyShape::mesh: {
+      const std::string file = r.text("file", "");
+      if (file.empty())
+        throw ConfigError(
+            fmt::format("{} is missing; allowed: an STL file (ASCII or binary)", r.name("file")));
+      const double scale = r.quantity("scale", Dimension::none, 1.0, positive());
+      const std::string path = (dir / file).string();
+      TriangleMesh mesh = readStl(path, r.name("file"), scale);
+      if (r.flag("closed", false)) requireClosed(mesh, r.name("file"), path);
+      b.mesh = Index(tables.meshes.size());
+      tables.meshes.push_back(std::move(mesh));
+      tables.meshFiles.push_back(path);
+      tables.meshScales.push_back(scale);
+      break;
+    }
   }
   // what the specimen's geometry reads (boundary/specimen_geometry.hpp) must hold
   const bool axial = b.goal == BodyGoal::x || b.goal == BodyGoal::y || b.goal == BodyGoal::z;
@@ -75,25 +92,26 @@ toml::array vectorNode(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
 
 }  // namespace
 
-std::vector<Body> readBodyTables(const toml::array* bodies) {
-  std::vector<Body> out;
-  if (!bodies) return out;
+BodyTables readBodyTables(const toml::array* bodies, const std::filesystem::path& configDir) {
+  BodyTables tables;
+  std::vector<Body>& out = tables.bodies;
+  if (!bodies) return tables;
   for (std::size_t k = 0; k < bodies->size(); ++k) {
     const std::string where = fmt::format("body[{}]", k + 1);
     const toml::table* t = bodies->get(k)->as_table();
     if (!t) throw ConfigError(fmt::format("{}: allowed: a table ([[body]])", where));
-    out.push_back(readBody(*t, where));
+    out.push_back(readBody(*t, where, configDir, tables));
     for (std::size_t j = 0; j + 1 < out.size(); ++j)
       if (out[j].name == out.back().name)
         throw ConfigError(fmt::format("{}.name = \"{}\": allowed: a name no other body has", where,
                                       out.back().name));
   }
-  return out;
+  return tables;
 }
 
-toml::array bodyTables(const std::vector<Body>& bodies) {
+toml::array bodyTables(const BodyTables& tables) {
   toml::array out;
-  for (const Body& b : bodies) {
+  for (const Body& b : tables.bodies) {
     toml::table t{{"name", b.name},
                   {"shape", shapeName(b.shape)},
                   {"goal", goalName(b.goal)},
@@ -107,9 +125,13 @@ toml::array bodyTables(const std::vector<Body>& bodies) {
       t.insert("length", b.length);
       t.insert("inside", b.inside);
     }
-    if (b.shape != BodyShape::plane) {
+    if (b.shape == BodyShape::cylinder || b.shape == BodyShape::sphere) {
       t.insert("radius", b.radius);
       t.insert("radial_velocity", b.radialVelocity);
+    }
+    if (b.shape == BodyShape::mesh) {
+      t.insert("file", tables.meshFiles[b.mesh]);
+      t.insert("scale", tables.meshScales[b.mesh]);
     }
     out.push_back(std::move(t));
   }

@@ -8,8 +8,11 @@
 // it, true), goal = "none" | "x" | "y" | "z" | "radial" (which goal of a loading path drives
 // it: a plane normal to that axis, a cylinder wall around the loading axis; none: it moves
 // as prescribed), friction, velocity = [..], angular_velocity = [..] (about its position),
-// radial_velocity (cylinder, sphere). Errors are ConfigErrors naming the key, the value and
-// what is allowed.
+// radial_velocity (cylinder, sphere); a mesh: file = "part.stl" (ASCII or binary, relative
+// to the config's folder), scale (the file's length unit in metres: 0.001 for millimetres;
+// 1), closed (require a closed surface: false), its frame at `position`. Errors are
+// ConfigErrors naming the key, the value and what is allowed.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,14 +20,24 @@
 
 #include "model/body.hpp"
 #include "model/sample.hpp"
+#include "model/triangle_mesh.hpp"
 
 namespace demcrete {
 
-// reads the array of [[body]] tables (absent: none)
-std::vector<Body> readBodyTables(const toml::array* bodies);
+// the bodies of the [[body]] tables, and the triangles of the mesh bodies among them (a mesh
+// body's `mesh` indexes `meshes`, read from `meshFiles` at `meshScales`)
+struct BodyTables {
+  std::vector<Body> bodies;
+  std::vector<TriangleMesh> meshes;
+  std::vector<std::string> meshFiles;  // as resolved against the config's folder
+  std::vector<double> meshScales;
+};
+
+// reads the array of [[body]] tables (absent: none); relative files from `configDir`
+BodyTables readBodyTables(const toml::array* bodies, const std::filesystem::path& configDir);
 
 // the tables that read back as these bodies (config.resolved.toml)
-toml::array bodyTables(const std::vector<Body>& bodies);
+toml::array bodyTables(const BodyTables& tables);
 
 // the specimen's bodies with `extra` merged in (same name: replaced, else appended), checked:
 // no sphere centre lies beyond a body's surface at the start (a body that cuts through the

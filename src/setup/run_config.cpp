@@ -64,7 +64,7 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
   c.material = readMaterial(&material);
   c.interactionRangeGiven = material.contains("interaction_range");
   c.protocol = readProtocolTable(top.subtable("protocol"));
-  c.bodies = readBodyTables(top.array("body"));
+  c.bodies = readBodyTables(top.array("body"), configDir);
 
   if (const toml::table* sim = top.subtable("simulation")) readSimulationTable(*sim, c);
   if (const toml::table* out = top.subtable("output")) {
@@ -110,7 +110,7 @@ toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string
     output.insert("slice_thickness", sliceThickness);
   }
   root.insert("output", output);
-  if (!c.bodies.empty()) root.insert("body", bodyTables(c.bodies));
+  if (!c.bodies.bodies.empty()) root.insert("body", bodyTables(c.bodies));
   return root;
 }
 

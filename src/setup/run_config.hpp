@@ -29,9 +29,9 @@
 #include <toml++/toml.h>
 
 #include "boundary/servo.hpp"
-#include "model/body.hpp"
 #include "model/material.hpp"
 #include "model/simulation_settings.hpp"
+#include "setup/body_config.hpp"
 #include "setup/pack_config.hpp"
 #include "setup/protocol_config.hpp"
 
@@ -63,7 +63,7 @@ struct RunConfig {
   bool interactionRangeGiven = false;
   Material material;
   ProtocolConfig protocol;
-  std::vector<Body> bodies;  // [[body]]: merged with the specimen's (setup/body_config.hpp)
+  BodyTables bodies;  // [[body]]: merged with the specimen's (setup/body_config.hpp)
   SimulationSettings simulation = labTestSimulation();
   ServoSettings servo;
   std::int64_t recordInterval = 100;

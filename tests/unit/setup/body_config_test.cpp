@@ -8,6 +8,7 @@
 #include "setup/body_config.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/run_config.hpp"
+#include "setup/stl_file.hpp"
 
 namespace demcrete {
 namespace {
@@ -30,35 +31,36 @@ TEST(BodyConfig, ReadsEachShapeWithUnitsAndDefaults) {
       "[[body]]\nname = \"sleeve\"\nshape = \"cylinder\"\naxis = [0, 0, 2]\nradius = \"40 mm\"\n"
       "length = \"30 mm\"\ninside = false\nangular_velocity = [0, 0, \"2 1/s\"]\n"
       "[[body]]\nname = \"y_hi\"\nnormal = [0, 1, 0]\ngoal = \"y\"\nfriction = 0.2\n"));
-  ASSERT_EQ(c.bodies.size(), 3u);
-  const Body& s = c.bodies[0];
+  ASSERT_EQ(c.bodies.bodies.size(), 3u);
+  const std::vector<Body>& bodies = c.bodies.bodies;
+  const Body& s = bodies[0];
   EXPECT_EQ(s.shape, BodyShape::sphere);
   EXPECT_EQ(s.goal, BodyGoal::none);
   EXPECT_DOUBLE_EQ(s.position.x, 0.01);
   EXPECT_DOUBLE_EQ(s.radius, 0.005);
   EXPECT_DOUBLE_EQ(s.velocity.y, -0.001);
   EXPECT_DOUBLE_EQ(s.friction, 0.3);
-  const Body& w = c.bodies[1];
+  const Body& w = bodies[1];
   EXPECT_EQ(w.shape, BodyShape::cylinder);
   EXPECT_EQ(w.normal, (Vec3{0, 0, 1}));  // made a unit vector
   EXPECT_DOUBLE_EQ(w.length, 0.03);
   EXPECT_FALSE(w.inside);
   EXPECT_DOUBLE_EQ(w.angularVelocity.z, 2.0);
-  EXPECT_EQ(c.bodies[2].goal, BodyGoal::y);
+  EXPECT_EQ(bodies[2].goal, BodyGoal::y);
   // written out and read back: the same bodies
   toml::table root = toml::parse(sample);
   root.insert("body", bodyTables(c.bodies));
-  const std::vector<Body> again = readBodyTables(root["body"].as_array());
+  const std::vector<Body> again = readBodyTables(root["body"].as_array(), "").bodies;
   ASSERT_EQ(again.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(again[k].name, c.bodies[k].name);
-    EXPECT_EQ(again[k].shape, c.bodies[k].shape);
-    EXPECT_EQ(again[k].position, c.bodies[k].position);
-    EXPECT_EQ(again[k].normal, c.bodies[k].normal);
-    EXPECT_EQ(again[k].radius, c.bodies[k].radius);
-    EXPECT_EQ(again[k].velocity, c.bodies[k].velocity);
-    EXPECT_EQ(again[k].angularVelocity, c.bodies[k].angularVelocity);
-    EXPECT_EQ(again[k].inside, c.bodies[k].inside);
+    EXPECT_EQ(again[k].name, bodies[k].name);
+    EXPECT_EQ(again[k].shape, bodies[k].shape);
+    EXPECT_EQ(again[k].position, bodies[k].position);
+    EXPECT_EQ(again[k].normal, bodies[k].normal);
+    EXPECT_EQ(again[k].radius, bodies[k].radius);
+    EXPECT_EQ(again[k].velocity, bodies[k].velocity);
+    EXPECT_EQ(again[k].angularVelocity, bodies[k].angularVelocity);
+    EXPECT_EQ(again[k].inside, bodies[k].inside);
   }
 }
 
@@ -75,6 +77,37 @@ TEST(BodyConfig, BadBodiesAreRefusedInOneLine) {
   expectError("[[body]]\nname = \"a\"\n[[body]]\nname = \"a\"\n",
               {"body[2].name = \"a\"", "allowed: a name no other body has"});
   expectError("[[body]]\nname = \"a\"\nspeed = 1\n", {"body[1].speed", "unknown"});
+}
+
+// a mesh body: its STL read relative to the config's folder at its scale, written back with
+// its file and scale; a missing file or a required closed surface that is open refused
+TEST(BodyConfig, AMeshBodyReadsItsStlBesideTheConfig) {
+  const std::filesystem::path dir = std::filesystem::path(writeConfig("")).parent_path();
+  TriangleMesh square;
+  square.vertex = {{0, 0, 0}, {10, 0, 0}, {10, 0, 10}, {0, 0, 10}};
+  square.triangle = {{0, 2, 1}, {0, 3, 2}};
+  writeStl((dir / "demcrete_square.stl").string(), square, StlFormat::binary, "square");
+  const RunConfig c =
+      readRunConfig(writeConfig(
+          sample + "[[body]]\nname = \"floor\"\nshape = \"mesh\"\nfile = \"demcrete_square.stl\"\n"
+                   "scale = 0.001\nposition = [0, \"-1 mm\", 0]\n"));
+  ASSERT_EQ(c.bodies.bodies.size(), 1u);
+  EXPECT_EQ(c.bodies.bodies[0].shape, BodyShape::mesh);
+  EXPECT_EQ(c.bodies.bodies[0].mesh, 0u);
+  ASSERT_EQ(c.bodies.meshes.size(), 1u);
+  EXPECT_EQ(c.bodies.meshes[0].triangle.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.bodies.meshes[0].vertex[2].x, 0.01);  // millimetres to metres
+  const toml::array written = bodyTables(c.bodies);
+  EXPECT_EQ(written[0].as_table()->get_as<std::string>("file")->get(),
+            (dir / "demcrete_square.stl").string());
+  EXPECT_EQ(written[0].as_table()->get_as<double>("scale")->get(), 0.001);
+  expectError("[[body]]\nname = \"m\"\nshape = \"mesh\"\nfile = \"demcrete_none.stl\"\n",
+              {"body[1].file", "demcrete_none.stl"});
+  expectError("[[body]]\nname = \"m\"\nshape = \"mesh\"\n", {"body[1].file is missing"});
+  expectError(
+      "[[body]]\nname = \"m\"\nshape = \"mesh\"\nfile = \"demcrete_square.stl\"\n"
+      "closed = true\n",
+      {"body[1].file", "not a closed surface"});
 }
 
 Sample twoSpheres() {
