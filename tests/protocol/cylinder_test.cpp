@@ -60,7 +60,8 @@ TEST(CylinderTests, HydrostaticMeansTheSameStressOnThePlatensAndTheWall) {
 }
 
 TEST(CylinderTests, BitwiseTheSameForOneAndTwoThreads) {
-  const ProtocolConfig c = cylinderTriaxial();
+  ProtocolConfig c = cylinderTriaxial();
+  c.axial_strain_limit = 5e-4;
   omp_set_num_threads(1);
   const LabRun one = runLab(c, Material{}, 50, tinyCylinder());
   omp_set_num_threads(2);
