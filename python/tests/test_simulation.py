@@ -146,9 +146,11 @@ def test_snapshots_as_a_run_writes_them(tiny_sim, tmp_path):
     tiny_sim.step(10)
     tiny_sim.snapshot(tmp_path)
     files = sorted(p.name for p in (tmp_path / "snapshots").iterdir())
-    assert files == ["interactions_000000000.vtp", "interactions_000000010.vtp",
-                     "spheres_000000000.vtp", "spheres_000000010.vtp"]
+    bodies = sorted(f"body{n}_{step:09d}.vtp" for n in range(6) for step in (0, 10))
+    assert files == bodies + ["interactions_000000000.vtp", "interactions_000000010.vtp",
+                              "spheres_000000000.vtp", "spheres_000000010.vtp"]
     assert (tmp_path / "spheres.pvd").read_text().count("<DataSet") == 2
+    assert (tmp_path / "bodies.pvd").read_text().count("<DataSet") == 12  # a part per body
     # again at the same step: it replaces that step's snapshot, listed once
     spheres = tmp_path / "snapshots" / "spheres_000000010.vtp"
     before = spheres.read_bytes()
@@ -157,7 +159,8 @@ def test_snapshots_as_a_run_writes_them(tiny_sim, tmp_path):
     for name in ("spheres.pvd", "interactions.pvd"):
         text = (tmp_path / name).read_text()
         assert text.count("<DataSet") == 2 and text.count("_000000010.vtp") == 1, name
-    assert len(list((tmp_path / "snapshots").iterdir())) == 4
+    assert (tmp_path / "bodies.pvd").read_text().count("_000000010.vtp") == 6
+    assert len(list((tmp_path / "snapshots").iterdir())) == 16
     assert spheres.read_bytes() != before  # the velocities of now
     tiny_sim.snapshot(tmp_path / "slice", slice_axis="z", slice_thickness="5 mm")
     with pytest.raises(demcrete.ConfigError, match="another slice"):
