@@ -11,12 +11,14 @@ target_link_options(demcrete PRIVATE -Wl,-z,now)
 if(TARGET demcrete_python)
   target_link_options(demcrete_python PRIVATE -Wl,-z,now)
 endif()
-# the plots and reports that demcrete runs, and the ones a user runs by hand (plot_law,
-# plot_sample, paper_findings with its campaign_data)
-install(PROGRAMS scripts/plot_run.py scripts/report.py scripts/calibration_report.py
-                 scripts/plot_law.py scripts/plot_sample.py scripts/paper_findings.py
-                 scripts/campaign_data.py
-        DESTINATION share/demcrete/scripts)
+# the plots and reports that demcrete runs, the modules they import, and the ones a user
+# runs by hand (plot_law, plot_sample, paper_findings with its campaign_data): every Python
+# script, so that a new module an installed script imports is never left out
+file(GLOB demcrete_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.py)
+install(PROGRAMS ${demcrete_scripts} DESTINATION share/demcrete/scripts)
+# cpack and cmake --install take the build as it is (a package test running cpack beside
+# other tests must not relink what they run)
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 install(DIRECTORY examples/ DESTINATION share/demcrete/examples
         PATTERN __pycache__ EXCLUDE)
 install(FILES README.md DESTINATION share/doc/demcrete)

@@ -61,7 +61,7 @@ void rebuildBodyContacts(const Particles& particles, const std::vector<Body>& bo
         continue;
       }
       const Vec3& x = particles.position[i];
-      if (surfaceOf(body, x).distance - particles.radius[i] > skin || !withinLength(body, x))
+      if (surfaceOf(body, x).distance - particles.radius[i] > skin || !withinLength(body, x, skin))
         continue;
       add(i, k, 0);
     }

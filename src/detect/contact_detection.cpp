@@ -21,8 +21,10 @@ bool ContactDetection::stale(const Particles& particles, const std::vector<Body>
   if (positionAtBuild_.size() != particles.size()) return true;
   if (bodyPoseAtBuild_.size() != bodies.size()) return true;
   double bodiesMoved = 0;
-  for (std::size_t k = 0; k < bodies.size(); ++k)
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies[k].active && !bodyPoseAtBuild_[k].active) return true;
     bodiesMoved = std::max(bodiesMoved, bodyMoved(bodies[k], bodyPoseAtBuild_[k]));
+  }
   const long n = long(particles.size());
   double moved2 = 0;  // a max reduction is exact: deterministic for any thread count
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= minParallelItems)
@@ -62,7 +64,7 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
       farthest = 0;
       for (const Vec3& x : particles.position) farthest = std::max(farthest, norm(x - b.position));
       bodyPoseAtBuild_.push_back(
-          {b.position, b.normal, b.radius, farthest + largest, b.orientation});
+          {b.position, b.normal, b.radius, farthest + largest, b.orientation, b.active});
     }
   }
   ++rebuilds_;

@@ -23,6 +23,7 @@ struct BodyPose {
   Vec3 position, normal;
   double radius = 0, reach = 0;
   Quaternion orientation;  // counted for a mesh only (the others' normal says their turn)
+  bool active = true;      // a body put back (removed, then active) needs its candidates
 };
 
 // how far any point of body b within `reach` of it may have moved since `pose` [m]

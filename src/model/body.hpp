@@ -106,10 +106,11 @@ inline BodySurface surfaceOf(const Body& b, const Vec3& x) {
   return {};
 }
 
-// a bounded cylinder touches only the spheres beside its length
-inline bool withinLength(const Body& b, const Vec3& x) {
+// a bounded cylinder touches only the spheres beside its length (within `margin` beyond its
+// ends: detection's candidates take the skin)
+inline bool withinLength(const Body& b, const Vec3& x, double margin = 0) {
   return b.shape != BodyShape::cylinder || b.length <= 0 ||
-         std::abs(dot(x - b.position, b.normal)) <= 0.5 * b.length;
+         std::abs(dot(x - b.position, b.normal)) <= 0.5 * b.length + margin;
 }
 
 // the velocity of the body's material point at x (on its surface) [m/s]; a cylinder's or a

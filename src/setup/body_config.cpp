@@ -64,9 +64,11 @@ Body readBody(const toml::table& t, const std::string& where, const std::filesys
         throw ConfigError(
             fmt::format("{} is missing; allowed: an STL file (ASCII or binary)", r.name("file")));
       const double scale = r.quantity("scale", Dimension::none, 1.0, positive());
-      const std::string path = (dir / file).string();
+      const std::string path = std::filesystem::absolute(dir / file).lexically_normal().string();
       TriangleMesh mesh = readStl(path, r.name("file"), scale);
-      if (r.flag("closed", false)) requireClosed(mesh, r.name("file"), path);
+      const bool closed = r.flag("closed", false);
+      if (closed) requireClosed(mesh, r.name("file"), path);
+      tables.meshClosed.push_back(closed);
       b.mesh = Index(tables.meshes.size());
       tables.meshes.push_back(std::move(mesh));
       tables.meshFiles.push_back(path);
@@ -132,6 +134,7 @@ toml::array bodyTables(const BodyTables& tables) {
     if (b.shape == BodyShape::mesh) {
       t.insert("file", tables.meshFiles[b.mesh]);
       t.insert("scale", tables.meshScales[b.mesh]);
+      t.insert("closed", bool(tables.meshClosed[b.mesh]));
     }
     out.push_back(std::move(t));
   }
@@ -148,6 +151,37 @@ std::vector<Body> runBodies(const Sample& sample, const std::vector<Body>& extra
       *same = b;
     else
       bodies.push_back(b);
+  }
+  // what the specimen's geometry reads (boundary/specimen_geometry.hpp): one plane per goal
+  // and side, one wall, around the loading axis, with no lateral plane beside it
+  int walls = 0;
+  for (std::size_t n = 0; n < bodies.size(); ++n) {
+    const Body& b = bodies[n];
+    if (b.goal == BodyGoal::radial) {
+      ++walls;
+      if (std::abs(component(b.normal, loadingAxis)) != 1.0)
+        throw ConfigError(
+            fmt::format("body \"{}\": goal = \"radial\" with its axis off the "
+                        "loading axis {}; allowed: a wall around it",
+                        b.name, "xyz"[loadingAxis]));
+    }
+    const bool axial = b.goal == BodyGoal::x || b.goal == BodyGoal::y || b.goal == BodyGoal::z;
+    for (std::size_t m = 0; m < n && axial; ++m)
+      if (bodies[m].goal == b.goal &&
+          (component(bodies[m].normal, int(b.goal)) < 0) == (component(b.normal, int(b.goal)) < 0))
+        throw ConfigError(
+            fmt::format("body \"{}\": goal = \"{}\" on the side of \"{}\"; allowed: "
+                        "one plane per goal and side",
+                        b.name, goalName(b.goal), bodies[m].name));
+  }
+  for (const Body& b : bodies) {
+    const bool lateral =
+        b.goal != BodyGoal::none && b.goal != BodyGoal::radial && int(b.goal) != loadingAxis;
+    if (walls > 1 || (walls == 1 && lateral))
+      throw ConfigError(fmt::format(
+          "body \"{}\": goal = \"{}\" beside {}; allowed: one radial wall and no lateral plane "
+          "driven beside it",
+          b.name, goalName(b.goal), walls > 1 ? "another radial wall" : "a radial wall"));
   }
   for (const Body& b : bodies)
     for (std::size_t i = 0; i < sample.size(); ++i)

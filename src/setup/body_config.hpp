@@ -31,6 +31,7 @@ struct BodyTables {
   std::vector<TriangleMesh> meshes;
   std::vector<std::string> meshFiles;  // as resolved against the config's folder
   std::vector<double> meshScales;
+  std::vector<char> meshClosed;  // a closed surface required
 };
 
 // reads the array of [[body]] tables (absent: none); relative files from `configDir`
@@ -41,7 +42,8 @@ toml::array bodyTables(const BodyTables& tables);
 
 // the specimen's bodies with `extra` merged in (same name: replaced, else appended), checked:
 // no sphere centre lies beyond a body's surface at the start (a body that cuts through the
-// specimen), and a plane driven along an axis is normal to it
+// specimen), one plane per goal and side, and at most one radial wall, around the loading
+// axis, with no lateral plane driven beside it
 std::vector<Body> runBodies(const Sample& sample, const std::vector<Body>& extra,
                             double lateralFriction, double platenFriction, int loadingAxis);
 

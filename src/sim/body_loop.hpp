@@ -51,9 +51,10 @@ inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
   InteractionResults& out = list.results;
   for (std::size_t k = 0; k < list.size(); ++k) {
     Body& body = bodies[list.b[k]];
-    // removed since the last rebuild, or a mesh feature that does not touch this step:
-    // it pushes on nothing and carries nothing
-    if (!body.active || (body.shape == BodyShape::mesh && !mesh.touching[k])) {
+    // removed since the last rebuild, a mesh feature that does not touch this step, or a
+    // sphere beyond a bounded cylinder's end: it pushes on nothing and carries nothing
+    if (!body.active || (body.shape == BodyShape::mesh && !mesh.touching[k]) ||
+        !withinLength(body, p.position[list.a[k]])) {
       out.forceOnB[k] = out.torqueOnA[k] = out.torqueOnB[k] = {};
       out.normalForce[k] = 0;
       out.state[k] = InteractionState::none;

@@ -180,6 +180,9 @@ std::vector<Vec3> Simulation::triangleForces(Index body) const {
 }
 
 void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
+  // a glued sphere names its body in an int8 (particles.heldBy)
+  if (next.size() > std::size_t(std::numeric_limits<std::int8_t>::max()))
+    throw std::invalid_argument("more than 127 bodies: allowed: 127 at most");
   for (const Body& b : next)
     if (b.shape == BodyShape::mesh && b.mesh >= meshes_.size())
       throw std::invalid_argument("a mesh body refers to mesh " + std::to_string(b.mesh) +

@@ -22,7 +22,7 @@ constexpr std::size_t resultBytes = 3 * vec3Bytes + 8 + 1;
 constexpr std::size_t sphereBytes = 5 * vec3Bytes + 4 * 8 + 4 + 1 + 4;
 constexpr std::size_t quaternionBytes = 4 * 8;
 constexpr std::size_t bodyBytes = 2 + 6 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8 + 4 + quaternionBytes;
-constexpr std::size_t poseBytes = 2 * vec3Bytes + 2 * 8 + quaternionBytes;
+constexpr std::size_t poseBytes = 2 * vec3Bytes + 2 * 8 + quaternionBytes + 1;
 
 void write(ByteWriter& w, const Quaternion& q) {
   for (double c : {q.w, q.x, q.y, q.z}) w.f64(c);
@@ -272,6 +272,7 @@ void Simulation::writeState(SectionWriter& out) const {
     d.f64(pose.radius);
     d.f64(pose.reach);
     write(d, pose.orientation);
+    d.flag(pose.active);
   });
   d.u64(detection_.rebuilds());
 }
@@ -355,7 +356,7 @@ void Simulation::readState(SectionReader& in) {
     p.densityScale[i] = s.f64();
     p.sampleIndex[i] = s.u32();
     const auto held = std::int8_t(s.u8());
-    if (held < -1 || held >= std::int8_t(bodies.size()))
+    if (held < -1 || int(held) >= int(bodies.size()))
       s.fail(fmt::format("sphere {} held by body {}: no such body", i, held));
     p.heldBy[i] = held;
     removedPerSphere_[i] = s.u32();
@@ -392,6 +393,7 @@ void Simulation::readState(SectionReader& in) {
     pose.radius = d.f64();
     pose.reach = d.f64();
     pose.orientation = readQuaternion(d);
+    pose.active = d.flag();
     return pose;
   });
   const std::size_t rebuilds = std::size_t(d.u64());

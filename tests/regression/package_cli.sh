@@ -19,6 +19,11 @@ version=$("$bin" --version | head -1 | cut -d' ' -f2)
 arch=$(dpkg --print-architecture)
 deb="$work/pkg/demcrete_${version}_${arch}.deb"
 [ -f "$deb" ] || fail "no $(basename "$deb"): $(ls "$work/pkg")"
+# Debian's checker: no errors (its warnings and notes: docs/INSTALL.md)
+if command -v lintian > /dev/null; then
+  lintian --fail-on error "$deb" > "$work/lintian.log" 2>&1 ||
+    fail "lintian: $(grep -m3 '^E:' "$work/lintian.log")"
+fi
 
 # what it declares: the shared libraries dpkg-shlibdeps found, the interpreter, the plots'
 depends=$(dpkg-deb -f "$deb" Depends)
@@ -54,6 +59,12 @@ clean() {
   env -i PATH="$usr/bin:/usr/bin:/bin" HOME="$work/home" OMP_NUM_THREADS=2 MPLBACKEND=Agg "$@"
 }
 [ "$(clean sh -c 'command -v demcrete')" = "$usr/bin/demcrete" ] || fail "demcrete on PATH"
+# every installed script imports: none needs a module the package left out
+for s in "$usr"/share/demcrete/scripts/*.py; do
+  m=$(basename "$s" .py)
+  (cd "$usr/share/demcrete/scripts" && clean /usr/bin/python3 -c "import $m") > import.log 2>&1 ||
+    fail "installed script $m does not import: $(tail -1 import.log)"
+done
 
 # the build record
 clean demcrete --version > version.txt || fail "--version"
@@ -90,9 +101,9 @@ done
 
 # the Python module of the package: its dist-packages is the only folder added to the path
 clean /usr/bin/python3 - "$usr" <<'PY' > python.log 2>&1 || fail "python: $(tail -5 python.log)"
-import os, site, sys
+import os, sys
 usr = sys.argv[1]
-site.addsitedir(os.path.join(usr, "lib/python3/dist-packages"))
+sys.path.insert(0, os.path.join(usr, "lib/python3/dist-packages"))  # before an installed one
 import demcrete
 assert demcrete.__file__.startswith(usr), demcrete.__file__
 assert demcrete.program == os.path.join(usr, "bin/demcrete"), demcrete.program
