@@ -76,6 +76,9 @@ add_library(demcrete_lib
   src/setup/stl_file.cpp
   src/setup/membrane_mesh.cpp
   src/boundary/membrane_pressure.cpp
+  src/detect/membrane_detection.cpp
+  src/sim/membrane_loop.cpp
+  src/setup/confinement_config.cpp
   src/setup/sample_measures.cpp
   src/setup/sample_making.cpp
   src/setup/units.cpp

@@ -38,6 +38,7 @@ inline void updateServo(std::vector<Body>& bodies, const std::vector<BodyControl
   for (std::size_t n = 0; n < bodies.size(); ++n) {
     Body& body = bodies[n];
     if (body.goal == BodyGoal::none) continue;  // it moves as prescribed
+    if (body.shape == BodyShape::membrane) continue;  // its control sets the fluid pressure
     double inward = 0;
     switch (controls[n].mode) {
       case BodyControl::Mode::fixed: inward = 0; break;

@@ -11,7 +11,7 @@ void rebuildBodyContacts(const Particles& particles, const std::vector<Body>& bo
   for (Index i = 0; i < particles.size(); ++i)
     for (Index k = 0; k < bodies.size(); ++k) {
       const Body& body = bodies[k];
-      if (!body.active) continue;
+      if (!body.active || body.shape == BodyShape::membrane) continue;  // its nodes touch
       const Vec3& x = particles.position[i];
       if (surfaceOf(body, x).distance - particles.radius[i] > skin || !withinLength(body, x))
         continue;

@@ -11,14 +11,16 @@
 namespace demcrete {
 
 double bodyMoved(const Body& b, const BodyPose& pose) {
+  if (b.shape == BodyShape::membrane) return 0;  // its nodes count instead
   return norm(b.position - pose.position) + std::abs(b.radius - pose.radius) +
          norm(b.normal - pose.normal) * pose.reach;
 }
 
-bool ContactDetection::stale(const Particles& particles, const std::vector<Body>& bodies) const {
+bool ContactDetection::stale(const Particles& particles, const std::vector<Body>& bodies,
+                             double othersMoved) const {
   if (positionAtBuild_.size() != particles.size()) return true;
   if (bodyPoseAtBuild_.size() != bodies.size()) return true;
-  double bodiesMoved = 0;
+  double bodiesMoved = othersMoved;
   for (std::size_t k = 0; k < bodies.size(); ++k)
     bodiesMoved = std::max(bodiesMoved, bodyMoved(bodies[k], bodyPoseAtBuild_[k]));
   const long n = long(particles.size());

@@ -32,8 +32,10 @@ class ContactDetection {
 
   double skin() const { return skin_; }
   // stale once the largest sphere displacement plus the largest body displacement since
-  // the last build exceeds half the skin (then no gap can have closed unseen)
-  bool stale(const Particles& particles, const std::vector<Body>& bodies) const;
+  // the last build exceeds half the skin (then no gap can have closed unseen);
+  // `othersMoved` is the largest displacement of other boundaries' points (membrane nodes)
+  bool stale(const Particles& particles, const std::vector<Body>& bodies,
+             double othersMoved = 0) const;
   // the sphere-sphere candidates and the sphere-body candidates (bodies may be empty)
   void rebuild(const Particles& particles, const Links& links, Contacts& contacts,
                const std::vector<Body>& bodies, BodyContacts& bodyContacts);

@@ -18,8 +18,10 @@ enum class BodyShape : std::uint8_t {
   cylinder,  // `position` the centre of its axis, `normal` the unit axis, `radius`,
              // `length` (0: unbounded); the spheres inside it (`inside`) or outside
   sphere,    // `position` its centre, `radius`; the spheres outside it
+  membrane,  // a membrane (model/membrane_boundary.hpp) seen as a cylinder: `position` on
+             // its axis, `normal` the axis, `radius` the equivalent one; no body contacts
 };
-constexpr int bodyShapeCount = 3;
+constexpr int bodyShapeCount = 4;
 
 // which goal of a loading path drives a body (model/stage.hpp): the goal of a coordinate
 // axis (a plane normal to it), the lateral goal as a radial servo (a cylinder wall around
@@ -73,7 +75,8 @@ inline Vec3 anyPerpendicular(const Vec3& n) {
 }
 inline Radial radialAt(const Body& b, const Vec3& x) {
   Vec3 r = x - b.position;
-  if (b.shape == BodyShape::cylinder) r = tangentialPart(r, b.normal);
+  if (b.shape == BodyShape::cylinder || b.shape == BodyShape::membrane)
+    r = tangentialPart(r, b.normal);
   const double rho = norm(r);
   // on the axis (or at the centre) every radial direction is as good as another
   if (!(rho > 0)) return {anyPerpendicular(b.normal), 0.0};
@@ -83,7 +86,8 @@ inline Radial radialAt(const Body& b, const Vec3& x) {
 inline BodySurface surfaceOf(const Body& b, const Vec3& x) {
   switch (b.shape) {
     case BodyShape::plane: return {dot(b.position - x, b.normal), b.normal};
-    case BodyShape::cylinder: {
+    case BodyShape::cylinder:
+    case BodyShape::membrane: {
       const Radial r = radialAt(b, x);
       if (b.inside) return {b.radius - r.rho, r.direction};
       return {r.rho - b.radius, -r.direction};

@@ -77,6 +77,11 @@ std::uint64_t configHash(const RunConfig& c, double gamma, const SliceSettings& 
   return fnv1a(text.str());
 }
 
+// the pressure a test confines at: the hydrostatic test's largest, else the confinement
+double testPressure(const ProtocolConfig& p) {
+  return p.type == "hydrostatic" ? p.p_max : p.confinement;
+}
+
 std::string signalName(int signal) {
   return signal == SIGINT    ? "SIGINT"
          : signal == SIGTERM ? "SIGTERM"
@@ -123,7 +128,15 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
 
   Simulation sim(sample, material, c.simulation);
   sim.servo = c.servo;
-  sim.setBodies(runBodies(sample, c.bodies, 0.0, material.platen_friction, 1), 1);
+  std::vector<Body> bodies = runBodies(sample, c.bodies, 0.0, material.platen_friction, 1);
+  if (c.confinement.membrane) {
+    SpecimenMembrane m =
+        specimenMembrane(sample, bodies, c.confinement, testPressure(c.protocol), 1);
+    sim.setBodies(std::move(bodies), 1);
+    sim.attachMembrane(std::move(m.membrane), m.body, c.confinement.friction);
+  } else {
+    sim.setBodies(std::move(bodies), 1);
+  }
   test.protocol = buildProtocol(c.protocol);
   const double rMax = largestRadius(sample);
   RunSettings settings;

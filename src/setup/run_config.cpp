@@ -64,6 +64,7 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
   c.material = readMaterial(&material);
   c.interactionRangeGiven = material.contains("interaction_range");
   c.protocol = readProtocolTable(top.subtable("protocol"));
+  c.confinement = readSpecimenTable(top.subtable("specimen"));
   c.bodies = readBodyTables(top.array("body"));
 
   if (const toml::table* sim = top.subtable("simulation")) readSimulationTable(*sim, c);
@@ -111,6 +112,8 @@ toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string
   }
   root.insert("output", output);
   if (!c.bodies.empty()) root.insert("body", bodyTables(c.bodies));
+  // only a membrane writes [specimen]: the rigid default leaves the resolved config as it was
+  if (c.confinement.membrane) root.insert("specimen", specimenTable(c.confinement));
   return root;
 }
 

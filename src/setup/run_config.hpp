@@ -8,6 +8,8 @@
 //   [material]   SPEC section 10 keys (setup/material_config.hpp); file = "calibrated.toml"
 //                reads the [material] of that file first, the other keys overriding it
 //   [protocol]   the lab test (setup/protocol_config.hpp)
+//   [specimen]   confinement = "rigid" | "membrane" and the membrane's keys
+//                (setup/confinement_config.hpp)
 //   [[body]]     rigid bodies beside the specimen's own, or replacing them by name
 //                (setup/body_config.hpp)
 //   [simulation] time_step_safety (1.6: the results within 1 % of 0.8's and 0.25 of the
@@ -32,6 +34,7 @@
 #include "model/body.hpp"
 #include "model/material.hpp"
 #include "model/simulation_settings.hpp"
+#include "setup/confinement_config.hpp"
 #include "setup/pack_config.hpp"
 #include "setup/protocol_config.hpp"
 
@@ -63,7 +66,8 @@ struct RunConfig {
   bool interactionRangeGiven = false;
   Material material;
   ProtocolConfig protocol;
-  std::vector<Body> bodies;  // [[body]]: merged with the specimen's (setup/body_config.hpp)
+  ConfinementConfig confinement;  // [specimen]
+  std::vector<Body> bodies;       // [[body]]: merged with the specimen's (setup/body_config.hpp)
   SimulationSettings simulation = labTestSimulation();
   ServoSettings servo;
   std::int64_t recordInterval = 100;

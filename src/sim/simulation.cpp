@@ -9,7 +9,9 @@
 #include "boundary/body_motion.hpp"
 #include "boundary/held_layer.hpp"
 #include "boundary/specimen_bodies.hpp"
+#include "boundary/specimen_geometry.hpp"
 #include "detect/link_detection.hpp"
+#include "detect/membrane_detection.hpp"
 #include "detect/spatial_order.hpp"
 #include "laws/material_laws.hpp"
 #include "sim/body_loop.hpp"
@@ -17,6 +19,7 @@
 #include "sim/integrator.hpp"
 #include "sim/interaction_loop.hpp"
 #include "sim/link_loop.hpp"
+#include "sim/membrane_loop.hpp"
 
 namespace demcrete {
 
@@ -130,32 +133,76 @@ void Simulation::step() {
   if (timeStepCheckInterval_ > 0 && steps_ > 0 && steps_ % timeStepCheckInterval_ == 0)
     checkTimeStep();
 
-  // refresh the contact candidates once spheres or bodies moved more than half the skin
-  if (detection_.stale(particles, bodies)) {
+  // refresh the contact candidates once spheres, bodies or membrane nodes moved more than
+  // half the skin
+  if (detection_.stale(particles, bodies, membrane ? membraneMoved(*membrane) : 0.0)) {
     removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_);
-    detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
+    rebuildContacts();
   }
 
   // forces: every interaction writes its own result, then every sphere gathers its own
   evaluateLinks(links, linkLaw_, particles, dt_, simdPath_);
   evaluatePairs(contacts, contactLaw_, particles, dt_);
   evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_);
+  if (membrane) evaluateMembraneContacts(*membrane, contactLaw_, particles, dt_);
   gatherForces(particles, contacts, bodyContacts);
+  if (membrane) gatherMembraneContacts(particles, membrane->contacts);
   if (anyHeld_) addHeldLayerForces(bodies, particles);
+  // the membrane: its pressure from its control, its nodes' forces
+  if (membrane) {
+    setMembranePressure();
+    membraneNodeForces(*membrane);
+  }
 
   // boundaries: the servo sets each driven body's velocity from its measured stress
   updateServo(bodies, bodyControls, servo, dt_);
 
-  // motion: spheres, then bodies
+  // motion: spheres, membrane nodes (the end rings with their platens), then bodies
   integrate(particles, bodies, damping_, dt_, simdPath_);
+  if (membrane) integrateMembrane(*membrane, bodies, damping_, dt_);
   moveBodies(bodies, dt_);
+  if (membrane) updateMembraneBody(*membrane, bodies, loadingAxis_);
   time_ += dt_;
   ++steps_;
 }
 
+void Simulation::rebuildContacts() {
+  detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
+  if (membrane) rebuildMembraneContacts(particles, detection_.skin(), *membrane);
+}
+
+// stress: the target, at once (no servo); removed: no pressure; fixed: the pressure stays
+void Simulation::setMembranePressure() {
+  const BodyControl& control = bodyControls[membrane->body];
+  if (!bodies[membrane->body].active)
+    membrane->pressure = 0;
+  else if (control.mode == BodyControl::Mode::stress)
+    membrane->pressure = control.target;
+  else if (control.mode == BodyControl::Mode::velocity)
+    throw std::runtime_error(
+        "a membrane takes a lateral stress, hold or ratio goal (or fixed, removed), not a "
+        "strain rate");
+}
+
+void Simulation::attachMembrane(Membrane sheet, int body, double friction) {
+  const PlanePair platens = planePair(bodies, loadingAxis_);
+  if (!platens.complete() || body < 0 || std::size_t(body) >= bodies.size() ||
+      bodies[body].shape != BodyShape::membrane)
+    throw std::invalid_argument(
+        "a membrane needs its body of shape membrane and two platens along the loading axis");
+  const double largest = *std::max_element(particles.radius.begin(), particles.radius.end());
+  membrane = membraneBoundary(std::move(sheet), friction, body, {platens.lo, platens.hi},
+                              contactLaw_, largest, dt_);
+  rebuildContacts();
+  updateMembraneBody(*membrane, bodies, loadingAxis_);
+  if (timeStepCheckInterval_ > 0) checkTimeStep();
+}
+
 void Simulation::checkTimeStep() {
-  const std::vector<double> critical =
-      criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_, bodyContacts);
+  std::optional<SphereStiffness> extra;
+  if (membrane) extra = membraneSphereStiffness(*membrane, particles, contactLaw_);
+  const std::vector<double> critical = criticalTimeSteps(
+      particles, links, contacts, linkLaw_, contactLaw_, bodyContacts, extra ? &*extra : nullptr);
   criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
   if (safety_ * criticalTimeStep_ < dt_) {
     dt_ = safety_ * criticalTimeStep_;
@@ -167,6 +214,7 @@ void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
   bodies = std::move(next);
   loadingAxis_ = loadingAxis;
   bodyControls.assign(bodies.size(), BodyControl{});
+  membrane.reset();
   detection_.rebuild(particles, links, contacts, bodies, bodyContacts);
 }
 

@@ -4,6 +4,7 @@
 // sphere), motion. The spheres are stored in Morton order of their initial positions
 // (detect/spatial_order.hpp); particles.sampleIndex maps them back to the sample.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "model/body.hpp"
 #include "model/interactions.hpp"
 #include "model/material.hpp"
+#include "model/membrane_boundary.hpp"
 #include "model/particles.hpp"
 #include "model/sample.hpp"
 #include "model/simulation_settings.hpp"
@@ -41,6 +43,12 @@ class Simulation {
   void addBoxPlates(const Box& box, double lateralFriction, double platenFriction,
                     int loadingAxis = 1);
 
+  // the membrane in place of the lateral body: `body` is its body (of shape
+  // BodyShape::membrane, the radial goal) among `bodies`, its end rings tied to the platens
+  // of the loading axis; node masses from the current time step (sim/membrane_loop.hpp),
+  // the time step checked with its contacts; its friction with the spheres `friction`
+  void attachMembrane(Membrane membrane, int body, double friction);
+
   // glue to body `body` the spheres within `thickness` of it (they move with it); returns
   // how many
   std::size_t holdEndLayer(int body, double thickness);
@@ -51,6 +59,7 @@ class Simulation {
   std::vector<Body> bodies;               // empty: a free sample
   std::vector<BodyControl> bodyControls;  // one per body
   BodyContacts bodyContacts;
+  std::optional<MembraneBoundary> membrane;  // a membrane around the specimen, if any
   ServoSettings servo;
 
   int loadingAxis() const { return loadingAxis_; }  // of the last setBodies
@@ -95,6 +104,8 @@ class Simulation {
   ContactLaw contactLaw_;
   ContactDetection detection_;
   void checkTimeStep();
+  void rebuildContacts();
+  void setMembranePressure();
 
   bool anyHeld_ = false;
   int loadingAxis_ = 1;

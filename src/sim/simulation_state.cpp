@@ -157,8 +157,9 @@ void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::si
 }  // namespace
 
 const std::vector<std::string>& Simulation::stateSections() {
-  static const std::vector<std::string> names = {"time loop", "bodies",        "particles", "links",
-                                                 "contacts",  "body contacts", "detection"};
+  static const std::vector<std::string> names = {
+      "time loop", "bodies", "particles", "links", "contacts", "body contacts", "detection",
+      "membrane"};
   return names;
 }
 
@@ -231,6 +232,22 @@ void Simulation::writeState(SectionWriter& out) const {
     d.f64(pose.reach);
   });
   d.u64(detection_.rebuilds());
+
+  // the membrane, if any: its nodes, the pressure, its contacts, its nodes at the last build
+  ByteWriter& m = out.add("membrane");
+  m.flag(membrane.has_value());
+  if (membrane) {
+    const MembraneBoundary& b = *membrane;
+    m.u64(b.size());
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      for (const Vec3* v : {&b.position[j], &b.velocity[j], &b.force[j], &b.positionAtBuild[j]})
+        m.vec3(*v);
+      m.f64(b.mass[j]);
+    }
+    m.f64(b.pressure);
+    m.f64(b.volume);
+    writePairs(m, b.contacts);
+  }
 }
 
 // every count and index is checked against what this simulation, built from the same config
@@ -345,6 +362,27 @@ void Simulation::readState(SectionReader& in) {
                     positions.size(), poses.size(), n, bodies.size()));
   d.finish();
   detection_.restore(std::move(positions), std::move(poses), rebuilds);
+
+  ByteReader m = in.next("membrane");
+  if (m.flag() != membrane.has_value())
+    m.fail(membrane ? "no membrane; this simulation has one" : "a membrane; this simulation has none");
+  if (membrane) {
+    MembraneBoundary& b = *membrane;
+    const std::size_t nodes = m.count(4 * vec3Bytes + 8);
+    if (nodes != b.size())
+      m.fail(fmt::format("{} membrane nodes; this simulation's membrane has {}", nodes, b.size()));
+    b.positionAtBuild.resize(nodes);
+    for (std::size_t j = 0; j < nodes; ++j) {
+      for (Vec3* v : {&b.position[j], &b.velocity[j], &b.force[j], &b.positionAtBuild[j]})
+        *v = m.vec3();
+      b.mass[j] = m.f64();
+    }
+    b.pressure = m.f64();
+    b.volume = m.f64();
+    readPairs(m, b.contacts, n, nodes, false, tangentialBytes);
+  } else {
+    m.finish();
+  }
 }
 
 }  // namespace demcrete

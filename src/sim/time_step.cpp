@@ -34,7 +34,8 @@ void addStiffness(const List& list, const Particles& p, const StiffnessCoefficie
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const Contacts& contacts, const LinkLaw& linkLaw,
                                       const ContactLaw& contactLaw,
-                                      const BodyContacts& bodyContacts) {
+                                      const BodyContacts& bodyContacts,
+                                      const SphereStiffness* extra) {
   Stiffness k{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
   addStiffness(
       links, p, linkLaw.stiffness,
@@ -57,6 +58,11 @@ std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
     k.translation[i] += pc.kn;
     k.rotation[i] += pc.ks * p.radius[i] * p.radius[i];
   }
+  if (extra)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      k.translation[i] += extra->translation[i];
+      k.rotation[i] += extra->rotation[i];
+    }
   std::vector<double> dt(p.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (k.translation[i] > 0) dt[i] = std::sqrt(p.mass[i] / k.translation[i]);

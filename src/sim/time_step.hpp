@@ -12,11 +12,18 @@
 
 namespace demcrete {
 
+// stiffness that spheres take from interactions outside these lists (a membrane's nodes),
+// per sphere: translational [N/m] and rotational [N m/rad]
+struct SphereStiffness {
+  std::vector<double> translation, rotation;
+};
+
 // dt_i for every sphere (no safety factor); a sphere with no interaction gets +infinity
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const Contacts& contacts, const LinkLaw& linkLaw,
                                       const ContactLaw& contactLaw,
-                                      const BodyContacts& bodyContacts = {});
+                                      const BodyContacts& bodyContacts = {},
+                                      const SphereStiffness* extra = nullptr);
 
 struct DensityScaling {
   double maxFactor = 1, meanFactor = 1;

@@ -26,10 +26,19 @@ inline Material withRange(Material m, const Sample& sample) {
 
 class LabInMemory {
  public:
+  // `confinement`: the rigid wall, or a membrane at the test's pressure `pressure`
   LabInMemory(const ProtocolConfig& config, const Material& m, const Sample& sample,
-              std::int64_t recordInterval = 20)
+              std::int64_t recordInterval = 20, const ConfinementConfig& confinement = {},
+              double pressure = 0)
       : protocol_(buildProtocol(config)), sim_(sample, withRange(m, sample), labTestSimulation()) {
-    sim_.setBodies(specimenBodies(sample, 0.0, m.platen_friction, 1), 1);
+    std::vector<Body> bodies = specimenBodies(sample, 0.0, m.platen_friction, 1);
+    if (confinement.membrane) {
+      SpecimenMembrane mem = specimenMembrane(sample, bodies, confinement, pressure, 1);
+      sim_.setBodies(std::move(bodies), 1);
+      sim_.attachMembrane(std::move(mem.membrane), mem.body, confinement.friction);
+    } else {
+      sim_.setBodies(std::move(bodies), 1);
+    }
     const double rMax = *std::max_element(sample.radius.begin(), sample.radius.end());
     settings_.recordInterval = recordInterval;
     settings_.interiorMargin = 2 * rMax;

@@ -1,0 +1,66 @@
+#pragma once
+// The membrane in the time loop (model/membrane_boundary.hpp, sim/simulation.cpp):
+//   - sphere-node contacts: the spheres' ContactLaw as a sphere-sphere contact (a = the
+//     sphere, b = the node of radius r), the membrane's friction, no rolling moment (a node
+//     takes no moment); each contact writes its own slot, the spheres gather theirs over the
+//     incidence after their other interactions, the nodes sum theirs in list order;
+//   - node forces: the membrane's links (laws/membrane_law.hpp), then the fluid pressure
+//     (boundary/membrane_pressure.hpp), then the contacts;
+//   - motion: leapfrog with Cundall damping (the material's), the end rings' nodes tied to
+//     their platens (each step their velocity is the platen's);
+//   - the membrane body: radius sqrt(V / (pi H)), normal force p 2 pi R H.
+// Node masses: a node's stiffness bound K_j (its links' k_e plus `membraneNodeContactBound`
+// contacts with the largest sphere) gives m_j = K_j (dt / membraneNodeStepRatio)^2, so that
+// dt is membraneNodeStepRatio sqrt(m_j / K_j), well under leapfrog's limit of 2: the
+// membrane never sets the time step. Everything runs in a fixed order: the same bits for any
+// thread count.
+#include <vector>
+
+#include "laws/contact_law.hpp"
+#include "laws/membrane_law.hpp"
+#include "model/body.hpp"
+#include "model/membrane_boundary.hpp"
+#include "model/particles.hpp"
+#include "sim/time_step.hpp"
+
+namespace demcrete {
+
+// how many spheres a node is taken to touch at once in its mass (a node of radius 0.3 d_min
+// on one side of a sheet touches at most four or five spheres of at least d_min) [-]
+inline constexpr double membraneNodeContactBound = 6;
+// dt over a node's sqrt(m / K) [-] (leapfrog is stable below 2)
+inline constexpr double membraneNodeStepRatio = 1;
+
+// the node state of a membrane around a specimen: nodes at rest at the membrane's reference
+// positions, masses for the time step dt, the ends tied to the two platens
+MembraneBoundary membraneBoundary(Membrane membrane, double friction, int body,
+                                  std::array<int, 2> platens, const ContactLaw& contactLaw,
+                                  double largestSphereRadius, double dt);
+
+void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw,
+                              const Particles& p, double dt);
+
+// adds each sphere's membrane contacts to its force and torque, in incidence order
+void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts);
+
+// the nodes' forces: links, pressure, contacts (in that order)
+void membraneNodeForces(MembraneBoundary& m);
+
+// the nodes over a step, after the bodies' velocities are set and before the bodies move
+void integrateMembrane(MembraneBoundary& m, const std::vector<Body>& bodies, double damping,
+                       double dt);
+
+// the membrane body's radius, normal force, force and stiffness from the nodes and the
+// pressure, after the bodies moved
+void updateMembraneBody(MembraneBoundary& m, std::vector<Body>& bodies, int loadingAxis);
+
+// the stiffness the spheres take from the nodes they touch (for the time step)
+SphereStiffness membraneSphereStiffness(const MembraneBoundary& m, const Particles& p,
+                                        const ContactLaw& contactLaw);
+
+// the smallest sqrt(m_j / K_j) of the nodes, K_j their links' and their touching contacts'
+// current stiffness [s]
+double membraneNodeCriticalStep(const MembraneBoundary& m, const Particles& p,
+                                const ContactLaw& contactLaw);
+
+}  // namespace demcrete
