@@ -40,9 +40,8 @@ toml::table specimenTable(const ConfinementConfig& c) {
   return t;
 }
 
-double defaultMembraneStiffness(double pressure, double radius) {
-  return membraneTensionShare / membraneDesignHoopStrain *
-         std::max(pressure, membraneReferencePressureMin) * radius;
+double defaultMembraneStiffness(double pressure, double spacing) {
+  return std::max(pressure, membraneReferencePressureMin) * spacing / membraneBridgingStrain;
 }
 
 SpecimenMembrane specimenMembrane(const Sample& sample, std::vector<Body>& bodies,
@@ -58,7 +57,7 @@ SpecimenMembrane specimenMembrane(const Sample& sample, std::vector<Body>& bodie
   const double dMin = 2.0 * *std::min_element(sample.radius.begin(), sample.radius.end());
   out.nodeSpacing = c.nodeSpacing.value_or(defaultNodeSpacingPerDiameter * dMin);
   const double radius = 0.5 * sample.shape.diameter;
-  const double stiffness = c.stiffness.value_or(defaultMembraneStiffness(pressure, radius));
+  const double stiffness = c.stiffness.value_or(defaultMembraneStiffness(pressure, out.nodeSpacing));
   const double lo = component(bodies[platens.lo].position, loadingAxis),
                hi = component(bodies[platens.hi].position, loadingAxis);
   Vec3 centre = 0.5 * (sample.box.lo + sample.box.hi);

@@ -24,11 +24,14 @@ namespace demcrete {
 
 // node spacing over the smallest sphere diameter by default [-]
 inline constexpr double defaultNodeSpacingPerDiameter = 0.6;
-// the default E_m t: the membrane's tension at a hoop strain `membraneDesignHoopStrain` adds
-// `membraneTensionShare` of p to the lateral stress: E_m t eps / R = share p, so
-// E_m t = (share / eps) p R, at half the design note's bound of 0.5 % at 10 %
-inline constexpr double membraneTensionShare = 0.0025;    // [-]
-inline constexpr double membraneDesignHoopStrain = 0.1;   // [-]
+// the default E_m t: stiff enough that a node's pressure load p s^2 (about) carried by its
+// links stretches them by no more than `membraneBridgingStrain`: E_m t = p s / strain. The
+// design note's softer bound (tension adding < 0.5 % of p at 10 % hoop strain: E_m t <
+// 0.05 p R) lets the nodes through the pores of the specimen's surface on the test samples
+// (measured: at 0.025 p R and 1 p s the tiny cylinder leaks and blows up at 10 MPa), so the
+// tension it adds, E_m t eps_theta / R = (s / R) (eps_theta / strain) p, is measured
+// instead (tests/protocol/membrane_run_test.cpp)
+inline constexpr double membraneBridgingStrain = 0.1;  // [-]
 // the pressure the default stiffness is taken at when the test names none [Pa]
 inline constexpr double membraneReferencePressureMin = 1e6;
 
@@ -47,9 +50,9 @@ ConfinementConfig readSpecimenTable(const toml::table* specimen);
 // given (their defaults follow from the sample and the test)
 toml::table specimenTable(const ConfinementConfig& c);
 
-// E_m t [N/m] for a membrane of `radius` [m] at the test's pressure [Pa] (at least
+// E_m t [N/m] for a membrane of node `spacing` [m] at the test's pressure [Pa] (at least
 // membraneReferencePressureMin)
-double defaultMembraneStiffness(double pressure, double radius);
+double defaultMembraneStiffness(double pressure, double spacing);
 
 // the membrane of a cylinder specimen and its body in `bodies`, in place of the radial wall
 struct SpecimenMembrane {

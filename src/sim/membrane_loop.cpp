@@ -101,11 +101,25 @@ void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts) {
   }
 }
 
-void membraneNodeForces(MembraneBoundary& m) {
+double midSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
+                        int loadingAxis) {
+  return std::sqrt(m.volume / (std::numbers::pi * specimenLength(bodies, loadingAxis)));
+}
+
+double innerSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
+                          int loadingAxis) {
+  return midSurfaceRadius(m, bodies, loadingAxis) - m.membrane.nodeRadius;
+}
+
+void membraneNodeForces(MembraneBoundary& m, const std::vector<Body>& bodies, int loadingAxis) {
   std::fill(m.force.begin(), m.force.end(), Vec3{});
   addMembraneLinkForces(m.membrane, MembraneLinkLaw::forSheet(m.membrane.stiffness), m.position,
                         m.force);
-  addPressureForces(m.membrane, m.position, m.pressure, m.force);
+  // the nodes' thickness: the pressure on the mid-surface, scaled so that the specimen's
+  // surface, a node radius inside it, takes p
+  const double scale =
+      innerSurfaceRadius(m, bodies, loadingAxis) / midSurfaceRadius(m, bodies, loadingAxis);
+  addPressureForces(m.membrane, m.position, m.pressure * scale, m.force);
   const MembraneContacts& list = m.contacts;
   for (std::size_t k = 0; k < list.size(); ++k) m.force[list.b[k]] += list.results.forceOnB[k];
 }
@@ -126,7 +140,7 @@ void updateMembraneBody(MembraneBoundary& m, std::vector<Body>& bodies, int load
   m.volume = enclosedVolume(m.membrane, m.position);
   Body& b = bodies[m.body];
   const double height = specimenLength(bodies, loadingAxis);
-  b.radius = std::sqrt(m.volume / (std::numbers::pi * height));
+  b.radius = innerSurfaceRadius(m, bodies, loadingAxis);
   b.normalForce = m.pressure * 2.0 * std::numbers::pi * b.radius * height;
   b.force = {};
   for (std::size_t k = 0; k < m.contacts.size(); ++k) b.force += m.contacts.results.forceOnB[k];

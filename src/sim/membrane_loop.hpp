@@ -8,7 +8,8 @@
 //     (boundary/membrane_pressure.hpp), then the contacts;
 //   - motion: leapfrog with Cundall damping (the material's), the end rings' nodes tied to
 //     their platens (each step their velocity is the platen's);
-//   - the membrane body: radius sqrt(V / (pi H)), normal force p 2 pi R H.
+//   - the membrane body: radius R = sqrt(V / (pi H)) - r (the inner surface), normal force
+//     p 2 pi R H, so that its stress is p.
 // Node masses: a node's stiffness bound K_j (its links' k_e plus `membraneNodeContactBound`
 // contacts with the largest sphere) gives m_j = K_j (dt / membraneNodeStepRatio)^2, so that
 // dt is membraneNodeStepRatio sqrt(m_j / K_j), well under leapfrog's limit of 2: the
@@ -43,8 +44,18 @@ void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw,
 // adds each sphere's membrane contacts to its force and torque, in incidence order
 void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts);
 
-// the nodes' forces: links, pressure, contacts (in that order)
-void membraneNodeForces(MembraneBoundary& m);
+// the radius of the cylinder of the membrane's enclosed volume V between the platens H
+// apart, sqrt(V / (pi H)): the nodes' mid-surface [m]
+double midSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
+                        int loadingAxis);
+// a node radius less: the surface the spheres touch, the specimen's equivalent radius [m]
+double innerSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
+                          int loadingAxis);
+
+// the nodes' forces: links, pressure, contacts (in that order); the pressure acts on the
+// mid-surface scaled by R_inner / R_mid, so that the specimen's surface takes p whatever
+// the nodes' thickness
+void membraneNodeForces(MembraneBoundary& m, const std::vector<Body>& bodies, int loadingAxis);
 
 // the nodes over a step, after the bodies' velocities are set and before the bodies move
 void integrateMembrane(MembraneBoundary& m, const std::vector<Body>& bodies, double damping,

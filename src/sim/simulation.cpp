@@ -151,7 +151,7 @@ void Simulation::step() {
   // the membrane: its pressure from its control, its nodes' forces
   if (membrane) {
     setMembranePressure();
-    membraneNodeForces(*membrane);
+    membraneNodeForces(*membrane, bodies, loadingAxis_);
   }
 
   // boundaries: the servo sets each driven body's velocity from its measured stress
