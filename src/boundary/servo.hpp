@@ -37,7 +37,7 @@ inline void updateServo(std::vector<Body>& bodies, const std::vector<BodyControl
                         const ServoSettings& s, double dt) {
   for (std::size_t n = 0; n < bodies.size(); ++n) {
     Body& body = bodies[n];
-    if (body.goal == BodyGoal::none) continue;  // it moves as prescribed
+    if (body.goal == BodyGoal::none) continue;        // it moves as prescribed
     if (body.shape == BodyShape::membrane) continue;  // its control sets the fluid pressure
     double inward = 0;
     switch (controls[n].mode) {

@@ -6,8 +6,8 @@
 // loop counts the nodes' displacement toward staleness: sim/simulation.cpp).
 #include <vector>
 
-#include "model/membrane_boundary.hpp"
 #include "detect/cell_grid.hpp"
+#include "model/membrane_boundary.hpp"
 #include "model/particles.hpp"
 
 namespace demcrete {

@@ -15,11 +15,13 @@ ConfinementConfig readSpecimenTable(const toml::table* specimen) {
   if (!specimen) return c;
   TableReader r(*specimen, "specimen");
   c.membrane = r.choice("confinement", "rigid", {"rigid", "membrane"}) == "membrane";
-  for (const char* key : {"node_spacing", "membrane_stiffness", "membrane_gap", "membrane_friction"})
+  for (const char* key :
+       {"node_spacing", "membrane_stiffness", "membrane_gap", "membrane_friction"})
     if (!c.membrane && r.has(key))
-      throw ConfigError(fmt::format("{}: given with specimen.confinement = \"rigid\"; allowed "
-                                    "with confinement = \"membrane\" only",
-                                    r.name(key)));
+      throw ConfigError(
+          fmt::format("{}: given with specimen.confinement = \"rigid\"; allowed "
+                      "with confinement = \"membrane\" only",
+                      r.name(key)));
   if (r.has("node_spacing"))
     c.nodeSpacing = r.quantity("node_spacing", Dimension::length, 0, positive());
   if (r.has("membrane_stiffness"))
@@ -32,9 +34,8 @@ ConfinementConfig readSpecimenTable(const toml::table* specimen) {
 
 toml::table specimenTable(const ConfinementConfig& c) {
   if (!c.membrane) return toml::table{{"confinement", "rigid"}};
-  toml::table t{{"confinement", "membrane"},
-                {"membrane_gap", c.gap},
-                {"membrane_friction", c.friction}};
+  toml::table t{
+      {"confinement", "membrane"}, {"membrane_gap", c.gap}, {"membrane_friction", c.friction}};
   if (c.nodeSpacing) t.insert("node_spacing", *c.nodeSpacing);
   if (c.stiffness) t.insert("membrane_stiffness", *c.stiffness);
   return t;
@@ -57,7 +58,8 @@ SpecimenMembrane specimenMembrane(const Sample& sample, std::vector<Body>& bodie
   const double dMin = 2.0 * *std::min_element(sample.radius.begin(), sample.radius.end());
   out.nodeSpacing = c.nodeSpacing.value_or(defaultNodeSpacingPerDiameter * dMin);
   const double radius = 0.5 * sample.shape.diameter;
-  const double stiffness = c.stiffness.value_or(defaultMembraneStiffness(pressure, out.nodeSpacing));
+  const double stiffness =
+      c.stiffness.value_or(defaultMembraneStiffness(pressure, out.nodeSpacing));
   const double lo = component(bodies[platens.lo].position, loadingAxis),
                hi = component(bodies[platens.hi].position, loadingAxis);
   Vec3 centre = 0.5 * (sample.box.lo + sample.box.hi);

@@ -36,7 +36,7 @@ inline constexpr double membraneBridgingStrain = 0.1;  // [-]
 inline constexpr double membraneReferencePressureMin = 1e6;
 
 struct ConfinementConfig {
-  bool membrane = false;             // "membrane"; false: "rigid"
+  bool membrane = false;              // "membrane"; false: "rigid"
   std::optional<double> nodeSpacing;  // [m]
   std::optional<double> stiffness;    // E_m t [N/m]
   double gap = 0;                     // [m]

@@ -66,8 +66,8 @@ MembraneBoundary membraneBoundary(Membrane membrane, double friction, int body,
   return m;
 }
 
-void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw,
-                              const Particles& p, double dt) {
+void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw, const Particles& p,
+                              double dt) {
   const ContactLaw law = nodeLaw(sphereLaw, m.friction);
   MembraneContacts& list = m.contacts;
   InteractionResults& out = list.results;
@@ -155,7 +155,8 @@ SphereStiffness membraneSphereStiffness(const MembraneBoundary& m, const Particl
   for (std::size_t c = 0; c < m.contacts.size(); ++c) {
     if (!touching(m, p, c)) continue;
     const Index i = m.contacts.a[c];
-    const PairConstants pc = pairConstants(contactLaw.stiffness, p.radius[i], m.membrane.nodeRadius);
+    const PairConstants pc =
+        pairConstants(contactLaw.stiffness, p.radius[i], m.membrane.nodeRadius);
     const double distance = norm(m.position[m.contacts.b[c]] - p.position[i]);
     const double arm = armOfA(distance, p.radius[i], m.membrane.nodeRadius);
     k.translation[i] += std::max(pc.kn, pc.ks);

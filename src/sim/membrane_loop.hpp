@@ -38,8 +38,8 @@ MembraneBoundary membraneBoundary(Membrane membrane, double friction, int body,
                                   std::array<int, 2> platens, const ContactLaw& contactLaw,
                                   double largestSphereRadius, double dt);
 
-void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw,
-                              const Particles& p, double dt);
+void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw, const Particles& p,
+                              double dt);
 
 // adds each sphere's membrane contacts to its force and torque, in incidence order
 void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts);

@@ -157,9 +157,9 @@ void readPairs(ByteReader& r, PairList<State>& list, std::size_t aLimit, std::si
 }  // namespace
 
 const std::vector<std::string>& Simulation::stateSections() {
-  static const std::vector<std::string> names = {
-      "time loop", "bodies", "particles", "links", "contacts", "body contacts", "detection",
-      "membrane"};
+  static const std::vector<std::string> names = {"time loop", "bodies",   "particles",
+                                                 "links",     "contacts", "body contacts",
+                                                 "detection", "membrane"};
   return names;
 }
 
@@ -365,7 +365,8 @@ void Simulation::readState(SectionReader& in) {
 
   ByteReader m = in.next("membrane");
   if (m.flag() != membrane.has_value())
-    m.fail(membrane ? "no membrane; this simulation has one" : "a membrane; this simulation has none");
+    m.fail(membrane ? "no membrane; this simulation has one"
+                    : "a membrane; this simulation has none");
   if (membrane) {
     MembraneBoundary& b = *membrane;
     const std::size_t nodes = m.count(4 * vec3Bytes + 8);

@@ -49,8 +49,8 @@ LateralReading lateralReading(const Simulation& sim) {
   const MembraneBoundary& m = *sim.membrane;
   const double h = specimenLength(sim.bodies, 1) /
                    double(m.size() / m.membrane.endRing[0].size() - 1);  // ring spacing
-  const double area = 2 * std::numbers::pi * sim.bodies[m.body].radius *
-                      (specimenLength(sim.bodies, 1) - h);
+  const double area =
+      2 * std::numbers::pi * sim.bodies[m.body].radius * (specimenLength(sim.bodies, 1) - h);
   LateralReading r;
   for (std::size_t k = 0; k < m.contacts.size(); ++k) {
     const Index j = m.contacts.b[k];
@@ -82,11 +82,11 @@ TEST(MembraneRuns, TheLateralStressIsThePressure) {
   }
   EXPECT_GT(log.rows.back().q, log.rows[dev.firstRow].q + 5e6);  // the deviator rose
   const LateralReading r = lateralReading(lab.sim());
-  std::printf("Love-Weber %.6g Pa, links %.6g Pa, p %.6g Pa: (LW - p) / p = %.4f, (LW + links "
-              "- p) / p = %.5f; lateral strain %.4f; dt %.4g s\n",
-              r.loveWeber, r.links, c.confinement, r.loveWeber / c.confinement - 1,
-              (r.loveWeber + r.links) / c.confinement - 1, log.rows.back().strain[1],
-              lab.sim().timeStep());
+  std::printf(
+      "Love-Weber %.6g Pa, links %.6g Pa, p %.6g Pa: (LW - p) / p = %.4f, (LW + links "
+      "- p) / p = %.5f; lateral strain %.4f; dt %.4g s\n",
+      r.loveWeber, r.links, c.confinement, r.loveWeber / c.confinement - 1,
+      (r.loveWeber + r.links) / c.confinement - 1, log.rows.back().strain[1], lab.sim().timeStep());
   // the nodes in equilibrium: the spheres take the pressure less the links' outward share
   EXPECT_NEAR(r.loveWeber, c.confinement, 0.01 * c.confinement + std::abs(r.links));
   EXPECT_NEAR(r.loveWeber + r.links, c.confinement, 0.01 * c.confinement);
@@ -101,7 +101,8 @@ double localMembraneRadius(const MembraneBoundary& m, const Vec3& x, double spac
     const Vec3& y = m.position[j];
     const double ry = radialDistance(y);
     const double along = std::abs(y.y - x.y);
-    const double angle = std::acos(std::clamp(dot(radialDirection(x), radialDirection(y)), -1.0, 1.0));
+    const double angle =
+        std::acos(std::clamp(dot(radialDirection(x), radialDirection(y)), -1.0, 1.0));
     if (along <= 2 * spacing && angle * std::max(rx, ry) <= 2 * spacing)
       outer = std::max(outer, ry);
   }
@@ -130,10 +131,11 @@ TEST(MembraneRuns, NoSphereCentreLeavesTheMembraneAtHighPressure) {
     }
   }
   const RunLog& log = lab.runner().log();
-  std::printf("200 MPa: %zu checks over %lld steps, axial strain %.4f, lateral %.4f, closest "
-              "centre %.3f R inside the membrane\n",
-              checks, (long long)lab.sim().steps(), log.rows.back().strain[0],
-              log.rows.back().strain[1], closest);
+  std::printf(
+      "200 MPa: %zu checks over %lld steps, axial strain %.4f, lateral %.4f, closest "
+      "centre %.3f R inside the membrane\n",
+      checks, (long long)lab.sim().steps(), log.rows.back().strain[0], log.rows.back().strain[1],
+      closest);
   EXPECT_EQ(log.stages.back().stoppedBy, "axial strain limit");
   EXPECT_GT(checks, 5u);
 }
@@ -148,10 +150,11 @@ TEST(MembraneRuns, TheMembraneCostsTheTimeStepNoMoreThanTenPerCent) {
   }
   const Simulation& sim = membrane.sim();
   const double nodeStep = membraneNodeCriticalStep(*sim.membrane, sim.particles, sim.contactLaw());
-  std::printf("dt: %.5g s with the membrane, %.5g s in the rigid wall (ratio %.4f); the nodes' "
-              "dt / sqrt(m / K) %.3f\n",
-              sim.timeStep(), rigid.sim().timeStep(), sim.timeStep() / rigid.sim().timeStep(),
-              sim.timeStep() / nodeStep);
+  std::printf(
+      "dt: %.5g s with the membrane, %.5g s in the rigid wall (ratio %.4f); the nodes' "
+      "dt / sqrt(m / K) %.3f\n",
+      sim.timeStep(), rigid.sim().timeStep(), sim.timeStep() / rigid.sim().timeStep(),
+      sim.timeStep() / nodeStep);
   EXPECT_GE(sim.timeStep(), 0.9 * rigid.sim().timeStep());
   // leapfrog is stable for dt < 2 sqrt(m / K): the nodes are, by their masses
   EXPECT_LT(sim.timeStep(), 2 * nodeStep);
@@ -222,19 +225,22 @@ TEST(MembraneRuns, SpecimenTableErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(configError([&] { read("node_spacing = \"2 mm\""); }).find("specimen.node_spacing"),
             std::string::npos);
-  EXPECT_NE(configError([&] { read("confinement = \"membrane\"\nmembrane_stiffness = -1"); })
-                .find("specimen.membrane_stiffness"),
+  EXPECT_NE(configError([&] {
+              read("confinement = \"membrane\"\nmembrane_stiffness = -1");
+            }).find("specimen.membrane_stiffness"),
             std::string::npos);
-  EXPECT_NE(configError([&] { read("confinement = \"membrane\"\nmembrane_gap = -1"); })
-                .find("specimen.membrane_gap"),
+  EXPECT_NE(configError([&] {
+              read("confinement = \"membrane\"\nmembrane_gap = -1");
+            }).find("specimen.membrane_gap"),
             std::string::npos);
   EXPECT_NE(configError([&] { read("confinement = \"membrane\"\nsleeve = 1"); }).find("sleeve"),
             std::string::npos);
   // a box specimen has no membrane
   const Sample& box = tinyPack();
   std::vector<Body> bodies = specimenBodies(box, 0, 0, 1);
-  EXPECT_NE(configError([&] { specimenMembrane(box, bodies, withMembrane(), 1e6, 1); })
-                .find("specimen.confinement"),
+  EXPECT_NE(configError([&] {
+              specimenMembrane(box, bodies, withMembrane(), 1e6, 1);
+            }).find("specimen.confinement"),
             std::string::npos);
 }
 
