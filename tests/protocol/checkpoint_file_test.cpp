@@ -54,7 +54,7 @@ TEST(CheckpointFile, WriteReadWriteGivesTheSameBytes) {
     EXPECT_EQ(b.hash(), a.hash()) << "step " << step;
   }
   const std::vector<Span> spans = sectionsOf(checkpointAt150());
-  ASSERT_EQ(spans.size(), 11u);
+  ASSERT_EQ(spans.size(), 12u);
   EXPECT_EQ(spans.front().name, "identity");
   EXPECT_EQ(spans.back().name, "outputs");
   EXPECT_EQ(spans.back().end, checkpointAt150().size());
