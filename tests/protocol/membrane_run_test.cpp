@@ -116,7 +116,7 @@ TEST(MembraneRuns, NoSphereCentreLeavesTheMembraneAtHighPressure) {
   const double spacing = m.membrane.edgeRestLength.front();
   lab.start();
   std::size_t checks = 0;
-  double closest = 1;  // the smallest (membrane radius - centre's) / sphere radius seen
+  double closest = INFINITY;  // the smallest (membrane radius - centre's) / sphere radius
   while (!lab.runner().done()) {
     lab.runner().advance();
     if (lab.sim().steps() % 500 != 0) continue;
@@ -132,12 +132,13 @@ TEST(MembraneRuns, NoSphereCentreLeavesTheMembraneAtHighPressure) {
   }
   const RunLog& log = lab.runner().log();
   std::printf(
-      "200 MPa: %zu checks over %lld steps, axial strain %.4f, lateral %.4f, closest "
+      "%.0f MPa: %zu checks over %lld steps, axial strain %.4f, lateral %.4f, closest "
       "centre %.3f R inside the membrane\n",
-      checks, (long long)lab.sim().steps(), log.rows.back().strain[0], log.rows.back().strain[1],
-      closest);
+      c.confinement / 1e6, checks, (long long)lab.sim().steps(), log.rows.back().strain[0],
+      log.rows.back().strain[1], closest);
   EXPECT_EQ(log.stages.back().stoppedBy, "axial strain limit");
   EXPECT_GT(checks, 5u);
+  EXPECT_GT(closest, 0.0);
 }
 
 TEST(MembraneRuns, TheMembraneCostsTheTimeStepNoMoreThanTenPerCent) {
