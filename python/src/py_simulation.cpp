@@ -304,7 +304,7 @@ py::dict PySimulation::measure() {
 py::list PySimulation::bodies() {
   const Simulation& s = sim();
   auto list3 = [](const Vec3& v) { return py::make_tuple(v.x, v.y, v.z); };
-  const char* shapes[bodyShapeCount] = {"plane", "cylinder", "sphere", "mesh"};
+  const char* shapes[bodyShapeCount] = {"plane", "cylinder", "sphere", "mesh", "membrane"};
   py::list list;
   for (std::size_t n = 0; n < s.bodies.size(); ++n) {
     const Body& b = s.bodies[n];

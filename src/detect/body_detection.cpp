@@ -49,7 +49,7 @@ void rebuildBodyContacts(const Particles& particles, const std::vector<Body>& bo
   for (Index i = 0; i < particles.size(); ++i)
     for (Index k = 0; k < bodies.size(); ++k) {
       const Body& body = bodies[k];
-      if (!body.active) continue;
+      if (!body.active || body.shape == BodyShape::membrane) continue;  // its nodes touch
       if (body.shape == BodyShape::mesh) {
         // every feature of the sphere's candidate triangles
         triangles.clear();

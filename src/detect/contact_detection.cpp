@@ -11,16 +11,18 @@
 namespace demcrete {
 
 double bodyMoved(const Body& b, const BodyPose& pose) {
+  if (b.shape == BodyShape::membrane) return 0;  // its nodes count instead
   const double moved = norm(b.position - pose.position) + std::abs(b.radius - pose.radius) +
                        norm(b.normal - pose.normal) * pose.reach;
   if (b.shape != BodyShape::mesh) return moved;
   return moved + chordOfTurn(pose.orientation, b.orientation) * pose.reach;
 }
 
-bool ContactDetection::stale(const Particles& particles, const std::vector<Body>& bodies) const {
+bool ContactDetection::stale(const Particles& particles, const std::vector<Body>& bodies,
+                             double othersMoved) const {
   if (positionAtBuild_.size() != particles.size()) return true;
   if (bodyPoseAtBuild_.size() != bodies.size()) return true;
-  double bodiesMoved = 0;
+  double bodiesMoved = othersMoved;
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     if (bodies[k].active && !bodyPoseAtBuild_[k].active) return true;
     bodiesMoved = std::max(bodiesMoved, bodyMoved(bodies[k], bodyPoseAtBuild_[k]));

@@ -23,8 +23,10 @@ enum class BodyShape : std::uint8_t {
   sphere,    // `position` its centre, `radius`; the spheres outside it
   mesh,      // `position` and `orientation` its frame, `mesh` its triangles (the simulation's
              // meshes[mesh], in that frame: detect/body_mesh.hpp)
+  membrane,  // a membrane (model/membrane_boundary.hpp) seen as a cylinder: `position` on
+             // its axis, `normal` the axis, `radius` the equivalent one; no body contacts
 };
-constexpr int bodyShapeCount = 4;
+constexpr int bodyShapeCount = 5;
 
 // which goal of a loading path drives a body (model/stage.hpp): the goal of a coordinate
 // axis (a plane normal to it), the lateral goal as a radial servo (a cylinder wall around
@@ -81,7 +83,8 @@ inline Vec3 anyPerpendicular(const Vec3& n) {
 }
 inline Radial radialAt(const Body& b, const Vec3& x) {
   Vec3 r = x - b.position;
-  if (b.shape == BodyShape::cylinder) r = tangentialPart(r, b.normal);
+  if (b.shape == BodyShape::cylinder || b.shape == BodyShape::membrane)
+    r = tangentialPart(r, b.normal);
   const double rho = norm(r);
   // on the axis (or at the centre) every radial direction is as good as another
   if (!(rho > 0)) return {anyPerpendicular(b.normal), 0.0};
@@ -91,7 +94,8 @@ inline Radial radialAt(const Body& b, const Vec3& x) {
 inline BodySurface surfaceOf(const Body& b, const Vec3& x) {
   switch (b.shape) {
     case BodyShape::plane: return {dot(b.position - x, b.normal), b.normal};
-    case BodyShape::cylinder: {
+    case BodyShape::cylinder:
+    case BodyShape::membrane: {
       const Radial r = radialAt(b, x);
       if (b.inside) return {b.radius - r.rho, r.direction};
       return {r.rho - b.radius, -r.direction};

@@ -44,7 +44,8 @@ std::vector<double> stepsOf(const Particles& p, const Stiffness& k) {
 std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
                                       const Contacts& contacts, const LinkLaw& linkLaw,
                                       const ContactLaw& contactLaw,
-                                      const BodyContacts& bodyContacts) {
+                                      const BodyContacts& bodyContacts,
+                                      const SphereStiffness* extra) {
   Stiffness k{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
   addStiffness(
       links, p, linkLaw.stiffness,
@@ -67,6 +68,11 @@ std::vector<double> criticalTimeSteps(const Particles& p, const Links& links,
     k.translation[i] += pc.kn;
     k.rotation[i] += pc.ks * p.radius[i] * p.radius[i];
   }
+  if (extra)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      k.translation[i] += extra->translation[i];
+      k.rotation[i] += extra->rotation[i];
+    }
   return stepsOf(p, k);
 }
 
