@@ -64,9 +64,10 @@ PlateReading readPlates(const Simulation& sim, const MacroReference& ref) {
     r.strain[d] = (ref.length0[d] - specimenLength(bodies, axis)) / ref.length0[d];
     // the mean of the two planes', or the wall's
     const PlanePair pair = planePair(bodies, axis);
+    const int wall = radialWall(bodies);
     r.stress[d] = pair.complete()
                       ? 0.5 * (bodyStress(bodies, pair.lo) + bodyStress(bodies, pair.hi))
-                      : bodyStress(bodies, radialWall(bodies));
+                      : (wall >= 0 ? bodyStress(bodies, wall) : 0.0);
   }
   r.p = (r.stress[0] + r.stress[1] + r.stress[2]) / 3.0;
   r.q = r.stress[0] - 0.5 * (r.stress[1] + r.stress[2]);

@@ -336,6 +336,10 @@ void Simulation::readState(SectionReader& in) {
                       n, int(b.shape), int(b.goal), int(bodies[n].shape), int(bodies[n].goal)));
     for (Vec3* v : {&b.position, &b.normal, &b.velocity, &b.angularVelocity, &b.force, &b.torque})
       *v = w.vec3();
+    // a plane keeps its side of the specimen (the geometry tells its pair by it)
+    if (b.shape == BodyShape::plane && b.goal != BodyGoal::none && b.goal != BodyGoal::radial &&
+        !((component(b.normal, int(b.goal)) < 0) == (component(bodies[n].normal, int(b.goal)) < 0)))
+      w.fail(fmt::format("body {}: its normal points to the other side of the specimen", n));
     b.radius = w.f64();
     b.length = w.f64();
     b.radialVelocity = w.f64();

@@ -20,7 +20,11 @@ if(DEMCRETE_FUZZ)
     detect/cell_grid detect/contact_detection detect/incidence detect/body_detection
     detect/link_detection detect/spatial_order detect/mesh_topology laws/material_laws
     protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots
-    protocol/runner protocol/runner_state protocol/stage_run protocol/run_checkpoint)
+    protocol/runner protocol/runner_state protocol/stage_run protocol/run_checkpoint
+    protocol/splitting setup/body_config setup/confinement_config setup/membrane_mesh
+    sim/membrane_loop detect/membrane_detection boundary/membrane_pressure detect/body_mesh
+    detect/mesh_contact detect/mesh_grid record/body_polydata record/mesh_polydata
+    record/compacity_profile launch/installed_files)
   list(TRANSFORM fuzz_sources PREPEND ${CMAKE_SOURCE_DIR}/src/)
   list(TRANSFORM fuzz_sources APPEND .cpp)
   add_library(demcrete_fuzz_lib STATIC ${fuzz_sources})
