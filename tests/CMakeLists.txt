@@ -46,6 +46,7 @@ demcrete_test(membrane_tests unit
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
   unit/boundary/axis_control_test.cpp
+  unit/boundary/servo_test.cpp
   unit/setup/config_test.cpp
   unit/setup/run_config_test.cpp
   unit/setup/body_config_test.cpp

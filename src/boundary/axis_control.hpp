@@ -7,7 +7,7 @@
 // touch no sphere); a strain rate R: each moves inward at 0.5 R factor length0, so that the
 // pair closes (the wall's diameter shrinks) at R times the reference size; a servo goal
 // (stress, hold, ratio): a stress servo on each aiming at `servoTarget`, the stress it aims
-// at now.
+// at now, moving at `servoRate` [Pa/s] (fed forward by the servo).
 #include <vector>
 
 #include "boundary/servo.hpp"
@@ -25,7 +25,7 @@ inline bool drivenAlong(const Body& b, int axis, int loadingAxis) {
 // `factor` the rate factor of the quasi-static control (1: none)
 inline void controlAxis(std::vector<Body>& bodies, std::vector<BodyControl>& controls,
                         const AxisGoal& goal, double servoTarget, int axis, int loadingAxis,
-                        double length0, double factor) {
+                        double length0, double factor, double servoRate = 0) {
   using Drive = AxisGoal::Drive;
   for (std::size_t n = 0; n < bodies.size(); ++n) {
     if (!drivenAlong(bodies[n], axis, loadingAxis)) continue;
@@ -39,7 +39,7 @@ inline void controlAxis(std::vector<Body>& bodies, std::vector<BodyControl>& con
         break;
       case Drive::stress:
       case Drive::hold:
-      case Drive::ratio: c = {BodyControl::Mode::stress, servoTarget}; break;
+      case Drive::ratio: c = {BodyControl::Mode::stress, servoTarget, servoRate}; break;
     }
   }
 }

@@ -3,7 +3,10 @@
 // its radius (a cylinder wall), from a prescribed speed or from a stress target. A stress
 // servo moves the body by the displacement that would remove a fraction `gain` of the
 // force error against the stiffness it pushes on (the summed Kn of its touching spheres),
-// as PFC's and YADE's servos do, within +- `maxSpeed`. Stress = normal force / current
+// as PFC's and YADE's servos do, within +- `maxSpeed`. A target that moves (a ratio to the
+// axial stress) is fed forward: the body also moves by the target's change over the step
+// against the same stiffness, so that it follows the target instead of trailing it by the
+// change of gain^-1 steps (docs/PROTOCOLS.md, "Servo"). Stress = normal force / current
 // area, the area from the other bodies' positions (boundary/specimen_geometry.hpp).
 #include <algorithm>
 #include <vector>
@@ -17,6 +20,7 @@ struct BodyControl {
   enum class Mode { fixed, velocity, stress };
   Mode mode = Mode::fixed;
   double target = 0;  // speed toward the spheres [m/s] or compressive stress [Pa]
+  double rate = 0;    // how fast a stress target moves [Pa/s], fed forward (0: it holds)
 };
 
 struct ServoSettings {
@@ -51,6 +55,9 @@ inline void updateServo(std::vector<Body>& bodies, const std::vector<BodyControl
           inward = s.gain * forceError / (body.stiffness * dt);
         else
           inward = forceError > 0 ? s.maxSpeed : (forceError < 0 ? -s.maxSpeed : 0.0);
+        // a held target adds nothing, so that its bits are those of the plain servo
+        if (controls[n].rate != 0 && body.stiffness > 0)
+          inward += controls[n].rate * area / body.stiffness;
         inward = std::clamp(inward, -s.maxSpeed, s.maxSpeed);
         break;
       }

@@ -29,8 +29,9 @@
 namespace demcrete {
 
 // 2: the plates became bodies (a "bodies" and a "body contacts" section, the rows' body
-// readings)
-inline constexpr std::uint32_t checkpointVersion = 2;
+// readings); 3: a stage keeps the axial stress before its last reading (the servo's feed
+// forward of a ratio)
+inline constexpr std::uint32_t checkpointVersion = 3;
 inline constexpr std::string_view checkpointMagic = "DMCRTCKP";
 
 // what a checkpoint belongs to: 64-bit FNV-1a hashes

@@ -54,9 +54,9 @@ bool Ramp::reached(double measured, double tolerance) const {
 }
 
 void controlBodies(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
-                   double length0, double factor) {
+                   double length0, double factor, double servoRate) {
   controlAxis(sim.bodies, sim.bodyControls, goal, servoTarget, axis, sim.loadingAxis(), length0,
-              factor);
+              factor, servoRate);
 }
 
 StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep,
@@ -64,6 +64,7 @@ StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t f
     : stage_(stage),
       start_(start),
       last_(start),
+      previousAxial_(start.stress[0]),
       firstStep_(firstStep),
       speedRamp_(speedRamp),
       shared_(stage.lateralShared && stage.lateral[0].drive != Drive::hold) {
@@ -94,14 +95,18 @@ void StageRun::control(Simulation& sim, const MacroReference& ref, double factor
   const double speed = speedRamp_ > 0 ? std::min(1.0, elapsed / speedRamp_) : 1.0;
   for (int d = 0; d < 3; ++d) {
     const AxisGoal& g = goal(d);
-    // a ratio follows the axial stress measured at the last step
-    const double target = g.drive == Drive::ratio ? g.ratio * last_.stress[0] : ramp(d).target;
+    // a ratio follows the axial stress measured at the last step, and moves as it moved
+    // over that step
+    const bool ratio = g.drive == Drive::ratio;
+    const double target = ratio ? g.ratio * last_.stress[0] : ramp(d).target;
+    const double rate = ratio ? g.ratio * (last_.stress[0] - previousAxial_) / dt : 0.0;
     controlBodies(sim, g, target, ref.axes[d], ref.length0[d],
-                  g.drive == Drive::strainRate ? factor * speed : factor);
+                  g.drive == Drive::strainRate ? factor * speed : factor, rate);
   }
 }
 
 std::string StageRun::stop(const PlateReading& now, std::int64_t step, double tolerance) {
+  previousAxial_ = last_.stress[0];
   last_ = now;
   const StopTest& t = stage_.stop;
   // the load from the stage's start; its peak counts once the stage has strained past the
@@ -155,6 +160,7 @@ double StageRun::fraction(const PlateReading& now, std::int64_t step) const {
 void StageRun::write(ByteWriter& out) const {
   writeReading(out, start_);
   writeReading(out, last_);
+  out.f64(previousAxial_);
   out.i64(firstStep_);
   for (const Ramp& r : ramps_) {
     out.f64(r.target);
@@ -170,6 +176,7 @@ void StageRun::write(ByteWriter& out) const {
 void StageRun::read(ByteReader& in) {
   start_ = readReading(in);
   last_ = readReading(in);
+  previousAxial_ = in.f64();
   firstStep_ = in.i64();
   for (Ramp& r : ramps_) {
     r.target = in.f64();

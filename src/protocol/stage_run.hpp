@@ -29,7 +29,7 @@ struct Ramp {
 // the controls of the bodies driven along `axis` (boundary/axis_control.hpp); `servoTarget`
 // is the stress a servo goal aims at now
 void controlBodies(Simulation& sim, const AxisGoal& goal, double servoTarget, int axis,
-                   double length0, double factor);
+                   double length0, double factor, double servoRate = 0);
 
 // a plate reading in a checkpoint
 void writeReading(ByteWriter& out, const PlateReading& r);
@@ -63,6 +63,7 @@ class StageRun {
  private:
   const Stage& stage_;
   PlateReading start_, last_;
+  double previousAxial_;  // the axial stress of the reading before last_ (a ratio's rate)
   std::int64_t firstStep_;
   double speedRamp_;
   // one ramp for the four lateral plates (a shared goal that is not a hold: a held stress

@@ -133,6 +133,14 @@ inline ProtocolConfig rampedCompressionTest() {
       "[protocol]\ntype = \"uniaxial-compression\"\nstrain_rate = \"4 1/s\"\n"
       "axial_strain_limit = 0.0015\nspeed_ramp_transits = 40\n");
 }
+// a proportional path from zero: the servo feeds the ratio's target forward from the axial
+// stress of the two last readings, which a checkpoint must keep
+inline ProtocolConfig proportionalTest() {
+  return protocolFromToml(
+      "[protocol]\ntype = \"path\"\n[[protocol.stage]]\nname = \"proportional\"\n"
+      "axial = { strain_rate = \"8 1/s\" }\nlateral = { ratio = 0.5 }\n"
+      "until = { axial_strain = 0.002 }\n");
+}
 inline ProtocolConfig compactionTest() {
   return protocolFromToml(
       "[protocol]\ntype = \"hydrostatic\"\np_max = \"150 MPa\"\npressure_rate = \"400 "

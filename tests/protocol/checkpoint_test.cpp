@@ -135,6 +135,12 @@ TEST(SplitRuns, ServoTriaxialWithTheRateControlNextToTheStageChange) {
   expectSplitsAround(whole, triaxialTest(), Material{}, whole.stageChanges);
 }
 
+TEST(SplitRuns, ProportionalPathWithItsFedForwardTarget) {
+  const Whole whole = runWhole(proportionalTest(), Material{});
+  std::printf("proportional: %lld steps\n", (long long)whole.steps);
+  expectSameAsWhole(whole, proportionalTest(), Material{}, {1, 2, whole.steps / 2});
+}
+
 TEST(SplitRuns, TensionNextToTheFirstBreakAndEachTimeStepReduction) {
   const Whole whole = runWhole(tensionTest(), Material{});
   std::printf("tension: %lld steps, first break at %lld, %zu time-step reductions\n",

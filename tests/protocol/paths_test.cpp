@@ -101,6 +101,40 @@ until = { stress_reached = true }
   EXPECT_LT(worst, 0.01);
 }
 
+// a proportional path from zero stress, the axial at a strain rate: the plain servo trails
+// the moving target by about gain^-1 steps of its change (on this sample, to 0.5 %: 0.65 %
+// off k after 5 % of the stage; on the quick sample, to 1 %: 1.03 %); fed forward, it
+// trails by less than half that (0.28 %; 0.45 % on the quick sample)
+double worstRatioErrorAfter(const LabRun& run, std::size_t stage, double k, double from) {
+  const StageLog& s = run.log.stages.at(stage);
+  const double e0 = run.log.rows[s.firstRow].strain[0];
+  const double strain = lastRow(run.log, stage).strain[0] - e0;
+  double worst = 0;
+  for (std::size_t r = s.firstRow; r < s.firstRow + s.rows; ++r) {
+    const MacroState& m = run.log.rows[r];
+    if (m.strain[0] - e0 < from * strain) continue;
+    for (int d : {1, 2}) worst = std::max(worst, std::abs(m.stress[d] / (k * m.stress[0]) - 1));
+  }
+  return worst;
+}
+
+TEST(Paths, AProportionalPathFromZeroTracksItsRatioFromTheFirstSteps) {
+  const double k = 0.5;
+  const ProtocolConfig c = pathOf(R"(
+[[protocol.stage]]
+name = "proportional"
+axial = { strain_rate = "1 1/s" }
+lateral = { ratio = 0.5 }
+until = { axial_strain = 0.005 }
+)");
+  const LabRun run = runLab(c, Material{});
+  ASSERT_EQ(run.log.stages.size(), 1u);
+  const double worst = worstRatioErrorAfter(run, 0, k, 0.05);
+  std::printf("proportional from zero: sigma3/sigma1 off k by at most %.2e after 5 %%\n", worst);
+  EXPECT_GT(lastRow(run.log, 0).stress[0], 1e6);
+  EXPECT_LT(worst, 0.004);
+}
+
 TEST(Paths, ExtensionHoldsTheLateralStressWhileTheAxialFallsBelowIt) {
   const ProtocolConfig c = pathOf(R"(
 [[protocol.stage]]
