@@ -51,7 +51,8 @@ TEST(Servo, AMovingTargetAddsItsChangeOverTheStepAgainstTheStiffness) {
   updateServo(moving.bodies, moving.controls, moving.settings, moving.dt);
   const double extra = -moving.bodies[xHi].velocity.x - (-held.bodies[xHi].velocity.x);
   // over one step, the body moves by the target's change (rate dt) times area / stiffness
-  EXPECT_NEAR(extra * moving.dt, rate * moving.dt * area / 4e10, 1e-12 * rate * moving.dt * area / 4e10);
+  EXPECT_NEAR(extra * moving.dt, rate * moving.dt * area / 4e10,
+              1e-12 * rate * moving.dt * area / 4e10);
   EXPECT_GT(extra, 0.0);
 }
 
