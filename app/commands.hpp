@@ -2,6 +2,7 @@
 // The subcommands of demcrete, one function each: they translate the arguments into a
 // library call (src/), print what it gives and return the exit status.
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -34,6 +35,7 @@ int plotCommand(const std::string& dir);
 struct FolderArgs {
   std::string config, out;
   int jobs = 0;
+  std::vector<std::string> only;  // campaign: the tests to run (empty: all)
   toml::table launcher;
 };
 CLI::App* addFolderCommand(CLI::App& app, FolderArgs& args, const char* name,

@@ -60,6 +60,7 @@ int campaignCommand(const FolderArgs& a) {
   if (!a.out.empty()) options.out = a.out;
   options.jobs = a.jobs;
   options.launcher = a.launcher;
+  options.only = a.only;
   const CampaignOutcome outcome = runCampaign(a.config, options);
   fmt::print("{}\n", outcome.report.string());
   if (outcome.failed == 0) return 0;

@@ -65,9 +65,12 @@ int main(int argc, char** argv) {
   demcrete::FolderArgs campaign, calibrate, targets;
   CLI::App* campaignApp = demcrete::addFolderCommand(
       app, campaign, "campaign",
-      "run a list of lab tests from one sample in parallel; write report.html",
+      "run a list of lab tests in parallel, on one sample or each on its own; write report.html",
       "campaign (TOML: the tables of run, [[test]]s)", "output folder (default out/campaign)",
       "tests at a time (default: one per core)");
+  campaignApp->add_option("--only", campaign.only,
+                          "run only these tests (names, comma-separated); the report shows them")
+      ->delimiter(',');
   CLI::App* calibrateApp = demcrete::addFolderCommand(
       app, calibrate, "calibrate",
       "fit the local parameters to lab targets, stage by stage; write calibrated.toml",

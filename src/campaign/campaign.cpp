@@ -43,7 +43,40 @@ struct CampaignTest {
   int status = -1;            // exit status of its run
   double wall = 0;            // [s]
   std::string job, jobState;  // its Slurm job and that job's last state ("" locally)
+  std::size_t sample = 0;     // which of the campaign's samples it runs on
 };
+
+// where a sample comes from: packed and saved as `file`, or read from `file`
+struct CampaignSample {
+  std::string key;  // the same key, the same sample: a [pack] table's text, or the file
+  std::optional<PackConfig> pack;
+  fs::path file;
+  toml::table entry;  // the [sample] table of the runs' configs
+};
+
+CampaignSample campaignSampleOf(const toml::table* pack, const toml::table* sampleTable,
+                                const fs::path& configDir, const std::string& where) {
+  CampaignSample s;
+  if (pack) {
+    s.pack = readPackTable(pack);
+    std::ostringstream text;
+    text << *pack;
+    s.key = "pack\n" + text.str();
+    s.entry = toml::table{{"mean_links", s.pack->mean_links}};
+    return s;
+  }
+  s.entry = *sampleTable;
+  const auto* f = sampleTable->get("file");
+  if (!f || !f->is_string())
+    throw ConfigError(fmt::format(
+        "{}sample.file is missing; allowed: the path of a demcrete sample file", where));
+  s.file = f->as_string()->get();
+  if (s.file.is_relative()) s.file = configDir / s.file;
+  s.file = fs::absolute(s.file);
+  s.entry.insert_or_assign("file", s.file.string());
+  s.key = "file\n" + s.file.string();
+  return s;
+}
 
 bool validName(const std::string& n) {
   return !n.empty() && std::all_of(n.begin(), n.end(), [](char c) {
@@ -93,6 +126,7 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
   const toml::table material = expandMaterialTable(top.subtable("material"), configDir);
   const toml::table* simulation = top.subtable("simulation");
   const toml::table* output = top.subtable("output");
+  const toml::table* specimen = top.subtable("specimen");
   const toml::array* tests = top.array("test");
   LauncherSettings launcher = readLauncherTable(top.subtable("launcher"), options.launcher);
   launcher.slurm.jobName = "demcrete-campaign";
@@ -109,6 +143,18 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
   std::vector<CampaignTest> list;
   std::vector<toml::table> configs;
   std::set<std::string> names;
+  // the samples: the campaign's, and those of the tests with a [test.pack] or [test.sample]
+  // of their own (each distinct one once)
+  std::vector<CampaignSample> sources;
+  auto sourceOf = [&](CampaignSample s) {
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      if (sources[k].key == s.key) return k;
+    sources.push_back(std::move(s));
+    return sources.size() - 1;
+  };
+  std::optional<std::size_t> campaignSample;
+  if (pack || sampleTable)
+    campaignSample = sourceOf(campaignSampleOf(pack, sampleTable, configDir, ""));
   for (std::size_t i = 0; i < tests->size(); ++i) {
     const toml::table* t = tests->get(i)->as_table();
     if (!t) throw ConfigError(fmt::format("test[{}]: allowed: a table", i));
@@ -120,6 +166,8 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
           fmt::format("test[{}].name = \"{}\": allowed: a unique name of letters, digits, _ and -",
                       i, test.name));
     names.insert(test.name);
+    const bool chosen = options.only.empty() || std::find(options.only.begin(), options.only.end(),
+                                                          test.name) != options.only.end();
     if (r.has("reference")) {
       test.reference = configDir / r.text("reference", "");
       if (!fs::exists(test.reference))
@@ -156,42 +204,56 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
           fmt::format("test[{}].protocol is missing; allowed: a [test.protocol] table as the "
                       "[protocol] of demcrete run, or protocol_from = \"a run config\"",
                       i));
+    // a test's own sample, material or specimen replaces the campaign's
+    const toml::table* ownPack = r.subtable("pack");
+    const toml::table* ownSample = r.subtable("sample");
+    const toml::table* ownMaterial = r.subtable("material");
+    const toml::table* ownSpecimen = r.subtable("specimen");
     r.finish();
+    if (!chosen) continue;  // left out by `only`: read, not run
+    const std::string where = fmt::format("test[{}].", i);
+    if (ownPack && ownSample)
+      throw ConfigError(
+          fmt::format("{}pack and {}sample given together; allowed: one of the two", where, where));
+    if (ownPack || ownSample)
+      test.sample = sourceOf(campaignSampleOf(ownPack, ownSample, configDir, where));
+    else if (campaignSample)
+      test.sample = *campaignSample;
+    else
+      throw ConfigError(fmt::format(
+          "{}sample is missing; allowed: a [sample] table with file or a [pack] table, for the "
+          "campaign or for the test",
+          where));
     test.folder = dir / test.name;
     toml::table config;
-    config.insert("material", material);
+    config.insert("material", ownMaterial ? expandMaterialTable(ownMaterial, configDir) : material);
     config.insert("protocol", *protocol);
     if (simulation) config.insert("simulation", *simulation);
     if (output) config.insert("output", *output);
+    if (ownSpecimen || specimen) config.insert("specimen", ownSpecimen ? *ownSpecimen : *specimen);
     configs.push_back(config);
     list.push_back(test);
   }
+  for (const std::string& n : options.only)
+    if (!names.contains(n))
+      throw ConfigError(
+          fmt::format("campaign --only: no test \"{}\"; allowed: the names of its "
+                      "[[test]] tables",
+                      n));
 
-  // where the sample will be: generated and saved, or the file given
-  toml::table sampleEntry;
-  std::optional<PackConfig> packConfig;
-  fs::path sampleFile;
-  if (pack) {
-    packConfig = readPackTable(pack);
-    sampleFile = fs::absolute(dir / "sample.sample");
-    sampleEntry =
-        toml::table{{"file", sampleFile.string()}, {"mean_links", packConfig->mean_links}};
-  } else if (sampleTable) {
-    sampleEntry = *sampleTable;
-    const auto* f = sampleTable->get("file");
-    if (!f || !f->is_string())
-      throw ConfigError("sample.file is missing; allowed: the path of a demcrete sample file");
-    sampleFile = f->as_string()->get();
-    if (sampleFile.is_relative()) sampleFile = configDir / sampleFile;
-    sampleFile = fs::absolute(sampleFile);
-    sampleEntry.insert_or_assign("file", sampleFile.string());
-  } else {
-    throw ConfigError("sample is missing; allowed: a [sample] table with file, or a [pack] table");
+  // where each sample will be: packed and saved (the campaign's as sample.sample, a test's
+  // own as sample_K.sample), or the file given
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    CampaignSample& src = sources[k];
+    if (!src.pack) continue;
+    src.file = fs::absolute(dir / (campaignSample == k ? std::string("sample.sample")
+                                                       : fmt::format("sample_{}.sample", k)));
+    src.entry.insert_or_assign("file", src.file.string());
   }
   // every test's config, checked as `run` will read it, before anything is made or run
   std::vector<RunConfig> runConfigs;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    configs[i].insert("sample", sampleEntry);
+    configs[i].insert("sample", sources[list[i].sample].entry);
     std::ostringstream text;
     text << "# written by demcrete campaign " << source << "\n" << configs[i] << "\n";
     writeFileAtomically(list[i].folder / "config.toml", text.str());
@@ -201,11 +263,24 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
       throw ConfigError(fmt::format("test[{}] \"{}\": {}", i, list[i].name, e.what()));
     }
   }
-  // the sample, once, and its report for the campaign's report (figs. 9-10)
-  const Sample sample = packConfig ? generatePacking(packConfig->settings) : readSample(sampleFile);
-  if (packConfig) writeSample(sampleFile, sample);
-  const double meanLinks = sampleEntry["mean_links"].value_or(defaultMeanLinks);
-  writeFileAtomically(dir / "sample.json", toJson(measureSample(sample, meanLinks)).dump(2) + "\n");
+  // each sample, once, and the report of the campaign's (or the first test's) for the
+  // campaign's report (figs. 9-10)
+  std::vector<Sample> samples(sources.size());
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const CampaignSample& src = sources[k];
+    if (std::none_of(list.begin(), list.end(),
+                     [k](const CampaignTest& t) { return t.sample == k; }))
+      continue;  // no test chosen runs on it
+    samples[k] = src.pack ? generatePacking(src.pack->settings) : readSample(src.file);
+    if (src.pack) writeSample(src.file, samples[k]);
+  }
+  if (list.empty()) throw ConfigError("campaign --only: no test chosen");
+  const std::size_t shown = campaignSample && !samples[*campaignSample].radius.empty()
+                                ? *campaignSample
+                                : list.front().sample;
+  const double meanLinks = sources[shown].entry["mean_links"].value_or(defaultMeanLinks);
+  writeFileAtomically(dir / "sample.json",
+                      toJson(measureSample(samples[shown], meanLinks)).dump(2) + "\n");
 
   // the runs: independent processes or Slurm jobs, a thread each unless there are fewer tests
   // than cores (through Slurm: each run's own CPUs)
@@ -238,7 +313,7 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
     if (!fs::exists(checkpointFile(folder)) && !fs::exists(previousOf(checkpointFile(folder))))
       continue;
     const CheckpointInfo info =
-        inspectCheckpoint(folder, labTestIdentity(runConfigs[i], sample, build));
+        inspectCheckpoint(folder, labTestIdentity(runConfigs[i], samples[list[i].sample], build));
     if (info.usable) {
       runs[i].args.push_back("--resume");
       options.log(fmt::format("campaign: {} resumes from its checkpoint at step {}", list[i].name,
@@ -290,7 +365,8 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
     // starts again: the same bits)
     if ((fs::exists(checkpointFile(folder), e) ||
          fs::exists(previousOf(checkpointFile(folder)), e)) &&
-        inspectCheckpoint(folder, labTestIdentity(runConfigs[i], sample, build)).usable)
+        inspectCheckpoint(folder, labTestIdentity(runConfigs[i], samples[list[i].sample], build))
+            .usable)
       args.push_back("--resume");
     return args;
   };
@@ -304,7 +380,7 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
   // what the report reads
   nlohmann::ordered_json j;
   j["campaign"] = source;
-  j["sample"] = sampleEntry["file"].value_or(std::string());
+  j["sample"] = sources[shown].file.string();
   if (const toml::table* m = root["material"].as_table(); m && m->contains("file"))
     j["material_file"] = fs::absolute(configDir / m->get("file")->value_or(std::string()))
                              .lexically_normal()

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -28,6 +29,7 @@ struct CampaignOptions {
   int jobs = 0;                  // tests at a time; 0: one per usable core (Slurm: no limit)
   toml::table launcher;          // [launcher] keys from the command line; they win
   MessageLog log = logToStderr;  // a line as each test starts and ends
+  std::vector<std::string> only;  // the names of the tests to run (empty: every test)
 };
 
 struct CampaignOutcome {

@@ -168,4 +168,51 @@ printf 'strain,stress\n0,0\n' > "$work/hydro_ref.csv"
 "$bin" campaign "$work/c.toml" --out "$work/bad2" 2> "$work/stderr" && fail "bad reference ran"
 grep -q 'test\[1\].reference = .*hydro_ref.csv": header "strain,stress"; allowed: .*ev,p' \
   "$work/stderr" || fail "reference error: $(cat "$work/stderr")"
+# specimens of their own: a test's [test.pack], [test.material] and [test.specimen] replace
+# the campaign's; two tests on the same [test.pack] share one sample, packed once; --only
+# runs the tests named (the others are read and checked, not run)
+{ tiny_pack; cat <<'TOML'; } > "$work/own.toml"
+[output]
+snapshots = false
+[[test]]
+name = "prism"
+protocol = { type = "hydrostatic", p_max = "5 MPa" }
+[[test]]
+name = "cyl_rigid"
+protocol = { type = "hydrostatic", p_max = "5 MPa" }
+pack = { shape = "cylinder", diameter = "20 mm", height = "40 mm", n_particles = 240, compacity = 0.55, seed = 2 }
+material = { file = "calibrated.toml" }
+[[test]]
+name = "cyl_membrane"
+protocol = { type = "hydrostatic", p_max = "5 MPa" }
+pack = { shape = "cylinder", diameter = "20 mm", height = "40 mm", n_particles = 240, compacity = 0.55, seed = 2 }
+specimen = { confinement = "membrane" }
+[[test]]
+name = "left_out"
+protocol = { type = "hydrostatic", p_max = "5 MPa" }
+pack = { n_particles = 200, box = ["20 mm", "40 mm", "20 mm"], compacity = 0.55, seed = 3 }
+TOML
+"$bin" campaign "$work/own.toml" --out "$work/own" --only prism,cyl_rigid,cyl_membrane \
+  > /dev/null 2> "$work/own.log" || fail "campaign of own specimens: $(tail -3 "$work/own.log")"
+[ ! -e "$work/own/left_out" ] || fail "left_out ran despite --only"
+grep -q "$work/own/sample.sample" "$work/own/prism/config.resolved.toml" ||
+  fail "prism did not run on the campaign's sample"
+for t in cyl_rigid cyl_membrane; do
+  grep -q "$work/own/sample_1.sample" "$work/own/$t/config.resolved.toml" ||
+    fail "$t did not run on its own sample"
+  head -1 "$work/own/$t/curve.csv" | grep -Eq '(wall|membrane)_radius' || fail "$t: not a cylinder in its wall or membrane"
+done
+head -1 "$work/own/prism/curve.csv" | grep -q 'wall_radius' && fail "prism: a wall"
+[ "$(ls "$work/own"/sample*.sample | wc -l)" -eq 2 ] || fail "not two samples: $(ls "$work/own")"
+grep -q '^tensile_strength = 5000000' "$work/own/cyl_rigid/config.resolved.toml" ||
+  fail "cyl_rigid did not take its own [material]"
+grep -q '^tensile_strength = 5000000' "$work/own/prism/config.resolved.toml" &&
+  fail "prism took cyl_rigid's [material]"
+grep -q "confinement = .membrane." "$work/own/cyl_membrane/config.resolved.toml" ||
+  fail "cyl_membrane: no membrane in its config"
+grep -q "confinement = .membrane." "$work/own/cyl_rigid/config.resolved.toml" &&
+  fail "cyl_rigid took the membrane"
+"$bin" campaign "$work/own.toml" --out "$work/own2" --only nosuch 2> "$work/stderr" &&
+  fail "--only nosuch ran"
+grep -q 'campaign --only: no test "nosuch"' "$work/stderr" || fail "--only error: $(cat "$work/stderr")"
 echo "campaign: ok"
