@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "boundary/membrane_pressure.hpp"
 #include "detect/mesh_grid.hpp"
 #include "record/body_polydata.hpp"
 #include "record/durable_file.hpp"
@@ -60,8 +61,24 @@ Box sphereExtent(const Particles& p) {
 }
 
 // body n as drawn: a mesh at its pose now, with the force on each triangle
+// the membrane as it is: its triangles over the nodes' current positions, each with the
+// fluid's force on it (-p A n, "force"), and the nodes' velocities ("velocity")
+VtkPolyData membranePolyData(const MembraneBoundary& m) {
+  const TriangleMesh placed{m.position, m.membrane.triangle};
+  std::vector<Vec3> force;
+  force.reserve(placed.triangle.size());
+  for (const auto& t : placed.triangle)
+    force.push_back(
+        trianglePressureForce(m.pressure, m.position[t[0]], m.position[t[1]], m.position[t[2]]));
+  VtkPolyData polydata = meshPolyData(placed, force);
+  polydata.pointArray("velocity", m.velocity);
+  return polydata;
+}
+
 VtkPolyData bodyPolyData(const Simulation& sim, std::size_t n, const Box& extent) {
   const Body& b = sim.bodies[n];
+  if (b.shape == BodyShape::membrane && sim.membrane && sim.membrane->body == int(n))
+    return membranePolyData(*sim.membrane);
   if (b.shape != BodyShape::mesh) return analyticBodyPolyData(b, extent);
   const TriangleMesh& local = sim.meshes()[b.mesh].local();
   const TriangleMesh placed{placedVertices(local.vertex, rotationRows(b.orientation), b.position),

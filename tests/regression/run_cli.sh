@@ -61,6 +61,19 @@ printf '[output]\nslice_axis = "z"\nslice_position = "10 mm"\nslice_thickness = 
 [ ! -e "$work/s/plots" ] || fail "--no-plot made plots"
 check_vtk "$work/s" z 0.01 0.005
 
+# the membrane in ParaView (M1): its triangles over the nodes where they are, the fluid's
+# force on each, the nodes' velocities
+{ printf '[pack]\nshape = "cylinder"\ndiameter = "20 mm"\nheight = "40 mm"\nn_particles = 240\n'
+  printf 'compacity = 0.55\nseed = 2\n[specimen]\nconfinement = "membrane"\n'
+  printf '[protocol]\ntype = "hydrostatic"\np_max = "5 MPa"\n'; } > "$work/membrane.toml"
+"$bin" run "$work/membrane.toml" --out "$work/m" --threads 1 --no-plot > /dev/null 2>&1 ||
+  fail "membrane run"
+check_vtk "$work/m"
+last=$(ls "$work/m/snapshots"/body2_*.vtp | tail -1)
+grep -aq 'Name="velocity"' "$last" || fail "the membrane's file has no node velocities"
+nodes=$(grep -ao 'NumberOfPoints="[0-9]*"' "$last" | grep -o '[0-9]*')
+[ "$nodes" -gt 100 ] || fail "the membrane's file has $nodes points, not its nodes"
+
 # the resolved config reads back (sample file, gamma, every default) and gives the same bits
 "$bin" run "$work/a/config.resolved.toml" --out "$work/b" --threads 1 --no-plot > /dev/null 2>&1 ||
   fail "the resolved config did not run"
