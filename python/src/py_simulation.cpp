@@ -15,6 +15,7 @@
 #include "detect/link_detection.hpp"
 #include "errors.hpp"
 #include "protocol/run_outputs.hpp"
+#include "setup/confinement_config.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/run_config.hpp"
 #include "sim/motion_check.hpp"
@@ -107,7 +108,7 @@ py::object valueOf(const CurveValue& v) {
 }  // namespace
 
 PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, py::handle settings,
-                           double meanLinks, bool plates) {
+                           double meanLinks, bool plates, py::handle specimen, double pressure) {
   const Sample& s = sample.sample;
   if (s.size() == 0) throw ConfigError("Simulation: the sample has no sphere");
   if (!(meanLinks > 0))
@@ -115,6 +116,15 @@ PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, p
   // the settings of a lab test, as [simulation] gives them
   RunConfig c;
   if (!settings.is_none()) readSimulationTable(tableOf(settings, "simulation"), c);
+  ConfinementConfig confinement;
+  if (!specimen.is_none()) {
+    const toml::table t = tableOf(specimen, "specimen");
+    confinement = readSpecimenTable(&t);
+  }
+  if (confinement.membrane && !plates)
+    throw ConfigError(
+        "Simulation specimen.confinement = \"membrane\" with plates = False; allowed: the "
+        "membrane with the specimen's bodies (plates = True)");
   recordInterval_ = c.recordInterval;
   interiorMargin_ = c.interiorMargin * *std::max_element(s.radius.begin(), s.radius.end());
   Material m = material.material;
@@ -124,7 +134,17 @@ PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, p
       m.interaction_range = interactionRangeFor(s, meanLinks);
     sim_ = std::make_unique<Simulation>(s, m, c.simulation);
     sim_->servo = c.servo;
-    if (plates) sim_->setBodies(specimenBodies(s, 0.0, m.platen_friction, 1), 1);
+    if (plates) {
+      // as `demcrete run` sets a specimen up (protocol/lab_test.cpp)
+      std::vector<Body> bodies = specimenBodies(s, 0.0, m.platen_friction, 1);
+      if (confinement.membrane) {
+        SpecimenMembrane mem = specimenMembrane(s, bodies, confinement, pressure, 1);
+        sim_->setBodies(std::move(bodies), 1);
+        sim_->attachMembrane(std::move(mem.membrane), mem.body, confinement.friction);
+      } else {
+        sim_->setBodies(std::move(bodies), 1);
+      }
+    }
   }
   gamma_ = m.interaction_range;
   box_ = s.box;

@@ -27,9 +27,12 @@ namespace py = pybind11;
 class PySimulation {
  public:
   // `settings`: a dict of [simulation] keys (or None); `meanLinks`: what gamma is solved for
-  // when the material does not give it; `plates`: the six plates around the sample's box
+  // when the material does not give it; `plates`: the specimen's bodies (a box's six plates,
+  // a cylinder's platens and wall); `specimen`: a dict of [specimen] keys (or None: rigid),
+  // whose membrane replaces a cylinder's wall, its default stiffness taken at `pressure` [Pa]
   PySimulation(const PySample& sample, const PyMaterial& material, py::handle settings,
-               double meanLinks, bool plates);
+               double meanLinks, bool plates, py::handle specimen = py::none(),
+               double pressure = 0);
 
   // the simulation, for any call: refused while another Python thread steps it (the
   // stepping thread's own callbacks may use it)

@@ -96,19 +96,23 @@ the sample (the spheres are stored in Morton order).)")
 
   py::class_<PySimulation>(m, "Simulation", R"(The time loop under Python's control.
 
-Simulation(sample, material=None, settings=None, *, mean_links=12, plates=True): built as
-`demcrete run` builds a lab test: gamma solved for mean_links unless the material gives
-interaction_range, the six plates at the sample's box (fixed until controlled), and
+Simulation(sample, material=None, settings=None, *, mean_links=12, plates=True,
+specimen=None, pressure=0): built as `demcrete run` builds a lab test: gamma solved for
+mean_links unless the material gives interaction_range, the specimen's bodies (a box's six
+plates at its faces, a cylinder's platens and wall; fixed until controlled), `specimen` the
+[specimen] table (confinement = "membrane": the membrane in place of a cylinder's wall, its
+default stiffness taken at `pressure` [Pa], the test's confinement), and
 `settings` the [simulation] table (time_step_safety 1.6, density_scaling, servo_gain,
 servo_max_speed, interior_margin; record_interval: run's default `every`). The same
 controls and steps as a loading path give the same bits as `demcrete run`.)")
       .def(py::init([](const PySample& sample, py::handle material, py::handle settings,
-                       double meanLinks, bool plates) {
+                       double meanLinks, bool plates, py::handle specimen, double pressure) {
              return std::make_unique<PySimulation>(sample, materialOf(material), settings,
-                                                   meanLinks, plates);
+                                                   meanLinks, plates, specimen, pressure);
            }),
            py::arg("sample"), py::arg("material") = py::none(), py::arg("settings") = py::none(),
-           py::kw_only(), py::arg("mean_links") = 12.0, py::arg("plates") = true)
+           py::kw_only(), py::arg("mean_links") = 12.0, py::arg("plates") = true,
+           py::arg("specimen") = py::none(), py::arg("pressure") = 0.0)
       .def("step", method(&PySimulation::step), py::arg("n") = 1,
            "n steps, with the GIL released; Ctrl-C raises KeyboardInterrupt between two steps "
            "(within 50 ms) and leaves the simulation usable")

@@ -175,3 +175,36 @@ def test_properties(tiny_sim, tiny_sample):
     gamma = demcrete.Simulation(tiny_sample, demcrete.Material(interaction_range=1.7))
     assert gamma.interaction_range == 1.7 and gamma.n_links > tiny_sim.n_links
     assert "300 spheres" in repr(tiny_sim)
+
+
+TINY_CYLINDER = {"shape": "cylinder", "diameter": "20 mm", "height": "40 mm",
+                 "n_particles": 240, "compacity": 0.55, "seed": 2}
+
+
+def test_a_membrane_from_python_gives_the_configs_bits():
+    """[specimen] confinement = "membrane": the membrane in place of the cylinder's wall,
+    its fluid pressure the lateral goal, to the bits of the same path from a config."""
+    final, rate = 5e6, 400e9
+    goal = {"stress": final, "stress_rate": rate}
+    config = path({"name": "ramp", "axial": goal, "lateral": goal, "until": {"steps": 300}})
+    config["pack"] = TINY_CYLINDER
+    config["specimen"] = {"confinement": "membrane"}
+    result = demcrete.run_test(config)
+    sim = demcrete.Simulation(demcrete.pack(TINY_CYLINDER), specimen={"confinement": "membrane"})
+    assert [b["name"] for b in sim.bodies()] == ["y_lo", "y_hi", "membrane"]
+    target = sim.measure()["s1"]
+    for _ in range(300):
+        target = min(final, target + rate * 1.0 * sim.dt)
+        sim.set_axis("axial", stress=target)
+        sim.set_axis("lateral", stress=target)
+        sim.step()
+    assert sim.state_hash() == result.summary["state_hash"]
+    assert sim.measure()["s2"] == result.curve["s2"][-1] > 1e6
+    # a rigid wall is another specimen: other bits
+    rigid = demcrete.Simulation(demcrete.pack(TINY_CYLINDER))
+    assert [b["name"] for b in rigid.bodies()] == ["y_lo", "y_hi", "wall"]
+    with pytest.raises(demcrete.ConfigError, match="specimen.confinement = .solid."):
+        demcrete.Simulation(demcrete.pack(TINY_CYLINDER), specimen={"confinement": "solid"})
+    with pytest.raises(demcrete.ConfigError, match="plates = False"):
+        demcrete.Simulation(demcrete.pack(TINY_CYLINDER), specimen={"confinement": "membrane"},
+                            plates=False)
