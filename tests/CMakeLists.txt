@@ -42,6 +42,7 @@ demcrete_test(membrane_tests unit
   unit/laws/membrane_law_test.cpp
   unit/boundary/membrane_pressure_test.cpp
   unit/boundary/membrane_relaxation_test.cpp
+  unit/sim/membrane_platen_test.cpp
 )
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp

@@ -111,7 +111,28 @@ double innerSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bo
   return midSurfaceRadius(m, bodies, loadingAxis) - m.membrane.nodeRadius;
 }
 
-void membraneNodeForces(MembraneBoundary& m, const std::vector<Body>& bodies, int loadingAxis) {
+void addPlatenContacts(MembraneBoundary& m, std::vector<Body>& bodies, const ContactLaw& law) {
+  const double r = m.membrane.nodeRadius;
+  const double kn = pairConstants(law.stiffness, r, r).kn;
+  for (const int n : m.platen) {
+    Body& platen = bodies[n];
+    if (!platen.active) continue;
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      if (m.tiedTo[j] >= 0) continue;
+      // the plane's normal points away from the specimen: a node closer than its radius to
+      // the face, or beyond it, is pushed back
+      const double overlap = dot(m.position[j] - platen.position, platen.normal) + r;
+      if (overlap <= 0) continue;
+      const Vec3 onNode = (-kn * overlap) * platen.normal;
+      m.force[j] += onNode;
+      platen.force -= onNode;
+      platen.torque -= cross(m.position[j] + r * platen.normal - platen.position, onNode);
+    }
+  }
+}
+
+void membraneNodeForces(MembraneBoundary& m, std::vector<Body>& bodies, int loadingAxis,
+                        const ContactLaw& contactLaw) {
   std::fill(m.force.begin(), m.force.end(), Vec3{});
   addMembraneLinkForces(m.membrane, MembraneLinkLaw::forSheet(m.membrane.stiffness), m.position,
                         m.force);
@@ -122,6 +143,7 @@ void membraneNodeForces(MembraneBoundary& m, const std::vector<Body>& bodies, in
   addPressureForces(m.membrane, m.position, m.pressure * scale, m.force);
   const MembraneContacts& list = m.contacts;
   for (std::size_t k = 0; k < list.size(); ++k) m.force[list.b[k]] += list.results.forceOnB[k];
+  addPlatenContacts(m, bodies, contactLaw);
 }
 
 void integrateMembrane(MembraneBoundary& m, const std::vector<Body>& bodies, double damping,

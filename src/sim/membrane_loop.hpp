@@ -52,10 +52,21 @@ double midSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodi
 double innerSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
                           int loadingAxis);
 
-// the nodes' forces: links, pressure, contacts (in that order); the pressure acts on the
-// mid-surface scaled by R_inner / R_mid, so that the specimen's surface takes p whatever
-// the nodes' thickness
-void membraneNodeForces(MembraneBoundary& m, const std::vector<Body>& bodies, int loadingAxis);
+// the nodes' forces: links, pressure, contacts with the spheres, contacts with the platens
+// (in that order); the pressure acts on the mid-surface scaled by R_inner / R_mid, so that
+// the specimen's surface takes p whatever the nodes' thickness
+void membraneNodeForces(MembraneBoundary& m, std::vector<Body>& bodies, int loadingAxis,
+                        const ContactLaw& contactLaw);
+
+// the platens hold the free nodes back as they hold the spheres: a node nearer than its
+// radius to a platen's face (or beyond it) is pushed back along the face's normal by the
+// stiffness of a sphere-body contact of the node's radius, without friction; the platen
+// takes the reaction in its force and torque, not in its normal force (the specimen's
+// stress). Without it the fluid pressure folds the membrane next to its tied end rings over
+// the platens' faces once the specimen has shrunk away from the rings (measured: hundreds of
+// nodes beyond the platens at 650 MPa on the 7,854-sphere cylinder, its volume then
+// collapsing in the deviatoric stage)
+void addPlatenContacts(MembraneBoundary& m, std::vector<Body>& bodies, const ContactLaw& law);
 
 // the nodes over a step, after the bodies' velocities are set and before the bodies move
 void integrateMembrane(MembraneBoundary& m, const std::vector<Body>& bodies, double damping,

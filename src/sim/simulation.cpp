@@ -156,7 +156,7 @@ void Simulation::step() {
   // the membrane: its pressure from its control, its nodes' forces
   if (membrane) {
     setMembranePressure();
-    membraneNodeForces(*membrane, bodies, loadingAxis_);
+    membraneNodeForces(*membrane, bodies, loadingAxis_, contactLaw_);
   }
 
   // boundaries: the servo sets each driven body's velocity from its measured stress
