@@ -68,8 +68,9 @@ int main(int argc, char** argv) {
       "run a list of lab tests in parallel, on one sample or each on its own; write report.html",
       "campaign (TOML: the tables of run, [[test]]s)", "output folder (default out/campaign)",
       "tests at a time (default: one per core)");
-  campaignApp->add_option("--only", campaign.only,
-                          "run only these tests (names, comma-separated); the report shows them")
+  campaignApp
+      ->add_option("--only", campaign.only,
+                   "run only these tests (names, comma-separated); the report shows them")
       ->delimiter(',');
   CLI::App* calibrateApp = demcrete::addFolderCommand(
       app, calibrate, "calibrate",

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """What scripts/paper_findings.py reads from a campaign's folders: a test's summary and
 curve, our .vtp snapshots (raw appended data), the rows of a stage, tangents and line fits.
-Not a command: imported by paper_findings.py."""
+Not a command: imported by paper_findings.py and geometry_comparison.py."""
 import csv
 import glob
 import json

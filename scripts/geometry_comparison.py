@@ -6,8 +6,9 @@ summary.json, curve.csv and last snapshot it writes, into the campaign's folder:
 - geometry.md: per confinement and specimen, the peak q and eps1 at it (or the largest q
   and "no peak" where the test ended first), the contraction-dilatancy transition (p, q),
   broken links at the end (a fraction of the sample's links), and the hydrostatic test's ev
-  (from the bodies, and from the interior spheres) at its top (the p reached, 650 MPa within the stress tolerance); a test that is missing
-  or failed is a "-" with a line saying why;
+  (from the bodies, and from the interior spheres) at its top (the p reached, 650 MPa
+  within the stress tolerance); a test that is missing or failed is a "-" with a line
+  saying why;
 - geometry_curves.png: q against eps1 at each confinement and p against ev of the
   hydrostatic test, the specimens overlaid;
 - geometry_broken_links.png: the broken links per sphere of the TEST (default
@@ -67,7 +68,8 @@ def hydrostatic_ev(run):
         raise Skip(f"{run['name']}: no p_reached in its summary")
     rows, _ = stage_rows(run)
     top = rows[int(np.argmax(run["curve"]["p"][rows]))]
-    return 100 * s["ev_at_p_reached"], 100 * float(run["curve"]["ev_in"][top]), s["p_reached"] / MPA
+    interior = 100 * float(run["curve"]["ev_in"][top])
+    return 100 * s["ev_at_p_reached"], interior, s["p_reached"] / MPA
 
 
 def table(runs, specimens):
@@ -102,8 +104,10 @@ def table(runs, specimens):
                           ("broken links at the end, of all", broken)):
             cells = [cell(s, test, fmt) for s in specimens]
             lines.append(f"| {c} MPa | {name} | " + " | ".join(cells) + " |")
-    cells = [cell(s, "hydrostatic_650", lambda r: "{:.2f} % (interior {:.2f} %) at {:.1f} MPa".format(*hydrostatic_ev(r)))
-             for s in specimens]
+    def ev(r):
+        return "{:.2f} % (interior {:.2f} %) at {:.1f} MPa".format(*hydrostatic_ev(r))
+
+    cells = [cell(s, "hydrostatic_650", ev) for s in specimens]
     lines.append("| hydrostatic | ev at the top (650 MPa) | " + " | ".join(cells) + " |")
     return head + "\n".join(lines) + "\n"
 
@@ -147,6 +151,7 @@ def draw_broken(runs, specimens, test, path):
         print(f"geometry: no {test} test to show the broken links of")
         return False
     fig, axes = plt.subplots(1, len(shown), figsize=(4.2 * len(shown), 6.5), squeeze=False)
+    dots = None
     for ax, (spec, run) in zip(axes[0], shown):
         files = sorted(glob.glob(os.path.join(run["folder"], "snapshots", "spheres_*.vtp")))
         if not files:
@@ -165,7 +170,8 @@ def draw_broken(runs, specimens, test, path):
         ax.set_xlabel("x [mm]")
         ax.set_ylabel("y (axial) [mm]")
     fig.subplots_adjust(wspace=0.45)
-    fig.colorbar(dots, ax=list(axes[0]), label="broken links per sphere", shrink=0.8)
+    if dots is not None:
+        fig.colorbar(dots, ax=list(axes[0]), label="broken links per sphere", shrink=0.8)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return True

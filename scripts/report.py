@@ -233,7 +233,8 @@ def main():
             if not all(os.path.exists(p) for p in plots):
                 subprocess.run([sys.executable, os.path.join(HERE, "plot_run.py"), folder],
                                check=True, stdout=subprocess.DEVNULL)
-            if not material:
+            # the campaign's parameters: those of its first test that takes them
+            if not material and "material_file" not in t:
                 with open(os.path.join(folder, "config.resolved.toml"), "rb") as f:
                     resolved = tomllib.load(f)
                 material = resolved["material"]
@@ -251,10 +252,23 @@ def main():
     if campaign.get("material_file"):
         out.append(f"<p>From {html.escape(campaign['material_file'])} (a demcrete calibrate "
                    "result); the prediction tests were not part of its calibration.</p>")
-    out.append("<table><tr><th>key</th><th>value</th></tr>")
-    for k, v in material.items():
-        out.append(f"<tr><td>{html.escape(k)}</td><td>{html.escape(str(v))}</td></tr>")
-    out.append("</table>")
+    if material:
+        out.append("<table><tr><th>key</th><th>value</th></tr>")
+        for k, v in material.items():
+            out.append(f"<tr><td>{html.escape(k)}</td><td>{html.escape(str(v))}</td></tr>")
+        out.append("</table>")
+    own = [t for t in tests if "material_file" in t or "sample" in t or t.get("own_specimen")]
+    if own:
+        out.append("<p>Tests with a specimen of their own (their config.resolved.toml holds "
+                   "their parameters):</p><ul>")
+        for t in own:
+            parts = [f"material {t['material_file'] or 'its own table'}"
+                     if "material_file" in t else "",
+                     f"sample {t['sample']}" if "sample" in t else "",
+                     "its own [specimen]" if t.get("own_specimen") else ""]
+            out.append(f"<li>{html.escape(t['name'])}: "
+                       f"{html.escape(', '.join(p for p in parts if p))}</li>")
+        out.append("</ul>")
     groups = [(title, [t for t in tests if t.get("role", "") == role]) for role, title in ROLES]
     groups = [(title, members) for title, members in groups if members]
     for title, members in groups:

@@ -1,6 +1,7 @@
 #include "py_simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -15,8 +16,8 @@
 #include "detect/link_detection.hpp"
 #include "errors.hpp"
 #include "protocol/run_outputs.hpp"
-#include "setup/confinement_config.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/confinement_config.hpp"
 #include "setup/run_config.hpp"
 #include "sim/motion_check.hpp"
 
@@ -121,6 +122,14 @@ PySimulation::PySimulation(const PySample& sample, const PyMaterial& material, p
     const toml::table t = tableOf(specimen, "specimen");
     confinement = readSpecimenTable(&t);
   }
+  if (!std::isfinite(pressure) || pressure < 0)
+    throw ConfigError(
+        fmt::format("Simulation pressure = {}: allowed: a pressure >= 0 [Pa]", pressure));
+  if (pressure != 0 && !confinement.membrane)
+    throw ConfigError(
+        fmt::format("Simulation pressure = {}: given without a membrane; allowed: with specimen = "
+                    "{{\"confinement\": \"membrane\"}} (its default stiffness is taken at it)",
+                    pressure));
   if (confinement.membrane && !plates)
     throw ConfigError(
         "Simulation specimen.confinement = \"membrane\" with plates = False; allowed: the "

@@ -205,6 +205,11 @@ def test_a_membrane_from_python_gives_the_configs_bits():
     assert [b["name"] for b in rigid.bodies()] == ["y_lo", "y_hi", "wall"]
     with pytest.raises(demcrete.ConfigError, match="specimen.confinement = .solid."):
         demcrete.Simulation(demcrete.pack(TINY_CYLINDER), specimen={"confinement": "solid"})
+    with pytest.raises(demcrete.ConfigError, match="pressure = -1.*allowed: a pressure >= 0"):
+        demcrete.Simulation(demcrete.pack(TINY_CYLINDER), specimen={"confinement": "membrane"},
+                            pressure=-1.0)
+    with pytest.raises(demcrete.ConfigError, match="pressure = 5000000.*without a membrane"):
+        demcrete.Simulation(demcrete.pack(TINY_CYLINDER), pressure=5e6)
     with pytest.raises(demcrete.ConfigError, match="plates = False"):
         demcrete.Simulation(demcrete.pack(TINY_CYLINDER), specimen={"confinement": "membrane"},
                             plates=False)

@@ -21,6 +21,7 @@
 #include "record/durable_file.hpp"
 #include "record/sample_report.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/confinement_config.hpp"
 #include "setup/launcher_config.hpp"
 #include "setup/material_config.hpp"
 #include "setup/pack_config.hpp"
@@ -43,7 +44,10 @@ struct CampaignTest {
   int status = -1;            // exit status of its run
   double wall = 0;            // [s]
   std::string job, jobState;  // its Slurm job and that job's last state ("" locally)
+  std::size_t index = 0;      // its place among the campaign's [[test]]s
   std::size_t sample = 0;     // which of the campaign's samples it runs on
+  bool ownMaterial = false, ownSpecimen = false;
+  std::string materialFile;  // its own [material]'s file, absolute ("" if none)
 };
 
 // where a sample comes from: packed and saved as `file`, or read from `file`
@@ -160,6 +164,7 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
     if (!t) throw ConfigError(fmt::format("test[{}]: allowed: a table", i));
     TableReader r(*t, fmt::format("test[{}]", i));
     CampaignTest test;
+    test.index = i;
     test.name = r.text("name", "");
     if (!r.has("name") || !validName(test.name) || names.contains(test.name))
       throw ConfigError(
@@ -210,23 +215,40 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
     const toml::table* ownMaterial = r.subtable("material");
     const toml::table* ownSpecimen = r.subtable("specimen");
     r.finish();
-    if (!chosen) continue;  // left out by `only`: read, not run
+    // its sample, material and specimen, checked for every test (a sample's file name, K in
+    // sample_K.sample, follows the order of the whole list, whatever `only` chooses)
     const std::string where = fmt::format("test[{}].", i);
+    const std::string named = fmt::format("test[{}] \"{}\": ", i, test.name);
     if (ownPack && ownSample)
       throw ConfigError(
           fmt::format("{}pack and {}sample given together; allowed: one of the two", where, where));
-    if (ownPack || ownSample)
-      test.sample = sourceOf(campaignSampleOf(ownPack, ownSample, configDir, where));
-    else if (campaignSample)
+    toml::table ownMaterialTable;
+    try {
+      if (ownPack || ownSample)
+        test.sample = sourceOf(campaignSampleOf(ownPack, ownSample, configDir, where));
+      if (ownMaterial) ownMaterialTable = expandMaterialTable(ownMaterial, configDir);
+      if (ownMaterial && ownMaterial->contains("file"))
+        test.materialFile =
+            fs::absolute(configDir / ownMaterial->get("file")->value_or(std::string()))
+                .lexically_normal()
+                .string();
+    } catch (const ConfigError& e) {
+      throw ConfigError(named + e.what());
+    }
+    if (!ownPack && !ownSample) {
+      if (!campaignSample)
+        throw ConfigError(fmt::format(
+            "{}sample is missing; allowed: a [sample] table with file or a [pack] table, for "
+            "the campaign or for the test",
+            where));
       test.sample = *campaignSample;
-    else
-      throw ConfigError(fmt::format(
-          "{}sample is missing; allowed: a [sample] table with file or a [pack] table, for the "
-          "campaign or for the test",
-          where));
+    }
+    test.ownMaterial = ownMaterial != nullptr;
+    test.ownSpecimen = ownSpecimen != nullptr;
+    if (!chosen) continue;  // left out by `only`: read and checked so far, not run
     test.folder = dir / test.name;
     toml::table config;
-    config.insert("material", ownMaterial ? expandMaterialTable(ownMaterial, configDir) : material);
+    config.insert("material", ownMaterial ? ownMaterialTable : material);
     config.insert("protocol", *protocol);
     if (simulation) config.insert("simulation", *simulation);
     if (output) config.insert("output", *output);
@@ -259,8 +281,10 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
     writeFileAtomically(list[i].folder / "config.toml", text.str());
     try {
       runConfigs.push_back(readRunConfig(list[i].folder / "config.toml"));
+      const CampaignSample& src = sources[list[i].sample];
+      if (src.pack) checkConfinementShape(runConfigs.back().confinement, src.pack->settings.shape);
     } catch (const ConfigError& e) {
-      throw ConfigError(fmt::format("test[{}] \"{}\": {}", i, list[i].name, e.what()));
+      throw ConfigError(fmt::format("test[{}] \"{}\": {}", list[i].index, list[i].name, e.what()));
     }
   }
   // each sample, once, and the report of the campaign's (or the first test's) for the
@@ -398,6 +422,11 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
                        {"role", t.role},
                        {"status", t.status},
                        {"wall_s", t.wall}});
+    // a specimen of its own: the report says so beside its name
+    if (sources[t.sample].file != sources[shown].file)
+      entries.back()["sample"] = sources[t.sample].file.string();
+    if (t.ownMaterial) entries.back()["material_file"] = t.materialFile;
+    if (t.ownSpecimen) entries.back()["own_specimen"] = true;
     if (runs[i].segments > 1) entries.back()["threads_at_end"] = runs[i].threads;
     if (!t.job.empty()) {
       entries.back()["job"] = t.job;

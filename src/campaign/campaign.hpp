@@ -26,9 +26,9 @@ namespace demcrete {
 
 struct CampaignOptions {
   std::filesystem::path out = "out/campaign";
-  int jobs = 0;                  // tests at a time; 0: one per usable core (Slurm: no limit)
-  toml::table launcher;          // [launcher] keys from the command line; they win
-  MessageLog log = logToStderr;  // a line as each test starts and ends
+  int jobs = 0;                   // tests at a time; 0: one per usable core (Slurm: no limit)
+  toml::table launcher;           // [launcher] keys from the command line; they win
+  MessageLog log = logToStderr;   // a line as each test starts and ends
   std::vector<std::string> only;  // the names of the tests to run (empty: every test)
 };
 

@@ -11,6 +11,7 @@
 #include "record/mesh_polydata.hpp"
 #include "record/vtk_polydata.hpp"
 #include "sim/interaction_forces.hpp"
+#include "sim/membrane_loop.hpp"
 
 namespace demcrete {
 
@@ -60,25 +61,28 @@ Box sphereExtent(const Particles& p) {
   return b;
 }
 
-// body n as drawn: a mesh at its pose now, with the force on each triangle
 // the membrane as it is: its triangles over the nodes' current positions, each with the
-// fluid's force on it (-p A n, "force"), and the nodes' velocities ("velocity")
-VtkPolyData membranePolyData(const MembraneBoundary& m) {
+// fluid's force on it as the nodes take it (-p' A n, p' the pressure scaled to the
+// specimen's surface, sim/membrane_loop.hpp; "force"), and the nodes' velocities
+VtkPolyData membranePolyData(const MembraneBoundary& m, const std::vector<Body>& bodies,
+                             int loadingAxis) {
+  const double p = m.pressure * innerSurfaceRadius(m, bodies, loadingAxis) /
+                   midSurfaceRadius(m, bodies, loadingAxis);
   const TriangleMesh placed{m.position, m.membrane.triangle};
   std::vector<Vec3> force;
   force.reserve(placed.triangle.size());
   for (const auto& t : placed.triangle)
-    force.push_back(
-        trianglePressureForce(m.pressure, m.position[t[0]], m.position[t[1]], m.position[t[2]]));
+    force.push_back(trianglePressureForce(p, m.position[t[0]], m.position[t[1]], m.position[t[2]]));
   VtkPolyData polydata = meshPolyData(placed, force);
   polydata.pointArray("velocity", m.velocity);
   return polydata;
 }
 
+// body n as drawn: a mesh at its pose now, with the force on each triangle
 VtkPolyData bodyPolyData(const Simulation& sim, std::size_t n, const Box& extent) {
   const Body& b = sim.bodies[n];
   if (b.shape == BodyShape::membrane && sim.membrane && sim.membrane->body == int(n))
-    return membranePolyData(*sim.membrane);
+    return membranePolyData(*sim.membrane, sim.bodies, sim.loadingAxis());
   if (b.shape != BodyShape::mesh) return analyticBodyPolyData(b, extent);
   const TriangleMesh& local = sim.meshes()[b.mesh].local();
   const TriangleMesh placed{placedVertices(local.vertex, rotationRows(b.orientation), b.position),

@@ -45,6 +45,13 @@ double defaultMembraneStiffness(double pressure, double spacing) {
   return std::max(pressure, membraneReferencePressureMin) * spacing / membraneBridgingStrain;
 }
 
+void checkConfinementShape(const ConfinementConfig& c, const SampleShape& shape) {
+  if (c.membrane && !(shape.kind == ShapeKind::cylinder && shape.axis == 1))
+    throw ConfigError(
+        "specimen.confinement = \"membrane\": the [pack] is no cylinder along y; allowed: a "
+        "cylinder sample along the loading axis (y), or confinement = \"rigid\"");
+}
+
 SpecimenMembrane specimenMembrane(const Sample& sample, std::vector<Body>& bodies,
                                   const ConfinementConfig& c, double pressure, int loadingAxis) {
   const int wall = radialWall(bodies);

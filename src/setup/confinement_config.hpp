@@ -54,6 +54,10 @@ toml::table specimenTable(const ConfinementConfig& c);
 // membraneReferencePressureMin)
 double defaultMembraneStiffness(double pressure, double spacing);
 
+// a membrane needs a cylinder sample along the loading axis y: a ConfigError otherwise (what
+// a config can tell from its [pack] before anything is packed)
+void checkConfinementShape(const ConfinementConfig& c, const SampleShape& shape);
+
 // the membrane of a cylinder specimen and its body in `bodies`, in place of the radial wall
 struct SpecimenMembrane {
   Membrane membrane;

@@ -65,6 +65,8 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
   c.interactionRangeGiven = material.contains("interaction_range");
   c.protocol = readProtocolTable(top.subtable("protocol"));
   c.confinement = readSpecimenTable(top.subtable("specimen"));
+  // a packed sample's shape is known now (a sample file is checked when it is read)
+  if (c.pack) checkConfinementShape(c.confinement, c.pack->settings.shape);
   c.bodies = readBodyTables(top.array("body"), configDir);
 
   if (const toml::table* sim = top.subtable("simulation")) readSimulationTable(*sim, c);

@@ -170,7 +170,8 @@ grep -q 'test\[1\].reference = .*hydro_ref.csv": header "strain,stress"; allowed
   "$work/stderr" || fail "reference error: $(cat "$work/stderr")"
 # specimens of their own: a test's [test.pack], [test.material] and [test.specimen] replace
 # the campaign's; two tests on the same [test.pack] share one sample, packed once; --only
-# runs the tests named (the others are read and checked, not run)
+# runs the tests named (the others' names, keys, samples and materials are read and
+# checked, not run)
 { tiny_pack; cat <<'TOML'; } > "$work/own.toml"
 [output]
 snapshots = false
@@ -190,7 +191,7 @@ specimen = { confinement = "membrane" }
 [[test]]
 name = "left_out"
 protocol = { type = "hydrostatic", p_max = "5 MPa" }
-pack = { n_particles = 200, box = ["20 mm", "40 mm", "20 mm"], compacity = 0.55, seed = 3 }
+pack = { n_particles = 200, box = ["20 mm", "40 mm", "20 mm"], compacity = 0.5, seed = 3 }
 TOML
 "$bin" campaign "$work/own.toml" --out "$work/own" --only prism,cyl_rigid,cyl_membrane \
   > /dev/null 2> "$work/own.log" || fail "campaign of own specimens: $(tail -3 "$work/own.log")"
@@ -200,8 +201,27 @@ grep -q "$work/own/sample.sample" "$work/own/prism/config.resolved.toml" ||
 for t in cyl_rigid cyl_membrane; do
   grep -q "$work/own/sample_1.sample" "$work/own/$t/config.resolved.toml" ||
     fail "$t did not run on its own sample"
-  head -1 "$work/own/$t/curve.csv" | grep -Eq '(wall|membrane)_radius' || fail "$t: not a cylinder in its wall or membrane"
 done
+head -1 "$work/own/cyl_rigid/curve.csv" | grep -q 'wall_radius' || fail "cyl_rigid: no wall"
+head -1 "$work/own/cyl_membrane/curve.csv" | grep -q 'membrane_radius' ||
+  fail "cyl_membrane: no membrane"
+head -1 "$work/own/cyl_membrane/curve.csv" | grep -q 'wall_radius' && fail "cyl_membrane: a wall"
+grep -q '"material_file": ".*calibrated.toml"' "$work/own/campaign.json" ||
+  fail "campaign.json: cyl_rigid's own material not listed"
+grep -q 'cyl_rigid: material' "$work/own/report.html" || fail "report: cyl_rigid's material"
+# --only leaves the sample files named as the whole list names them: left_out's own pack
+# is sample_2 whether it runs or not, and nothing else takes that name
+"$bin" campaign "$work/own.toml" --out "$work/own3" --only left_out > /dev/null 2>&1 ||
+  fail "campaign --only left_out"
+[ -e "$work/own3/sample_2.sample" ] && [ ! -e "$work/own3/sample_1.sample" ] ||
+  fail "--only left_out: $(ls "$work/own3")"
+# a membrane around a box is refused before anything runs
+printf '[specimen]\nconfinement = "membrane"\n' | cat "$work/own.toml" - > "$work/boxmembrane.toml"
+"$bin" campaign "$work/boxmembrane.toml" --out "$work/bm" --only prism 2> "$work/stderr" &&
+  fail "a membrane around the box ran"
+grep -q 'specimen.confinement = "membrane": the \[pack\] is no cylinder' "$work/stderr" ||
+  fail "membrane error: $(cat "$work/stderr")"
+[ ! -e "$work/bm/sample.sample" ] || fail "the sample was made before the membrane check"
 head -1 "$work/own/prism/curve.csv" | grep -q 'wall_radius' && fail "prism: a wall"
 [ "$(ls "$work/own"/sample*.sample | wc -l)" -eq 2 ] || fail "not two samples: $(ls "$work/own")"
 grep -q '^tensile_strength = 5000000' "$work/own/cyl_rigid/config.resolved.toml" ||

@@ -59,6 +59,10 @@ TEST(RunConfig, UniaxialTestsRemoveTheLateralPlates) {
 
 TEST(RunConfig, BadInput) {
   expectError(sample, {"protocol is missing", "triaxial"});
+  // a membrane around a packed box: refused before anything is packed
+  expectError(
+      "[pack]\n[specimen]\nconfinement = \"membrane\"\n[protocol]\ntype = \"hydrostatic\"\n",
+      {"specimen.confinement = \"membrane\"", "no cylinder along y", "rigid"});
   expectError(sample + "[protocol]\n", {"protocol.type is missing", "hydrostatic"});
   expectError(sample + "[protocol]\ntype = \"biaxial\"\n",
               {"protocol.type = \"biaxial\"", "uniaxial-compression"});
