@@ -11,6 +11,7 @@
 
 #include "calibrate/calibration_config.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/confinement_config.hpp"
 #include "setup/law_config.hpp"
 #include "setup/material_config.hpp"
 #include "setup/pack_config.hpp"
@@ -36,6 +37,13 @@ std::string readExample(const fs::path& file) {
         readRunConfig(file.parent_path() / from->value_or(std::string()));
       else
         readProtocolTable(test["protocol"].as_table());
+      // a specimen of its own (examples/cylinder/campaign.toml)
+      if (const toml::table* pack = test["pack"].as_table()) readPackTable(pack);
+      if (const toml::table* m = test["material"].as_table()) {
+        const toml::table material = expandMaterialTable(m, file.parent_path());
+        readMaterial(&material);
+      }
+      readSpecimenTable(test["specimen"].as_table());
     }
     return "campaign";
   }
@@ -75,7 +83,7 @@ TEST(Examples, EveryConfigReads) {
   }
   for (const auto& [kind, n] : kinds) std::printf("%d %s configs\n", n, kind.c_str());
   EXPECT_GE(kinds["run"], 18);
-  EXPECT_EQ(kinds["campaign"], 3);
+  EXPECT_EQ(kinds["campaign"], 4);
   EXPECT_GE(kinds["calibration"], 2);
   EXPECT_EQ(kinds["law"], 2);
 }
