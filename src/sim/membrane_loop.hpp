@@ -63,9 +63,10 @@ void membraneNodeForces(MembraneBoundary& m, std::vector<Body>& bodies, int load
 // stiffness of a sphere-body contact of the node's radius, without friction; the platen
 // takes the reaction in its force and torque, not in its normal force (the specimen's
 // stress). Without it the fluid pressure folds the membrane next to its tied end rings over
-// the platens' faces once the specimen has shrunk away from the rings (measured: hundreds of
-// nodes beyond the platens at 650 MPa on the 7,854-sphere cylinder, its volume then
-// collapsing in the deviatoric stage)
+// the platens' faces once the specimen has shrunk away from the rings (measured on the
+// 7,854-sphere cylinder at 650 MPa: 152 free nodes beyond the platens, by up to 0.7 mm, at
+// the end of the hydrostatic stage, 245 by up to 1.3 mm early in the deviatoric one, and the
+// run blew up)
 void addPlatenContacts(MembraneBoundary& m, std::vector<Body>& bodies, const ContactLaw& law);
 
 // the nodes over a step, after the bodies' velocities are set and before the bodies move
