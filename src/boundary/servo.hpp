@@ -5,9 +5,10 @@
 // force error against the stiffness it pushes on (the summed Kn of its touching spheres),
 // as PFC's and YADE's servos do, within +- `maxSpeed`. A target that moves (a ratio to the
 // axial stress) is fed forward: the body also moves by the target's change over the step
-// against the same stiffness, so that it follows the target instead of trailing it by the
-// change of gain^-1 steps (docs/PROTOCOLS.md, "Servo"). Stress = normal force / current
-// area, the area from the other bodies' positions (boundary/specimen_geometry.hpp).
+// against the same stiffness, so that it follows the target instead of trailing it by its
+// change over about 1 / gain steps (docs/PROTOCOLS.md, "Servo tracking"). Stress = normal
+// force / current area, the area from the other bodies' positions
+// (boundary/specimen_geometry.hpp).
 #include <algorithm>
 #include <vector>
 
