@@ -32,6 +32,7 @@ struct Goal {
   enum class Kind { fixed, removed, strainRate, velocity, stress };
   Kind kind = Kind::fixed;
   double value = 0;
+  double rate = 0;  // a stress target's rate, fed forward by the servo [Pa/s]
 };
 
 Goal readGoal(const py::kwargs& keys, const std::string& where, bool axis) {
@@ -53,10 +54,18 @@ Goal readGoal(const py::kwargs& keys, const std::string& where, bool axis) {
   if (r.has("stress"))
     goals.push_back(
         {Goal::Kind::stress, r.requiredQuantity("stress", Dimension::stress, anyFinite())});
+  // how fast the stress target moves now: the servo feeds it forward, as the runner's for a
+  // ramp or a ratio (docs/PROTOCOLS.md, "Servo tracking")
+  if (r.has("stress_rate")) {
+    if (!r.has("stress"))
+      throw ConfigError(fmt::format("{} = {}: allowed: only with stress", r.name("stress_rate"),
+                                    describe(*table.get("stress_rate"))));
+    goals.back().rate = r.requiredQuantity("stress_rate", Dimension::stressRate, anyFinite());
+  }
   if (axis)
-    r.allow({"fixed", "removed", "strain_rate", "velocity", "stress"});
+    r.allow({"fixed", "removed", "strain_rate", "velocity", "stress", "stress_rate"});
   else
-    r.allow({"fixed", "removed", "velocity", "stress"});
+    r.allow({"fixed", "removed", "velocity", "stress", "stress_rate"});
   r.finish();
   if (goals.size() != 1)
     throw ConfigError(fmt::format("{}: {} goals given; allowed: exactly one of fixed, removed, {}",
@@ -69,7 +78,7 @@ Goal readGoal(const py::kwargs& keys, const std::string& where, bool axis) {
 BodyControl bodyControl(const Goal& g) {
   switch (g.kind) {
     case Goal::Kind::velocity: return {BodyControl::Mode::velocity, g.value};
-    case Goal::Kind::stress: return {BodyControl::Mode::stress, g.value};
+    case Goal::Kind::stress: return {BodyControl::Mode::stress, g.value, g.rate};
     default: return {BodyControl::Mode::fixed, 0};
   }
 }
@@ -288,7 +297,7 @@ void PySimulation::setAxis(const std::string& axis, const py::kwargs& keys) {
         continue;
     }
     controlAxis(s.bodies, s.bodyControls, goal, g.value, a, s.loadingAxis(),
-                ref_->length0[axisLength0Index(a)], 1.0);
+                ref_->length0[axisLength0Index(a)], 1.0, g.rate);
   }
   controlsChanged();
 }

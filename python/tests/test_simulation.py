@@ -40,13 +40,47 @@ def test_a_stress_ramp_from_python_gives_the_configs_bits(tiny_sample):
                                      "until": {"steps": 300}}))
     sim = demcrete.Simulation(tiny_sample)
     target = sim.measure()["s1"]  # the ramp starts from the stress measured at the start
+    fed = []  # (target, p) after each step on the ramp
     for _ in range(300):
-        target = min(final, target + rate * 1.0 * sim.dt)  # the runner's ramp, rate factor 1
-        sim.set_axis("axial", stress=target)
-        sim.set_axis("lateral", stress=target)
+        ahead = min(final, target + rate * 1.0 * sim.dt)  # the runner's ramp, rate factor 1
+        moving = (ahead - target) / sim.dt  # its advance over the step, fed forward
+        target = ahead
+        sim.set_axis("axial", stress=target, stress_rate=moving)
+        sim.set_axis("lateral", stress=target, stress_rate=moving)
         sim.step()
+        fed.append((target, sim.measure()["p"]))
     assert sim.state_hash() == result.summary["state_hash"]
     assert sim.measure()["p"] == result.curve["p"][-1] > 1e6
+    # without the feed forward, the plain servo: other bits, and it trails the ramp
+    plain = demcrete.Simulation(tiny_sample)
+    target = plain.measure()["s1"]
+    trailing = []
+    for _ in range(300):
+        target = min(final, target + rate * 1.0 * plain.dt)
+        plain.set_axis("axial", stress=target)
+        plain.set_axis("lateral", stress=target)
+        plain.step()
+        trailing.append((target, plain.measure()["p"]))
+    assert plain.state_hash() != result.summary["state_hash"]
+    middle = [k for k, (t, _) in enumerate(fed) if 0.4 * final < t < 0.6 * final]
+    assert len(middle) > 5
+    for k in middle:
+        assert abs(fed[k][1] - fed[k][0]) < abs(trailing[k][1] - trailing[k][0]), k
+
+
+def test_a_ratio_from_python_gives_the_configs_bits(tiny_sample):
+    k = 0.5
+    result = demcrete.run_test(path({"name": "proportional", "axial": {"strain_rate": "1 1/s"},
+                                     "lateral": {"ratio": k}, "until": {"steps": 300}}))
+    sim = demcrete.Simulation(tiny_sample)
+    before = last = sim.measure()["s1"]
+    for _ in range(300):
+        # the axial stress measured after the last step, and its change over that step
+        sim.set_axis("axial", strain_rate=1.0)
+        sim.set_axis("lateral", stress=k * last, stress_rate=k * (last - before) / sim.dt)
+        sim.step()
+        before, last = last, sim.measure()["s1"]
+    assert sim.state_hash() == result.summary["state_hash"]
 
 
 def test_the_bench_setup_gives_the_bench_bits(tiny_sample, tmp_path):
@@ -101,6 +135,8 @@ def test_controls_per_axis_and_per_body(tiny_sim):
     (lambda s: s.set_axis("y", strain_rate="1 MPa"),
      r'set_axis\("y"\).strain_rate = "1 MPa": wrong type or unit; allowed: .*1/s'),
     (lambda s: s.set_axis("y", speed=1), r'set_axis\("y"\).speed = 1: unknown key'),
+    (lambda s: s.set_axis("y", strain_rate=1, stress_rate="200 GPa/s"),
+     r'set_axis\("y"\).stress_rate = "200 GPa/s": allowed: only with stress'),
     (lambda s: s.set_body("y_hi", strain_rate=1), r'set_body\("y_hi"\).strain_rate = 1: unknown'),
     (lambda s: s.set_body(6, fixed=True), "set_body body = 6: allowed: x_lo, x_hi, y_lo, y_hi, "
                                           "z_lo, z_hi or 0 .. 5"),
@@ -194,9 +230,11 @@ def test_a_membrane_from_python_gives_the_configs_bits():
     assert [b["name"] for b in sim.bodies()] == ["y_lo", "y_hi", "membrane"]
     target = sim.measure()["s1"]
     for _ in range(300):
-        target = min(final, target + rate * 1.0 * sim.dt)
-        sim.set_axis("axial", stress=target)
-        sim.set_axis("lateral", stress=target)
+        ahead = min(final, target + rate * 1.0 * sim.dt)
+        moving = (ahead - target) / sim.dt
+        target = ahead
+        sim.set_axis("axial", stress=target, stress_rate=moving)
+        sim.set_axis("lateral", stress=target, stress_rate=moving)
         sim.step()
     assert sim.state_hash() == result.summary["state_hash"]
     assert sim.measure()["s2"] == result.curve["s2"][-1] > 1e6

@@ -86,9 +86,12 @@ StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t f
 
 void StageRun::control(Simulation& sim, const MacroReference& ref, double factor) {
   const double dt = sim.timeStep();
-  for (int d = 0; d < 3; ++d)
+  std::array<double, 3> before{};
+  for (int d = 0; d < 3; ++d) {
+    before[d] = ramps_[d].target;
     if (goal(d).drive == Drive::stress && !(shared_ && d == 2))
       ramps_[d].advance(goal(d), factor, dt);
+  }
   // the speed ramp: the fraction of full speed for the coming step, by the time elapsed at
   // its end (a shortened dt counts from then on)
   const double elapsed = double(sim.steps() - firstStep_ + 1) * dt;
@@ -96,10 +99,12 @@ void StageRun::control(Simulation& sim, const MacroReference& ref, double factor
   for (int d = 0; d < 3; ++d) {
     const AxisGoal& g = goal(d);
     // a ratio follows the axial stress measured at the last step, and moves as it moved
-    // over that step
+    // over that step; a ramp moves by its advance over this step (none once it is done)
     const bool ratio = g.drive == Drive::ratio;
     const double target = ratio ? g.ratio * last_.stress[0] : ramp(d).target;
-    const double rate = ratio ? g.ratio * (last_.stress[0] - previousAxial_) / dt : 0.0;
+    const int slot = shared_ && d == 2 ? 1 : d;
+    const double rate = ratio ? g.ratio * (last_.stress[0] - previousAxial_) / dt
+                              : (ramps_[slot].target - before[slot]) / dt;
     controlBodies(sim, g, target, ref.axes[d], ref.length0[d],
                   g.drive == Drive::strainRate ? factor * speed : factor, rate);
   }

@@ -160,7 +160,7 @@ void Simulation::step() {
   }
 
   // boundaries: the servo sets each driven body's velocity from its measured stress
-  updateServo(bodies, bodyControls, servo, dt_);
+  updateServo(bodies, bodyControls, servoResponse, servo, dt_);
 
   // motion: spheres, membrane nodes (the end rings with their platens), then bodies
   integrate(particles, bodies, damping_, dt_, simdPath_);
@@ -237,6 +237,7 @@ void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
   bodies = std::move(next);
   loadingAxis_ = loadingAxis;
   bodyControls.assign(bodies.size(), BodyControl{});
+  servoResponse.assign(bodies.size(), ServoResponse{});
   membrane.reset();
   detection_.rebuild(particles, links, contacts, bodies, meshes_, bodyContacts);
 }

@@ -65,8 +65,9 @@ class Simulation {
   Particles particles;
   Links links;
   Contacts contacts;
-  std::vector<Body> bodies;               // empty: a free sample
-  std::vector<BodyControl> bodyControls;  // one per body
+  std::vector<Body> bodies;                  // empty: a free sample
+  std::vector<BodyControl> bodyControls;     // one per body
+  std::vector<ServoResponse> servoResponse;  // one per body: what its servo has measured
   BodyContacts bodyContacts;
   std::optional<MembraneBoundary> membrane;  // a membrane around the specimen, if any
   ServoSettings servo;

@@ -21,7 +21,10 @@ constexpr std::size_t linkStateBytes = 5 * 8 + tangentialBytes + 1;
 constexpr std::size_t resultBytes = 3 * vec3Bytes + 8 + 1;
 constexpr std::size_t sphereBytes = 5 * vec3Bytes + 4 * 8 + 4 + 1 + 4;
 constexpr std::size_t quaternionBytes = 4 * 8;
-constexpr std::size_t bodyBytes = 2 + 6 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8 + 4 + quaternionBytes;
+// its servo's response: four doubles, a count and a flag
+constexpr std::size_t servoResponseBytes = 4 * 8 + 8 + 1;
+constexpr std::size_t bodyBytes =
+    2 + 6 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8 + servoResponseBytes + 4 + quaternionBytes;
 constexpr std::size_t poseBytes = 2 * vec3Bytes + 2 * 8 + quaternionBytes + 1;
 
 void write(ByteWriter& w, const Quaternion& q) {
@@ -238,6 +241,10 @@ void Simulation::writeState(SectionWriter& out) const {
     w.flag(b.active);
     w.u8(std::uint8_t(bodyControls[n].mode));
     w.f64(bodyControls[n].target);
+    const ServoResponse& seen = servoResponse[n];
+    for (double v : {seen.pushed, seen.gained, seen.lastForce, seen.lastPush}) w.f64(v);
+    w.i64(seen.measured);
+    w.flag(seen.feeding);
     w.u32(b.mesh);
     write(w, b.orientation);
   }
@@ -324,6 +331,7 @@ void Simulation::readState(SectionReader& in) {
     w.fail(fmt::format("{} bodies; this simulation has {}", bodyCount, bodies.size()));
   std::vector<Body> readBodies(bodyCount);
   std::vector<BodyControl> controls(bodyCount);
+  std::vector<ServoResponse> response(bodyCount);
   for (std::size_t n = 0; n < bodyCount; ++n) {
     Body& b = readBodies[n];
     b.name = bodies[n].name;  // from the config, as every constant
@@ -350,6 +358,12 @@ void Simulation::readState(SectionReader& in) {
     b.active = w.flag();
     controls[n].mode = BodyControl::Mode(w.below(3, "body control"));
     controls[n].target = w.f64();
+    ServoResponse& seen = response[n];
+    for (double* v : {&seen.pushed, &seen.gained, &seen.lastForce, &seen.lastPush}) *v = w.f64();
+    seen.measured = w.i64();
+    if (seen.measured < 0)
+      w.fail(fmt::format("body {}: its servo measured {} steps", n, seen.measured));
+    seen.feeding = w.flag();
     b.mesh = w.u32();
     if (b.mesh != bodies[n].mesh)
       w.fail(fmt::format("body {} of mesh {}; this simulation's is of mesh {}", n, b.mesh,
@@ -361,6 +375,7 @@ void Simulation::readState(SectionReader& in) {
   w.finish();
   bodies = std::move(readBodies);
   bodyControls = std::move(controls);
+  servoResponse = std::move(response);
 
   ByteReader s = in.next("particles");
   const std::size_t n = s.count(sphereBytes);

@@ -104,10 +104,10 @@ TEST(CheckpointFile, OneBitFlippedInAnySectionIsRefusedNamingIt) {
 TEST(CheckpointFile, AForeignFileOrAnotherVersionIsRefused) {
   EXPECT_NE(refusal(std::string(4096, 'a')).find("not a demcrete checkpoint"), std::string::npos);
   std::string other = checkpointAt150();
-  other[8] = 2;  // version 2 (before the servo's feed forward), its header checksum made to fit
+  other[8] = 3;  // version 3 (before the servo's measured response), its header checksum fit
   const std::uint32_t crc = crc32(std::string_view(other).substr(0, 16));
   std::memcpy(other.data() + 16, &crc, 4);
-  EXPECT_NE(refusal(other).find("format version 2; this demcrete reads version 3"),
+  EXPECT_NE(refusal(other).find("format version 3; this demcrete reads version 4"),
             std::string::npos)
       << refusal(other);
 }

@@ -103,8 +103,9 @@ until = { stress_reached = true }
 
 // a proportional path from zero stress, the axial at a strain rate: the plain servo trails
 // the moving target by about gain^-1 steps of its change (on this sample, to 0.5 %: 0.65 %
-// off k after 5 % of the stage; on the quick sample, to 1 %: 1.03 %); fed forward, it
-// trails by less than half that (0.28 %; 0.45 % on the quick sample)
+// off k after 5 % of the stage; on the quick sample, to 1 %: 1.03 %); fed forward against
+// the contacts' stiffness alone, by less than half that (0.28 %); with the share of it the
+// servo measured, 0.096 %
 double worstRatioErrorAfter(const LabRun& run, std::size_t stage, double k, double from) {
   const StageLog& s = run.log.stages.at(stage);
   const double e0 = run.log.rows[s.firstRow].strain[0];
@@ -133,6 +134,36 @@ until = { axial_strain = 0.005 }
   std::printf("proportional from zero: sigma3/sigma1 off k by at most %.2e after 5 %%\n", worst);
   EXPECT_GT(lastRow(run.log, 0).stress[0], 1e6);
   EXPECT_LT(worst, 0.004);
+}
+
+// a stress ramp from zero on every axis: the plain servo trails it by its change over about
+// 1 / gain steps against the specimen's share of the contacts' stiffness (on the quick
+// sample at 200 GPa/s: 4.7 % of the target at 5 % of the ramp, 2.5 % at 12 %); fed forward
+// with the share it measured, it stays within 1 % after 5 % of the ramp
+TEST(Paths, AStressRampTracksItsTargetFromTheFirstSteps) {
+  const double rate = 200e9, final = 60e6;  // [Pa/s], [Pa]
+  const ProtocolConfig c = pathOf(R"(
+[[protocol.stage]]
+name = "ramp"
+axial = { stress = "60 MPa", stress_rate = "200 GPa/s" }
+lateral = { stress = "60 MPa", stress_rate = "200 GPa/s" }
+until = { stress_reached = true }
+)");
+  const LabRun run = runLab(c, Material{});
+  ASSERT_EQ(run.log.stages.size(), 1u);
+  EXPECT_EQ(run.log.stages[0].stoppedBy, "stress reached");
+  double worst = 0;
+  std::size_t rows = 0;
+  for (const MacroState& m : run.log.rows) {
+    const double target = rate * m.time;  // no rate factor: the quasi-static control is off
+    if (target < 0.05 * final || target >= final) continue;
+    for (double s : m.stress) worst = std::max(worst, std::abs(s / target - 1));
+    ++rows;
+  }
+  std::printf("stress ramp from zero: off its target by at most %.2e after 5 %% (%zu rows)\n",
+              worst, rows);
+  EXPECT_GT(rows, 20u);
+  EXPECT_LT(worst, 0.01);
 }
 
 TEST(Paths, ExtensionHoldsTheLateralStressWhileTheAxialFallsBelowIt) {
