@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# The paper's four tests keep their bits: each preset, short, on the 300-sphere sample,
-# writes the very curve.csv (sha256) that the code before loading paths wrote (commit
-# 25f0f38, the gcc release build), and so does its stage list written out as a path
-# (config.resolved.toml). A change that moves any bit of a preset's run fails here;
-# when a change means to (a new default, a new law), make new values and say why. The
+# The paper's four tests keep their golden bits: each preset, short, on the 300-sphere sample,
+# writes the very curve.csv (sha256) of its golden value, and so does its stage list
+# written out as a path (config.resolved.toml). The uniaxial tests' values are those the
+# code before loading paths wrote (commit 25f0f38, the gcc release build). The hydrostatic
+# and triaxial ones were renewed on 2026-12-23, when the servo began to feed a stress ramp
+# forward (docs/PROTOCOLS.md, "Servo tracking": a ramp trailed its target by 4.7 % at 5 %
+# of it); their curves are those of that change's commit. A change that moves any bit of a
+# preset's run fails here; when a change means to (a new default, a new law), make new
+# values in a commit of their own and say why. The
 # configs give the settings of 25f0f38's defaults that changed since (time_step_safety 0.8,
 # pressure_rate 100 GPa/s: docs/QUASISTATIC.md), so that they still mean that code's runs.
 # The plates became plane bodies with more columns each (position, velocity, force and
@@ -35,9 +39,9 @@ PY
 declare -A golden=(
   [compression]=c4aa0c1a9e93b753fcc2e8a34503a855e011a1acbaa9703cf4cddc9bfd9785b1
   [tension]=76c1defaf991fcb0e2ca007a871b4ba252d60dd6dc1040bbe8a7a408667beb40
-  [hydrostatic]=459c095eae20229c8bb1929f64d1190b76d7eba3352e30db8bd1a194a6956ef1
-  [triaxial]=7dec4fbc3ffb02eb9e9a97011b49cb1e507cfb5a1ebedfa92b3ad2f2e037f357
-  [triaxial_stress]=5692739bb20e7a40bf817aa31336ad29043faea28141f80be2718ec8f0303989
+  [hydrostatic]=d9632441f090ef991b52b5bbdf6a2d7254320e6f9243bb926cf61b61712e727d
+  [triaxial]=179ffacf1634af28d2650e9084fbb09eab9a2c1916e7b86e8c29abd27d027bcd
+  [triaxial_stress]=5f1bb177994051b070caafce100f53c7e9d6678239c15fbb03990a801306d702
 )
 declare -A protocol=(
   [compression]='type = "uniaxial-compression"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0005'
