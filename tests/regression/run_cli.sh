@@ -73,6 +73,29 @@ last=$(ls "$work/m/snapshots"/body2_*.vtp | tail -1)
 grep -aq 'Name="velocity"' "$last" || fail "the membrane's file has no node velocities"
 nodes=$(grep -ao 'NumberOfPoints="[0-9]*"' "$last" | grep -o '[0-9]*')
 [ "$nodes" -gt 100 ] || fail "the membrane's file has $nodes points, not its nodes"
+# every sphere centre inside the membrane, in each snapshot (scripts/membrane_containment.py);
+# a centre moved outside is found
+held=$(/usr/bin/python3 "$root/scripts/membrane_containment.py" "$work/m") ||
+  fail "membrane containment: $held"
+[ "$(grep -c ' 0 outside' <<< "$held")" = "$(ls "$work/m/snapshots"/spheres_*.vtp | wc -l)" ] ||
+  fail "membrane containment: not every snapshot checked: $held"
+cp -r "$work/m" "$work/m_out"
+/usr/bin/python3 - "$root/scripts/membrane_containment.py" "$work/m_out" <<'PY' || fail "could not move a centre out"
+import glob, importlib.util, re, sys
+spec = importlib.util.spec_from_file_location("containment", sys.argv[1])
+c = importlib.util.module_from_spec(spec); spec.loader.exec_module(c)
+path = sorted(glob.glob(sys.argv[2] + "/snapshots/spheres_*.vtp"))[-1]
+data = bytearray(open(path, "rb").read())
+offset = int(re.search(rb'Name="Points" NumberOfComponents="3" format="appended" offset="(\d+)"', data).group(1))
+start = data.index(b'<AppendedData encoding="raw">') + len(b'<AppendedData encoding="raw">')
+start = data.index(b"_", start) + 1 + offset + 8  # past the block's size: the first point's x
+points = c.read_vtp(path)["Points"]
+x = points[:, 0].max() + 0.02  # 2 cm beyond the farthest centre: outside the 20 mm membrane
+data[start:start + 8] = __import__("struct").pack("<d", x)
+open(path, "wb").write(bytes(data))
+PY
+out=$(/usr/bin/python3 "$root/scripts/membrane_containment.py" "$work/m_out")
+[ $? = 1 ] || fail "a centre outside the membrane was not found: $out"
 
 # the resolved config reads back (sample file, gamma, every default) and gives the same bits
 "$bin" run "$work/a/config.resolved.toml" --out "$work/b" --threads 1 --no-plot > /dev/null 2>&1 ||
