@@ -8,7 +8,9 @@ outside, 2 if the run has no membrane snapshots.
     /usr/bin/python3 scripts/membrane_containment.py RUN_FOLDER
 
 The cylinder's axis is the loading axis y (docs/SAMPLE.md); the membrane is the body whose
-snapshots hold its nodes (the platens' hold four points).
+snapshots hold its nodes (the platens' hold four points). A centre with no membrane node
+within reach (deep inside, or beyond the membrane's ends, where the platens hold it) is not
+the membrane's to hold and is not counted.
 """
 import glob
 import os
@@ -88,8 +90,9 @@ def main():
             continue
         near, outside, closest, spacing = check(read_vtp(path)["Points"],
                                                 read_vtp(membrane)["Points"])
+        gap = f"the closest {closest * 1e3:.2f} mm inside" if near else "none near it"
         print(f"step {int(step)}: {near} sphere centres near the membrane, {outside} outside; "
-              f"the closest {closest * 1e3:.2f} mm inside (node spacing {spacing * 1e3:.2f} mm)")
+              f"{gap} (node spacing {spacing * 1e3:.2f} mm)")
         checked += 1
         bad += outside > 0
     if checked == 0:

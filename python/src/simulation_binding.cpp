@@ -134,12 +134,13 @@ axis: "x", "y", "z", "axial" (y) or "lateral" (x and z). GOAL, one of: fixed=Tru
 removed=True (no contact with spheres), strain_rate=R (each plate moves inward at
 0.5 R L0, L0 the plate distance at the start: compression positive, [1/s]),
 velocity=V (each plate inward at V [m/s]), stress=S (a stress servo on each plate
-aiming at S [Pa], compression positive). Values: numbers in SI units or strings with a
-unit ("50 MPa", "1 1/s"). The controls stay until changed.)")
+aiming at S [Pa], compression positive; with stress_rate=R [Pa/s] when S moves at R now,
+fed forward by the servo). Values: numbers in SI units or strings with a unit ("50 MPa",
+"1 1/s"). The controls stay until changed, stress_rate too.)")
       .def("set_body", method(&PySimulation::setBody), py::arg("body"),
            R"(One body: set_body(body, *, GOAL=value): body its name ("x_lo", "x_hi", "y_lo",
 "y_hi", "z_lo", "z_hi" for the box's plates) or its index; GOAL fixed=True, removed=True,
-velocity=V (inward) or stress=S.)")
+velocity=V (inward) or stress=S (with stress_rate=R, as for set_axis).)")
       .def("measure", method(&PySimulation::measure),
            "the macroscopic state as a dict: curve.csv's columns (step, time, eps1..3, ev, "
            "ev_sum, s1..3, p, q, eps1_in..3_in, ev_in, the state counts n_*, n_broken, "

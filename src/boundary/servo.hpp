@@ -45,7 +45,7 @@ struct ServoResponse {
   // the force); 1 until `warmUp` steps have been measured, so that no single step's noise
   // sets it
   static constexpr double shareFloor = 0.1;
-  static constexpr std::int64_t warmUp = 5;  // the servo's own response, 1 / gain steps
+  static constexpr std::int64_t warmUp = 5;  // the servo's own response at gain 0.2
   // the weight of a step's measure after the next: it fades over about 20 steps, a few times
   // the servo's own response, so that the share follows a specimen that stiffens as it
   // seats or softens as its links fail

@@ -9,7 +9,8 @@
 # preset's run fails here; when a change means to (a new default, a new law), make new
 # values in a commit of their own and say why. The
 # configs give the settings of 25f0f38's defaults that changed since (time_step_safety 0.8,
-# pressure_rate 100 GPa/s: docs/QUASISTATIC.md), so that they still mean that code's runs.
+# pressure_rate 100 GPa/s: docs/QUASISTATIC.md), so that they still mean that code's runs
+# (the uniaxial ones to the bit; the others but for the ramp's feed forward).
 # The plates became plane bodies with more columns each (position, velocity, force and
 # torque as vectors): the hash is of the columns 25f0f38 wrote, taken as written (each
 # plate's position is its plane's coordinate along its axis, its force the normal force).

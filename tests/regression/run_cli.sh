@@ -94,8 +94,9 @@ x = points[:, 0].max() + 0.02  # 2 cm beyond the farthest centre: outside the 20
 data[start:start + 8] = __import__("struct").pack("<d", x)
 open(path, "wb").write(bytes(data))
 PY
-out=$(/usr/bin/python3 "$root/scripts/membrane_containment.py" "$work/m_out")
-[ $? = 1 ] || fail "a centre outside the membrane was not found: $out"
+out=$(/usr/bin/python3 "$root/scripts/membrane_containment.py" "$work/m_out" 2>&1)
+[ $? = 1 ] && grep -q ' [1-9][0-9]* outside' <<< "$out" ||
+  fail "a centre outside the membrane was not found: $out"
 
 # the resolved config reads back (sample file, gamma, every default) and gives the same bits
 "$bin" run "$work/a/config.resolved.toml" --out "$work/b" --threads 1 --no-plot > /dev/null 2>&1 ||
