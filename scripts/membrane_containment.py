@@ -19,25 +19,8 @@ import sys
 
 import numpy as np
 
-TYPES = {"Float64": "<f8", "Float32": "<f4", "Int64": "<i8", "Int32": "<i4",
-         "UInt32": "<u4", "UInt8": "u1", "Int8": "i1"}
-ARRAY = re.compile(rb'<DataArray type="(\w+)" Name="(\w+)" NumberOfComponents="(\d+)" '
-                   rb'format="appended" offset="(\d+)"')
-
-
-def read_vtp(path):
-    """The arrays of one of our .vtp files (raw appended data, UInt64 block sizes)."""
-    data = open(path, "rb").read()
-    head, _, raw = data.partition(b'<AppendedData encoding="raw">')
-    raw = raw[raw.index(b"_") + 1:]
-    arrays = {}
-    for m in ARRAY.finditer(head):
-        kind, name, components, offset = m.group(1).decode(), m.group(2).decode(), \
-            int(m.group(3)), int(m.group(4))
-        size = int(np.frombuffer(raw[offset:offset + 8], dtype="<u8")[0])
-        values = np.frombuffer(raw[offset + 8:offset + 8 + size], dtype=TYPES[kind])
-        arrays[name] = values.reshape(-1, components) if components > 1 else values
-    return arrays
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from campaign_data import read_vtp  # noqa: E402
 
 
 def cylindrical(points, centre):
@@ -50,7 +33,7 @@ def membrane_files(run, step):
     """The snapshot of the body with the most points at this step (the membrane)."""
     best, most = None, 0
     for path in glob.glob(os.path.join(run, "snapshots", f"body*_{step}.vtp")):
-        n = len(read_vtp(path)["Points"])
+        n = len(read_vtp(path)["points"])
         if n > most:
             best, most = path, n
     return best if most > 100 else None
@@ -88,8 +71,8 @@ def main():
         membrane = membrane_files(run, step)
         if membrane is None:
             continue
-        near, outside, closest, spacing = check(read_vtp(path)["Points"],
-                                                read_vtp(membrane)["Points"])
+        near, outside, closest, spacing = check(read_vtp(path)["points"],
+                                                read_vtp(membrane)["points"])
         gap = f"the closest {closest * 1e3:.2f} mm inside" if near else "none near it"
         print(f"step {int(step)}: {near} sphere centres near the membrane, {outside} outside; "
               f"{gap} (node spacing {spacing * 1e3:.2f} mm)")

@@ -89,7 +89,7 @@ data = bytearray(open(path, "rb").read())
 offset = int(re.search(rb'Name="Points" NumberOfComponents="3" format="appended" offset="(\d+)"', data).group(1))
 start = data.index(b'<AppendedData encoding="raw">') + len(b'<AppendedData encoding="raw">')
 start = data.index(b"_", start) + 1 + offset + 8  # past the block's size: the first point's x
-points = c.read_vtp(path)["Points"]
+points = c.read_vtp(path)["points"]
 x = points[:, 0].max() + 0.02  # 2 cm beyond the farthest centre: outside the 20 mm membrane
 data[start:start + 8] = __import__("struct").pack("<d", x)
 open(path, "wb").write(bytes(data))
