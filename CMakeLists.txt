@@ -51,6 +51,7 @@ add_library(demcrete_lib
   src/detect/body_mesh.cpp
   src/sim/simulation.cpp
   src/sim/simulation_state.cpp
+  src/sim/energy.cpp
   src/sim/motion_check.cpp
   src/sim/link_loop.cpp
   src/sim/lanes_avx2.cpp

@@ -13,6 +13,7 @@ demcrete_test(law_tests law
   laws/normal_branches_test.cpp
   laws/shear_and_moment_test.cpp
   laws/objectivity_test.cpp
+  laws/law_energy_test.cpp
 )
 demcrete_test(sim_tests unit
   sim/simulation_test.cpp
@@ -21,6 +22,8 @@ demcrete_test(sim_tests unit
   sim/link_loop_test.cpp
   sim/integrator_test.cpp
   sim/granular_test.cpp
+  sim/energy_test.cpp
+  unit/core/exact_sum_test.cpp
 )
 demcrete_test(sample_tests unit
   unit/detect/cell_grid_test.cpp
@@ -77,7 +80,7 @@ add_subdirectory(fuzz)
 # the lab tests run thousands of steps: too slow under ASan, so optimized builds only
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp
-                protocol/quasistatic_test.cpp protocol/cylinder_test.cpp
+                protocol/energy_balance_test.cpp protocol/quasistatic_test.cpp protocol/cylinder_test.cpp
                 protocol/checkpoint_test.cpp protocol/membrane_run_test.cpp)
 endif()
 

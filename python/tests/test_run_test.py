@@ -14,7 +14,7 @@ EXAMPLE = SOURCE / "examples" / "quick" / "uniaxial_tension.toml"
 def csv_text(curve):
     """curve.csv as the command line writes it, from Result.curve"""
     names = list(curve)
-    digits = {"unbalanced": ".6g", "rate_factor": ".6g"}
+    digits = {"unbalanced": ".6g", "rate_factor": ".6g", "E_error": ".6g"}
     lines = [",".join(names)]
     for k in range(len(curve["step"])):
         cells = []

@@ -73,7 +73,8 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
 }
 
 std::size_t compactBrokenLinks(Links& links, const Particles& particles,
-                               std::vector<std::uint32_t>* removedPerSphere) {
+                               std::vector<std::uint32_t>* removedPerSphere,
+                               std::vector<RemovedLink>* removed) {
   std::size_t kept = 0;
   const std::size_t n = links.size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -86,6 +87,7 @@ std::size_t compactBrokenLinks(Links& links, const Particles& particles,
         ++(*removedPerSphere)[a];
         ++(*removedPerSphere)[b];
       }
+      if (removed) removed->push_back({a, b, links.state.get(k)});
       continue;
     }
     links.a[kept] = links.a[k];

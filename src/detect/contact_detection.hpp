@@ -67,8 +67,14 @@ class ContactDetection {
 // the order of the others; returns how many it removed. A broken link whose spheres still
 // touch stays: it is their contact (at its own rest distance), so the pair never enters
 // the contact list twice or with a jump of force.
-// `removedPerSphere`, when given, counts each removed link at both its spheres
+// `removedPerSphere`, when given, counts each removed link at both its spheres; `removed`,
+// when given, gets each removed link as it was (for the energy balance)
+struct RemovedLink {
+  Index a, b;
+  LinkState state;
+};
 std::size_t compactBrokenLinks(Links& links, const Particles& particles,
-                               std::vector<std::uint32_t>* removedPerSphere = nullptr);
+                               std::vector<std::uint32_t>* removedPerSphere = nullptr,
+                               std::vector<RemovedLink>* removed = nullptr);
 
 }  // namespace demcrete

@@ -24,17 +24,23 @@ struct ContactLaw {
   LawResult settle(const PairKinematics& k, const PairConstants& c, TangentialState& t) const {
     return settle(k, c, t, k.radiusA + k.radiusB);
   }
-  LawResult settle(const PairKinematics& k, const PairConstants& c, TangentialState& t,
-                   double restDistance) const {
+  [[gnu::always_inline]] LawResult settle(const PairKinematics& k, const PairConstants& c,
+                                          TangentialState& t, double restDistance) const {
     const double overlap = restDistance - k.distance;
+    LawResult r;
     if (overlap < 0) {
+      r.dissipated = releasedOnOpening(c, t, historyBefore(k, c, t));
       t = TangentialState{};
-      return {};
+      return r;
     }
     const double fn = c.kn * overlap;
-    capShear(t, fn * tanPhi);
-    capMoment(t, rollingPlasticity * fn * c.rAvg);
-    return {fn, t.shear, momentOf(t), InteractionState::contact, false};
+    capShear(t, fn * tanPhi, k, c, r.dissipated.friction);
+    capMoment(t, rollingPlasticity * fn * c.rAvg, k, c, r.dissipated.rolling);
+    r.normalForce = fn;
+    r.shearForce = t.shear;
+    r.moment = momentOf(t);
+    r.state = InteractionState::contact;
+    return r;
   }
 };
 

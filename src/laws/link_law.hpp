@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "laws/contact_law.hpp"
+#include "laws/law_energy.hpp"
 #include "laws/normal_link.hpp"
 
 namespace demcrete {
@@ -39,13 +40,24 @@ struct LinkLaw {
     if (s.broken) return brokenResult(k, c, s, false);
 
     const LinkNormal::Result fn = normalLaw(k.distance, c.kn, c.area, s.normal);
-    if (fn.ruptured) return brokenResult(k, c, s, true);
-    if (capShear(s.tangential, shearLimit(fn.force, c.area)) &&
+    // a rupture releases the rest of the fracture energy (laws/law_energy.hpp)
+    if (fn.ruptured)
+      return brokenResult(k, c, s, true,
+                          TensionCurve(normalLaw, c.kn, c.area).fracture(c.kn) -
+                              softeningDissipated(normalLaw, c, s.normal));
+    Dissipation d;
+    const Vec3 trialShear = s.tangential.shear;
+    if (capShear(s.tangential, shearLimit(fn.force, c.area), k, c, d.friction) &&
         shearFailure == LinkShearFailure::breakLink)
-      return brokenResult(k, c, s, true);
-    capMoment(s.tangential, rollingPlasticity * std::max(fn.force, 0.0) * c.rAvg);
-    return {fn.force, s.tangential.shear, momentOf(s.tangential),
-            intactState(fn.force, k.distance, c, s.normal), false};
+      return brokenResult(k, c, s, true, linkNormalStored(normalLaw, c, s.normal, fn.force),
+                          &trialShear);
+    capMoment(s.tangential, rollingPlasticity * std::max(fn.force, 0.0) * c.rAvg, k, c, d.rolling);
+    return {fn.force,
+            s.tangential.shear,
+            momentOf(s.tangential),
+            intactState(fn.force, k.distance, c, s.normal),
+            false,
+            d};
   }
 
   // a broken link is a contact at rest at min(R_a + R_b, D_ref) [choice]: after compaction
@@ -66,12 +78,22 @@ struct LinkLaw {
                                              : InteractionState::compressionLinear;
   }
 
-  LawResult brokenResult(const PairKinematics& k, const PairConstants& c, LinkState& s,
-                         bool now) const {
+  // the contact a link is once broken; one that breaks now (`now`) releases what its normal
+  // spring held (`normalReleased`) beyond what the contact holds, to softening, and the
+  // contact's caps count what its shear and moments let go (to friction and rolling). A
+  // link that breaks in shear was capped at its own strength first: `trialShear` is its
+  // shear before that cap, and the step's slip is weighed from it to what the contact keeps
+  // (laws/tangential.hpp: capDissipation)
+  LawResult brokenResult(const PairKinematics& k, const PairConstants& c, LinkState& s, bool now,
+                         double normalReleased = 0, const Vec3* trialShear = nullptr) const {
     s.broken = true;
     LawResult r = afterBreak.settle(k, c, s.tangential, restDistanceAfterBreak(k, s));
     if (r.state == InteractionState::none) r.state = InteractionState::broken;
     r.broke = now;
+    if (now) r.dissipated.softening = normalReleased - 0.5 * r.normalForce * r.normalForce / c.kn;
+    if (trialShear)
+      r.dissipated.friction = capDissipation(*trialShear, s.tangential.shear,
+                                             *trialShear + c.ks * k.shearIncrement, c.ks);
     return r;
   }
 };

@@ -40,6 +40,10 @@ struct LaneLinkResult {  // LawResult and PairForces, lane by lane
   MaskOf<V> pulled, softened, hardened;  // what LinkLaw::intactState decides from
   // which words of the normal state may have changed: dMin, maxOpening, dRef and K_u
   bool loaded, opened, enveloped;
+  // Dissipation::friction and ::rolling, in the lanes that slid (rolled) when `slid`
+  // (`rolled`); 0 in the others
+  V friction, rolling;
+  bool slid, rolled;
 };
 
 // pairKinematics
@@ -101,8 +105,11 @@ template <class V>
   s.normal = n;
   s.shear = s.shear - ks * k.shearIncrement;
   const V twist = dot(k.rotationIncrement, n);
-  s.bending = s.bending - kr * (k.rotationIncrement - twist * n);
-  s.twisting = s.twisting - kr * twist;
+  // the increments, kept for the caps' history before (historyBefore: trial + increment)
+  const LaneVec3<V> bendingStep = kr * (k.rotationIncrement - twist * n);
+  const V twistingStep = kr * twist;
+  s.bending = s.bending - bendingStep;
+  s.twisting = s.twisting - twistingStep;
 
   // LinkNormal, plastic unloading
   const LinkNormal& normal = law.normalLaw;
@@ -147,20 +154,40 @@ template <class V>
   const V s2 = dot(s.shear, s.shear);
   const MaskOf<V> sheared = ~lessEqual(s2, limit * limit);
   if (law.shearFailure == LinkShearFailure::breakLink) broke = broke | (valid & sheared);
-  if (any(valid & sheared)) {
-    const V scale = select(greaterThan(s2, broadcast<V>(0.0)), limit / sqrt(s2), broadcast<V>(0.0));
+  const V zero = broadcast<V>(0.0);
+  out.friction = out.rolling = zero;
+  out.slid = any(valid & sheared);
+  if (out.slid) {
+    const V scale = select(greaterThan(s2, zero), limit / sqrt(s2), zero);
+    const LaneVec3<V> trial = s.shear;
     s.shear = select(sheared, s.shear * scale, s.shear);
+    // capShear's capDissipation, the history before from the trial as historyBefore has it;
+    // the division only where some lane dissipated
+    const V slip = select(sheared & greaterThan(ks, zero),
+                          dot(trial - s.shear, s.shear + (trial + ks * k.shearIncrement)), zero);
+    if (any(valid & ~equal(slip, zero))) out.friction = slip / (2.0 * ks);
   }
 
   // capMoment
   const V momentLimit = law.rollingPlasticity * max(fn, broadcast<V>(0.0)) * rAvg;
   const V m2 = dot(s.bending, s.bending) + s.twisting * s.twisting;
   const MaskOf<V> rolled = ~lessEqual(m2, momentLimit * momentLimit);
-  if (any(valid & rolled)) {
-    const V scale =
-        select(greaterThan(m2, broadcast<V>(0.0)), momentLimit / sqrt(m2), broadcast<V>(0.0));
+  out.rolled = any(valid & rolled);
+  if (out.rolled) {
+    const V scale = select(greaterThan(m2, zero), momentLimit / sqrt(m2), zero);
+    const LaneVec3<V> trialBending = s.bending;
+    const V trialTwisting = s.twisting;
+    // historyBefore
+    const LaneVec3<V> bendingBefore = trialBending + bendingStep;
+    const V twistingBefore = trialTwisting + twistingStep;
     s.bending = select(rolled, s.bending * scale, s.bending);
     s.twisting = select(rolled, s.twisting * scale, s.twisting);
+    // capMoment's, the same way
+    const V roll = select(rolled & greaterThan(kr, zero),
+                          dot(trialBending - s.bending, s.bending + bendingBefore) +
+                              (trialTwisting - s.twisting) * (s.twisting + twistingBefore),
+                          zero);
+    if (any(valid & ~equal(roll, zero))) out.rolling = roll / (2.0 * kr);
   }
 
   // momentOf, pairForces and LinkLaw::intactState

@@ -46,6 +46,15 @@ inline PairKinematics pairKinematics(const Vec3& posA, const Vec3& velA, const V
   return k;
 }
 
+// what an interaction dissipated in one step, by the law's branch that did it (the energy
+// balance: laws/law_energy.hpp) [J]
+struct Dissipation {
+  double friction = 0;   // shear slip, and the shear spring an opening contact lets go
+  double rolling = 0;    // rolling and twisting plasticity, and the moment let go
+  double softening = 0;  // what a link's break releases (the rest of its fracture energy,
+                         // or its springs when it breaks in shear)
+};
+
 // LawResult: the law's answer for one pair and one step
 struct LawResult {
   double normalForce = 0;  // Fn [N], compression positive
@@ -53,6 +62,7 @@ struct LawResult {
   Vec3 moment;             // rolling + twisting moment on b [N m]; -moment acts on a
   InteractionState state = InteractionState::none;
   bool broke = false;  // the link broke during this step
+  Dissipation dissipated;
 };
 
 // PairForces: force on b (a gets its opposite) and the torques on a and b

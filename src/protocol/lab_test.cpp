@@ -321,6 +321,9 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["critical_dt"] = sim.criticalTimeStep();
   summary["time_step_reductions"] = sim.timeStepReductions();
   summary["density_scaling"] = c.simulation.densityScaling;
+  // which damping the energy balance's D_damping is
+  summary["damping"] = {{"kind", material.damping > 0 ? "local (Cundall)" : "none"},
+                        {"coefficient", material.damping}};
   // how quasi-static each stage was (docs/QUASISTATIC.md), and the run's largest
   const std::vector<std::optional<double>> inertial = stageInertialNumbers(
       test.log, 2 * meanRadius(sample), material.density * sim.densityScaling().meanFactor);

@@ -120,6 +120,7 @@ MacroState measure(const Simulation& sim, const MacroReference& ref) {
   for (InteractionState s : sim.contacts.results.state) ++m.counts[std::size_t(s)];
   m.broken = sim.brokenLinks();
   m.unbalanced = unbalancedForceRatio(sim);
+  m.energy = sim.energy();
   m.bodies.reserve(sim.bodies.size());
   for (const Body& b : sim.bodies)
     m.bodies.push_back({b.position, b.velocity, b.force, b.torque, b.normalForce, b.radius});

@@ -55,6 +55,7 @@ struct MacroState {
   std::size_t broken = 0;                                         // links broken so far
   double unbalanced = 0;            // mean sphere force / mean interaction force
   std::vector<BodyReading> bodies;  // each body, in the simulation's order
+  EnergyBalance energy;             // sim/energy.hpp
 };
 
 MacroState measure(const Simulation& sim, const MacroReference& ref);

@@ -1,6 +1,7 @@
 #include "protocol/run_outputs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 
 #include <fmt/format.h>
@@ -37,6 +38,28 @@ nlohmann::ordered_json stageRef(const RunLog& log, std::size_t k) {
   return {{"stage", k + 1}, {"name", log.stages[k].name}};
 }
 
+// the energy balance at the last row [J], its error there and the largest over the rows
+// (relative to the energy that came in)
+nlohmann::ordered_json energyJson(const RunLog& log) {
+  const EnergyBalance e = log.rows.empty() ? EnergyBalance{} : log.rows.back().energy;
+  double highest = 0;
+  for (const MacroState& m : log.rows)
+    highest = std::max(highest, std::abs(m.energy.relativeError()));
+  return {{"work", e.work},
+          {"work_in", e.workIn},
+          {"initial", e.initial},
+          {"kinetic", e.kinetic},
+          {"elastic", e.elastic},
+          {"friction", e.friction},
+          {"compaction", e.compaction},
+          {"softening", e.softening},
+          {"rolling", e.rolling},
+          {"damping", e.damping},
+          {"error", e.error()},
+          {"relative_error", e.relativeError()},
+          {"relative_error_highest", highest}};
+}
+
 }  // namespace
 
 std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor,
@@ -59,6 +82,17 @@ std::vector<CurveValue> curveValues(const MacroState& m, double rateFactor,
   v.push_back({"n_broken", double(m.broken), 0});
   v.push_back({"unbalanced", m.unbalanced, 6});
   v.push_back({"rate_factor", rateFactor, 6});
+  // the energy balance (sim/energy.hpp) [J], its error over the energy that came in [-]
+  const EnergyBalance& e = m.energy;
+  v.push_back({"E_work", e.work, 9});
+  v.push_back({"E_kinetic", e.kinetic, 9});
+  v.push_back({"E_elastic", e.elastic, 9});
+  v.push_back({"D_friction", e.friction, 9});
+  v.push_back({"D_compaction", e.compaction, 9});
+  v.push_back({"D_softening", e.softening, 9});
+  v.push_back({"D_rolling", e.rolling, 9});
+  v.push_back({"D_damping", e.damping, 9});
+  v.push_back({"E_error", e.relativeError(), 6});
   // each body: position, velocity, force, torque, normal force (and radius)
   for (std::size_t n = 0; n < bodies.size(); ++n) {
     const BodyReading b = n < m.bodies.size() ? m.bodies[n] : BodyReading{};
@@ -155,6 +189,7 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
   j["unbalanced_mean"] = log.rows.empty() ? 0.0 : sum / double(log.rows.size());
   j["unbalanced_highest"] = most;
   j["rate_factor_lowest"] = log.rateFactorLowest;
+  j["energy"] = energyJson(log);
   j["held_spheres"] = log.heldSpheres;
   j["interior_spheres"] = log.reference.interior.size();
   j["max_steps_reached"] = log.maxStepsReached;

@@ -14,7 +14,9 @@ namespace demcrete {
 
 // header and rows: step,time,stage,eps1,eps2,eps3,ev,ev_sum,s1,s2,s3,p,q,eps1_in,eps2_in,
 // eps3_in,ev_in, one n_<state> column per interaction state (n_broken: links broken so
-// far), unbalanced, rate_factor, and for each body NAME: NAME_x, _y, _z (position), NAME_vx,
+// far), unbalanced, rate_factor, the energy balance (E_work, E_kinetic, E_elastic,
+// D_friction, D_compaction, D_softening, D_rolling, D_damping [J], E_error: its error over
+// the energy that came in [-]), and for each body NAME: NAME_x, _y, _z (position), NAME_vx,
 // _vy, _vz (velocity), NAME_fx, _fy, _fz (the spheres' force on it), NAME_tx, _ty, _tz (their
 // torque about its position), NAME_fn (its compressive normal force) and, for a cylinder or
 // a sphere, NAME_radius

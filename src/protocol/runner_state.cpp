@@ -10,9 +10,10 @@ namespace demcrete {
 
 namespace {
 
-// a row: step, 15 values, the counts, broken, unbalanced, the bodies' count (then their
-// readings); its stage and rate factor
-constexpr std::size_t rowBytes = 8 + 15 * 8 + allInteractionStates.size() * 8 + 8 + 8 + 8 + 8 + 8;
+// a row: step, 15 values, the counts, broken, unbalanced, the energy balance, the bodies'
+// count (then their readings); its stage and rate factor
+constexpr std::size_t rowBytes = 8 + 15 * 8 + allInteractionStates.size() * 8 + 8 + 8 +
+                                 EnergyBalance::fields.size() * 8 + 8 + 8 + 8;
 constexpr std::size_t stageLogBytes = 8 + 8 + 8 + 8 + 8 + 8 + readingBytes + 8;
 
 void write(ByteWriter& w, const MacroState& m) {
@@ -29,6 +30,7 @@ void write(ByteWriter& w, const MacroState& m) {
   for (std::size_t v : m.counts) w.u64(v);
   w.u64(m.broken);
   w.f64(m.unbalanced);
+  for (double EnergyBalance::*f : EnergyBalance::fields) w.f64(m.energy.*f);
   w.u64(m.bodies.size());
   for (const BodyReading& b : m.bodies) {
     for (const Vec3* v : {&b.position, &b.velocity, &b.force, &b.torque}) w.vec3(*v);
@@ -52,6 +54,7 @@ MacroState readRow(ByteReader& r) {
   for (std::size_t& v : m.counts) v = std::size_t(r.u64());
   m.broken = std::size_t(r.u64());
   m.unbalanced = r.f64();
+  for (double EnergyBalance::*f : EnergyBalance::fields) m.energy.*f = r.f64();
   m.bodies.resize(r.count(4 * 24 + 2 * 8));
   for (BodyReading& b : m.bodies) {
     for (Vec3* v : {&b.position, &b.velocity, &b.force, &b.torque}) *v = r.vec3();

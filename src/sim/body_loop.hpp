@@ -13,6 +13,7 @@
 #include "laws/contact_law.hpp"
 #include "model/body.hpp"
 #include "model/particles.hpp"
+#include "sim/energy_ledger.hpp"
 #include "sim/mesh_body_loop.hpp"
 
 namespace demcrete {
@@ -47,7 +48,8 @@ inline BodySurface contactSurface(const BodyContacts& list, std::size_t k, const
 // mesh: the mesh contacts' geometry of this step (meshContactGeometry)
 inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
                                  const ContactLaw& sphereLaw, const Particles& p, double dt,
-                                 const MeshContactGeometry& mesh) {
+                                 const MeshContactGeometry& mesh,
+                                 DissipationSums* dissipated = nullptr) {
   InteractionResults& out = list.results;
   for (std::size_t k = 0; k < list.size(); ++k) {
     Body& body = bodies[list.b[k]];
@@ -55,6 +57,12 @@ inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
     // sphere beyond a bounded cylinder's end: it pushes on nothing and carries nothing
     if (!body.active || (body.shape == BodyShape::mesh && !mesh.touching[k]) ||
         !withinLength(body, p.position[list.a[k]])) {
+      // what its history held goes, as when a contact opens (laws/tangential.hpp)
+      if (dissipated && list.state[k].normal != Vec3{}) {
+        const PairConstants c =
+            pairConstants(sphereLaw.stiffness, p.radius[list.a[k]], p.radius[list.a[k]]);
+        dissipated->add(releasedOnOpening(c, list.state[k], list.state[k]));
+      }
       out.forceOnB[k] = out.torqueOnA[k] = out.torqueOnB[k] = {};
       out.normalForce[k] = 0;
       out.state[k] = InteractionState::none;
@@ -69,6 +77,7 @@ inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
     const PairConstants c = pairConstants(law.stiffness, kin.radiusA, kin.radiusB);
     advanceTangential(kin, c, list.state[k]);
     const LawResult r = law.settle(kin, c, list.state[k], kin.radiusA);
+    if (dissipated) dissipated->add(r.dissipated);
     const PairForces f = pairForces(kin, r);
     out.forceOnB[k] = f.forceOnB;
     out.torqueOnA[k] = f.torqueOnA;

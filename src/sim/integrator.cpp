@@ -11,10 +11,25 @@
 
 namespace demcrete {
 
+void integrateChunkScalar(IntegratorChunk& c) {
+  double translation[3 * linkBlockSize], rotation[3 * linkBlockSize];
+  const bool count = c.dampingWork && c.damping != 0;
+  for (std::size_t block = c.begin; block < c.end; block += linkBlockSize) {
+    const std::size_t blockEnd = std::min(c.end, block + linkBlockSize);
+    for (std::size_t i = block; i < blockEnd; ++i)
+      integrateSphere(c.p, c.bodies, c.damping, c.dt, i,
+                      count ? translation + 3 * (i - block) : nullptr,
+                      count ? rotation + 3 * (i - block) : nullptr);
+    if (!count) continue;
+    const double power = blockDampingPower(translation, rotation, blockEnd - block);
+    if (power != 0) c.dampingWork->add(power * c.dt);
+  }
+}
+
 void integrate(Particles& p, const std::vector<Body>& bodies, double damping, double dt,
-               SimdPath path) {
+               SimdPath path, ExactSum* dampingWork) {
   const std::size_t n = p.size();
-  void (*chunkFunction)(IntegratorChunk&) = nullptr;
+  void (*chunkFunction)(IntegratorChunk&) = integrateChunkScalar;
 #if defined(__x86_64__)
   if (path == SimdPath::avx512) chunkFunction = integrateChunkAvx512;
   if (path == SimdPath::avx2) chunkFunction = integrateChunkAvx2;
@@ -27,18 +42,22 @@ void integrate(Particles& p, const std::vector<Body>& bodies, double damping, do
 #else
     const std::size_t t = 0, threads = 1;
 #endif
-    // thread t takes a run of whole blocks of spheres, so that lanes start aligned
+    // thread t takes a run of whole blocks of spheres, so that lanes start aligned and the
+    // damping's blocks are the same for any thread count
     const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize;
+    ExactSum mine;
     IntegratorChunk c{p,
                       bodies,
                       damping,
                       dt,
                       std::min(n, t * blocks / threads * linkBlockSize),
-                      std::min(n, (t + 1) * blocks / threads * linkBlockSize)};
-    if (chunkFunction)
-      chunkFunction(c);
-    else
-      for (std::size_t i = c.begin; i < c.end; ++i) integrateSphere(p, bodies, damping, dt, i);
+                      std::min(n, (t + 1) * blocks / threads * linkBlockSize),
+                      dampingWork ? &mine : nullptr};
+    chunkFunction(c);
+    if (dampingWork) {
+#pragma omp critical(demcrete_damping)
+      dampingWork->add(mine);
+    }
   }
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/exact_sum.hpp"
 #include "core/simd_path.hpp"
 #include "model/body.hpp"
 #include "model/particles.hpp"
@@ -29,31 +30,77 @@ inline Vec3 damped(const Vec3& f, const Vec3& v, double d) {
   return {damped(f.x, v.x, d), damped(f.y, v.y, d), damped(f.z, v.z, d)};
 }
 
-// sphere i: half-step velocities from the step's force and torque, then the position
+// one component of the damping's power over the step, per dt: the force it took, d |f|
+// sign(v), times the mean of the velocities before and after [W]
+inline double dampingPower(double resisted, double before, double after) {
+  return resisted * (0.5 * (before + after));
+}
+
+// one velocity component's update; its damping power into `power` when given
+inline double dampedUpdate(double v, double f, double byMass, double d, double* power) {
+  const double resisted = d * std::abs(f) * signOf(v);
+  const double after = v + byMass * (f - resisted);
+  if (power) *power = dampingPower(resisted, v, after);
+  return after;
+}
+
+// sphere i: half-step velocities from the step's force and torque, then the position;
+// `power`, when given, gets the damping's power of its six components (translation x, y, z,
+// rotation x, y, z; zeros for a glued sphere)
 inline void integrateSphere(Particles& p, const std::vector<Body>& bodies, double damping,
-                            double dt, std::size_t i) {
+                            double dt, std::size_t i, double* translationPower = nullptr,
+                            double* rotationPower = nullptr) {
   if (!p.heldBy.empty() && p.heldBy[i] >= 0) {
     p.velocity[i] = bodyVelocityAt(bodies[p.heldBy[i]], p.position[i]);
     p.spin[i] = {};
+    if (translationPower)
+      for (int k = 0; k < 3; ++k) translationPower[k] = rotationPower[k] = 0;
   } else {
-    p.velocity[i] += (dt / p.mass[i]) * damped(p.force[i], p.velocity[i], damping);
-    p.spin[i] += (dt / p.inertia[i]) * damped(p.torque[i], p.spin[i], damping);
+    const double byMass = dt / p.mass[i], byInertia = dt / p.inertia[i];
+    Vec3 &v = p.velocity[i], &w = p.spin[i];
+    const Vec3 &f = p.force[i], &t = p.torque[i];
+    double* tp = translationPower;
+    double* rp = rotationPower;
+    v = {dampedUpdate(v.x, f.x, byMass, damping, tp),
+         dampedUpdate(v.y, f.y, byMass, damping, tp ? tp + 1 : nullptr),
+         dampedUpdate(v.z, f.z, byMass, damping, tp ? tp + 2 : nullptr)};
+    w = {dampedUpdate(w.x, t.x, byInertia, damping, rp),
+         dampedUpdate(w.y, t.y, byInertia, damping, rp ? rp + 1 : nullptr),
+         dampedUpdate(w.z, t.z, byInertia, damping, rp ? rp + 2 : nullptr)};
   }
   p.position[i] += dt * p.velocity[i];
 }
 
-// spheres [begin, end) of one thread, by integrateSphere or in lanes (sim/integrator_lanes.hpp)
+// the damping's power of `spheres` consecutive spheres from their components (3 per sphere,
+// in memory order), summed sphere after sphere: the same order on every build [W]
+inline double blockDampingPower(const double* translation, const double* rotation,
+                                std::size_t spheres) {
+  double sum = 0;
+  for (std::size_t j = 0; j < spheres; ++j) {
+    const double* t = translation + 3 * j;
+    const double* r = rotation + 3 * j;
+    sum += ((t[0] + t[1]) + t[2]) + ((r[0] + r[1]) + r[2]);
+  }
+  return sum;
+}
+
+// spheres [begin, end) of one thread, by integrateSphere or in lanes (sim/integrator_lanes.hpp),
+// in blocks of linkBlockSize spheres (begin is a multiple of it); `dampingWork`, when given,
+// gets each block's damping power times dt, exactly (sim/energy.hpp)
 struct IntegratorChunk {
   Particles& p;
   const std::vector<Body>& bodies;
   double damping, dt;
   std::size_t begin, end;
+  ExactSum* dampingWork = nullptr;
 };
+void integrateChunkScalar(IntegratorChunk& c);
 void integrateChunkAvx2(IntegratorChunk& c);
 void integrateChunkAvx512(IntegratorChunk& c);
 
-// every sphere, on the given build (the same bits on each)
+// every sphere, on the given build (the same bits on each); what the damping dissipated over
+// the step is added to `dampingWork`, when given [J]
 void integrate(Particles& p, const std::vector<Body>& bodies, double damping, double dt,
-               SimdPath path = activeSimdPath());
+               SimdPath path = activeSimdPath(), ExactSum* dampingWork = nullptr);
 
 }  // namespace demcrete

@@ -3,17 +3,21 @@
 // the pair's state, and the forces written to the pair's own result slot (no shared
 // writes, so any thread count gives the same bits). Dispatch is static: one instantiation
 // per law type, no virtual call per pair.
+#include <algorithm>
+
 #include "core/parallel.hpp"
 #include "laws/pair_kinematics.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
+#include "sim/energy_ledger.hpp"
 
 namespace demcrete {
 
-// pair k of the list
+// pair k of the list; returns what it dissipated
 template <class Law, class State>
-[[gnu::always_inline]] inline void evaluatePair(PairList<State>& list, const Law& law,
-                                                const Particles& p, double dt, std::size_t k) {
+[[gnu::always_inline]] inline Dissipation evaluatePair(PairList<State>& list, const Law& law,
+                                                       const Particles& p, double dt,
+                                                       std::size_t k) {
   const Index i = list.a[k], j = list.b[k];
   const PairKinematics kin =
       pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], p.position[j],
@@ -26,13 +30,33 @@ template <class Law, class State>
   out.torqueOnB[k] = f.torqueOnB;
   out.normalForce[k] = r.normalForce;
   out.state[k] = r.state;
+  return r.dissipated;
 }
 
+// pairs per block of the dissipation's sums (sim/energy_ledger.hpp: BlockSums)
+inline constexpr std::size_t pairBlockSize = 64;
+
+// every pair; what they dissipated is added to `dissipated`, when given (blocks of pairs
+// summed whole by one thread: the threads' split changes nothing)
 template <class Law, class State>
-void evaluatePairs(PairList<State>& list, const Law& law, const Particles& p, double dt) {
-  const long n = long(list.size());
-#pragma omp parallel for schedule(static) if (n >= minParallelItems)
-  for (long k = 0; k < n; ++k) evaluatePair(list, law, p, dt, std::size_t(k));
+void evaluatePairs(PairList<State>& list, const Law& law, const Particles& p, double dt,
+                   DissipationSums* dissipated = nullptr) {
+  const std::size_t n = list.size(), blocks = (n + pairBlockSize - 1) / pairBlockSize;
+#pragma omp parallel if (long(n) >= minParallelItems)
+  {
+    BlockSums<pairBlockSize> mine;
+#pragma omp for schedule(static)
+    for (long block = 0; block < long(blocks); ++block) {
+      const std::size_t end = std::min(n, std::size_t(block + 1) * pairBlockSize);
+      for (std::size_t k = std::size_t(block) * pairBlockSize; k < end; ++k)
+        mine.add(k, evaluatePair(list, law, p, dt, k));
+    }
+    mine.flush();
+    if (dissipated) {
+#pragma omp critical(demcrete_dissipation)
+      dissipated->add(mine.sums);
+    }
+  }
 }
 
 }  // namespace demcrete

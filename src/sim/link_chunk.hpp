@@ -14,6 +14,7 @@
 #include "laws/link_law.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
+#include "sim/energy_ledger.hpp"
 
 namespace demcrete {
 
@@ -22,17 +23,24 @@ struct LinkLoopCounts {
   std::size_t scalarLinks = 0;  // links evaluated by the scalar law
 };
 
+// links per block of the dissipation's sums (sim/energy_ledger.hpp: BlockSums); the chunks
+// start at multiples of it, so that a block is always one chunk's
+inline constexpr std::size_t linkEnergyBlock = 64;
+static_assert(linkEnergyBlock % linkBlockSize == 0);
+
 struct LinkChunk {
   Links& links;
   const LinkLaw& law;
   Particles& p;
   double dt;
-  std::size_t begin, end;     // begin is a multiple of linkBlockSize
+  std::size_t begin, end;     // begin is a multiple of linkEnergyBlock
   std::uint8_t index;         // the chunk's number
   const std::uint8_t* owner;  // per sphere: the chunk that owns it (LinkPartition)
   const std::uint8_t* blockShared;
   std::vector<QueuedForce>* queue;
   LinkLoopCounts counts;
+  BlockSums<linkEnergyBlock> dissipated;  // what the chunk's links dissipated this step, in
+                                          // link order (sim/energy_ledger.hpp)
 };
 
 // what the gather did for one entry: force -= forceOnB (side a) or += (side b), torque +=
@@ -61,6 +69,7 @@ inline void evaluateLinkScalar(LinkChunk& c, std::size_t k) {
   const PairForces f = pairForces(kin, r);
   c.links.results.normalForce[k] = r.normalForce;
   c.links.results.state[k] = r.state;
+  c.dissipated.add(k, r.dissipated);
   addLinkForce(c, i, false, f.forceOnB, f.torqueOnA);
   addLinkForce(c, j, true, f.forceOnB, f.torqueOnB);
 }

@@ -35,6 +35,8 @@ struct GroupWork {
   unsigned scalar;  // lanes left to the scalar law; all W: the whole group
   LaneKinematics<Lanes<W>> k;
   Quad force[W], torqueA[W], torqueB[W];
+  unsigned dissipating;            // the lanes that slid or rolled and dissipated something
+  double friction[W], rolling[W];  // Dissipation::friction and ::rolling of each lane
 };
 
 // stage 1, for the group of W links at k0: the lanes for the scalar law (broken links, and
@@ -134,6 +136,14 @@ template <int W>
   store(wordNormalX, s.normal.x);
   store(wordNormalY, s.normal.y);
   store(wordNormalZ, s.normal.z);
+  // the slip and rolling of the lanes, added in link order in stage 3
+  g.dissipating = 0;
+  if (r.slid || r.rolled) {
+    const V zero = broadcast<V>(0.0);
+    g.dissipating = bitsOf(inLanes & ~(equal(r.friction, zero) & equal(r.rolling, zero)));
+    storeLanes(g.friction, r.friction);
+    storeLanes(g.rolling, r.rolling);
+  }
 
   // Fn and the InteractionState of each lane, as LinkLaw::intactState decides it (the
   // scalar law overwrites its lanes')
@@ -170,6 +180,8 @@ template <int W>
         evaluateLinkScalar(c, k0 + std::size_t(l));
         continue;
       }
+      if (g.dissipating & (1u << l))
+        c.dissipated.add(k0 + std::size_t(l), {g.friction[l], g.rolling[l], 0.0});
       auto vec = [](Quad q) { return Vec3{q[0], q[1], q[2]}; };
       addLinkForce(c, a[l], false, vec(g.force[l]), vec(g.torqueA[l]));
       addLinkForce(c, b[l], true, vec(g.force[l]), vec(g.torqueB[l]));
@@ -179,6 +191,10 @@ template <int W>
   // the chunk owns every sphere of the group: lane by lane, the links of one sphere a (which are
   // consecutive) summed in registers; no side b of the group is any of its spheres a
   // before that sphere's own links (b > a, and a grows with the lane)
+  for (unsigned bits = g.dissipating; bits != 0; bits &= bits - 1) {
+    const int l = __builtin_ctz(bits);
+    c.dissipated.add(k0 + std::size_t(l), {g.friction[l], g.rolling[l], 0.0});
+  }
   Particles& q = c.p;
   Index current = a[0];
   Quad sumForce = loadQuad(q.force[current]), sumTorque = loadQuad(q.torque[current]);

@@ -35,7 +35,7 @@ ChunkFunction chunkFunction(SimdPath path, const LinkLaw& law) {
   return evaluateLinkChunkScalar;
 }
 
-// chunk c takes the blocks [c nb / C, (c + 1) nb / C) of the nb blocks of links
+// chunk c takes the units [c nu / C, (c + 1) nu / C) of the nu units of linkEnergyBlock links
 void ensurePartition(Links& links, std::size_t spheres, int chunks) {
   LinkPartition& part = links.partition;
   const std::size_t n = links.size();
@@ -46,9 +46,10 @@ void ensurePartition(Links& links, std::size_t spheres, int chunks) {
   part.links = n;
   part.a = links.a.data();
   const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize, count = std::size_t(chunks);
+  const std::size_t units = (n + linkEnergyBlock - 1) / linkEnergyBlock;
   part.begin.resize(count + 1);
   for (std::size_t c = 0; c <= count; ++c)
-    part.begin[c] = std::min(n, c * blocks / count * linkBlockSize);
+    part.begin[c] = std::min(n, c * units / count * linkEnergyBlock);
   part.queues.resize(count);
   part.owner.assign(spheres, LinkPartition::notOwned);
   std::vector<std::uint8_t> touched(spheres, 0);
@@ -72,7 +73,7 @@ void ensurePartition(Links& links, std::size_t spheres, int chunks) {
 }  // namespace
 
 LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, double dt,
-                             SimdPath path) {
+                             SimdPath path, DissipationSums* dissipated) {
   const ChunkFunction evaluateChunk = chunkFunction(path, law);
   const std::size_t spheres = p.size();
   // one chunk per thread (at most notOwned of them), one chunk for few links
@@ -82,6 +83,7 @@ LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, dou
   ensurePartition(links, spheres, chunks);
   LinkPartition& part = links.partition;
   std::vector<LinkLoopCounts> counts(static_cast<std::size_t>(chunks));
+  std::vector<DissipationSums> sums(static_cast<std::size_t>(chunks));
   // one parallel region, no barrier inside it: each chunk first zeroes the spheres it owns
 #pragma omp parallel num_threads(chunks)
   for (int c = omp_get_thread_num(); c < chunks; c += omp_get_num_threads()) {
@@ -106,6 +108,8 @@ LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, dou
                     {}};
     evaluateChunk(chunk);
     counts[std::size_t(c)] = chunk.counts;
+    chunk.dissipated.flush();
+    sums[std::size_t(c)] = chunk.dissipated.sums;
   }
   // the spheres no chunk owns: from zero, every chunk's queue in chunk order (link order)
   for (const Index i : part.notOwnedSpheres) p.force[i] = p.torque[i] = {};
@@ -117,6 +121,9 @@ LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, dou
         p.force[e.sphere] -= e.force;
       p.torque[e.sphere] += e.torque;
     }
+  // exact sums: the chunks' split changes nothing
+  if (dissipated)
+    for (const DissipationSums& s : sums) dissipated->add(s);
   LinkLoopCounts total;
   for (const LinkLoopCounts& c : counts) {
     total.laneLinks += c.laneLinks;

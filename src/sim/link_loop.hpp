@@ -14,8 +14,10 @@
 
 namespace demcrete {
 
-// sets p.force and p.torque to the sums of the links' forces
+// sets p.force and p.torque to the sums of the links' forces; adds what the links
+// dissipated to `dissipated`, when given
 LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, double dt,
-                             SimdPath path = activeSimdPath());
+                             SimdPath path = activeSimdPath(),
+                             DissipationSums* dissipated = nullptr);
 
 }  // namespace demcrete

@@ -11,6 +11,7 @@
 #include "laws/pair_kinematics.hpp"
 #include "sim/gather.hpp"
 #include "sim/integrator.hpp"
+#include "sim/interaction_loop.hpp"
 
 namespace demcrete {
 
@@ -67,25 +68,38 @@ MembraneBoundary membraneBoundary(Membrane membrane, double friction, int body,
 }
 
 void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw, const Particles& p,
-                              double dt) {
+                              double dt, DissipationSums* dissipated) {
   const ContactLaw law = nodeLaw(sphereLaw, m.friction);
   MembraneContacts& list = m.contacts;
   InteractionResults& out = list.results;
   const double r = m.membrane.nodeRadius;
-  const long n = long(list.size());
-#pragma omp parallel for schedule(static) if (n >= minParallelItems)
-  for (long c = 0; c < n; ++c) {
-    const std::size_t k = std::size_t(c);
-    const Index i = list.a[k], j = list.b[k];
-    const PairKinematics kin = pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i],
-                                              m.position[j], m.velocity[j], Vec3{}, r, dt);
-    const LawResult res = law(kin, list.state[k]);
-    const PairForces f = pairForces(kin, res);
-    out.forceOnB[k] = f.forceOnB;
-    out.torqueOnA[k] = f.torqueOnA;
-    out.torqueOnB[k] = {};  // a node does not spin
-    out.normalForce[k] = res.normalForce;
-    out.state[k] = res.state;
+  const std::size_t n = list.size(), blocks = (n + pairBlockSize - 1) / pairBlockSize;
+#pragma omp parallel if (long(n) >= minParallelItems)
+  {
+    BlockSums<pairBlockSize> mine;
+#pragma omp for schedule(static)
+    for (long block = 0; block < long(blocks); ++block) {
+      const std::size_t end = std::min(n, std::size_t(block + 1) * pairBlockSize);
+      for (std::size_t k = std::size_t(block) * pairBlockSize; k < end; ++k) {
+        const Index i = list.a[k], j = list.b[k];
+        const PairKinematics kin =
+            pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], m.position[j],
+                           m.velocity[j], Vec3{}, r, dt);
+        const LawResult res = law(kin, list.state[k]);
+        mine.add(k, res.dissipated);
+        const PairForces f = pairForces(kin, res);
+        out.forceOnB[k] = f.forceOnB;
+        out.torqueOnA[k] = f.torqueOnA;
+        out.torqueOnB[k] = {};  // a node does not spin
+        out.normalForce[k] = res.normalForce;
+        out.state[k] = res.state;
+      }
+    }
+    mine.flush();
+    if (dissipated) {
+#pragma omp critical(demcrete_dissipation)
+      dissipated->add(mine.sums);
+    }
   }
 }
 

@@ -22,6 +22,7 @@
 #include "model/body.hpp"
 #include "model/membrane_boundary.hpp"
 #include "model/particles.hpp"
+#include "sim/energy_ledger.hpp"
 #include "sim/time_step.hpp"
 
 namespace demcrete {
@@ -38,8 +39,9 @@ MembraneBoundary membraneBoundary(Membrane membrane, double friction, int body,
                                   std::array<int, 2> platens, const ContactLaw& contactLaw,
                                   double largestSphereRadius, double dt);
 
+// (what the contacts dissipated is added to `dissipated`, when given)
 void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw, const Particles& p,
-                              double dt);
+                              double dt, DissipationSums* dissipated = nullptr);
 
 // adds each sphere's membrane contacts to its force and torque, in incidence order
 void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts);

@@ -140,19 +140,33 @@ void Simulation::step() {
   // refresh the contact candidates once spheres, bodies or membrane nodes moved more than
   // half the skin
   if (detection_.stale(particles, bodies, membrane ? membraneMoved(*membrane) : 0.0)) {
-    removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_);
+    removedLinkStates_.clear();
+    removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_, &removedLinkStates_);
+    retireLinks(energy_, removedLinkStates_, linkLaw_, particles);
     rebuildContacts();
   }
 
-  // forces: every interaction writes its own result, then every sphere gathers its own
-  evaluateLinks(links, linkLaw_, particles, dt_, simdPath_);
-  evaluatePairs(contacts, contactLaw_, particles, dt_);
+  // forces: every interaction writes its own result (and what it dissipated), then every
+  // sphere gathers its own
+  DissipationSums dissipated;
+  evaluateLinks(links, linkLaw_, particles, dt_, simdPath_, &dissipated);
+  evaluatePairs(contacts, contactLaw_, particles, dt_, &dissipated);
   meshContactGeometry(bodyContacts, bodies, meshes_, particles, meshGeometry_);
-  evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_, meshGeometry_);
-  if (membrane) evaluateMembraneContacts(*membrane, contactLaw_, particles, dt_);
+  evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_, meshGeometry_,
+                       &dissipated);
+  if (membrane) evaluateMembraneContacts(*membrane, contactLaw_, particles, dt_, &dissipated);
   gatherForces(particles, contacts, bodyContacts);
   if (membrane) gatherMembraneContacts(particles, membrane->contacts);
   if (anyHeld_) addHeldLayerForces(bodies, particles);
+  const std::vector<BodyLoad> loads = bodyLoads(bodies);
+  const bool first = !energy_.started;
+  if (first) {
+    const StoredEnergy e =
+        storedEnergy(particles, links, contacts, bodyContacts, membrane ? &*membrane : nullptr,
+                     linkLaw_, contactLaw_, 0.5 * dt_);
+    energy_.initial = e.kinetic + e.elastic;
+    energy_.started = true;
+  }
   // the membrane: its pressure from its control, its nodes' forces
   if (membrane) {
     setMembranePressure();
@@ -162,13 +176,40 @@ void Simulation::step() {
   // boundaries: the servo sets each driven body's velocity from its measured stress
   updateServo(bodies, bodyControls, servoResponse, servo, dt_);
 
-  // motion: spheres, membrane nodes (the end rings with their platens), then bodies
-  integrate(particles, bodies, damping_, dt_, simdPath_);
-  if (membrane) integrateMembrane(*membrane, bodies, damping_, dt_);
+  // motion: spheres, membrane nodes (the end rings with their platens), then bodies; the
+  // energy balance counts the damping's and the boundaries' work over it
+  ExactSum damping, ahead;
+  ExactSum work = bodyWork(loads, bodies, dt_, ahead, first);
+  integrate(particles, bodies, damping_, dt_, simdPath_, &damping);
+  if (membrane) {
+    nodeVelocity_ = membrane->velocity;
+    integrateMembrane(*membrane, bodies, damping_, dt_);
+    work.add(membraneWork(*membrane, nodeVelocity_, dt_, ahead, first));
+  }
   moveBodies(bodies, dt_);
   if (membrane) updateMembraneBody(*membrane, bodies, loadingAxis_);
+  // (the first step's law dissipation came of motions before the balance's start)
+  recordEnergy(first ? DissipationSums{} : dissipated, damping, work, ahead.value());
   time_ += dt_;
   ++steps_;
+}
+
+// the step's terms into the ledger (the first step set what the balance starts from: the
+// energy stored after its forces, with the velocities before its motion)
+void Simulation::recordEnergy(const DissipationSums& law, const ExactSum& damping,
+                              const ExactSum& work, double workAhead) {
+  energy_.law.add(law);
+  energy_.damping.add(damping);
+  energy_.work.add(work);
+  energy_.workAhead = workAhead;
+  const double in = work.value();
+  if (in > 0) energy_.workIn.add(in);
+}
+
+EnergyBalance Simulation::energy() const {
+  return energyBalance(
+      energy_, storedEnergy(particles, links, contacts, bodyContacts,
+                            membrane ? &*membrane : nullptr, linkLaw_, contactLaw_, -0.5 * dt_));
 }
 
 void Simulation::rebuildContacts() {

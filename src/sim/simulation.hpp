@@ -19,6 +19,8 @@
 #include "model/particles.hpp"
 #include "model/sample.hpp"
 #include "model/simulation_settings.hpp"
+#include "sim/energy.hpp"
+#include "sim/energy_ledger.hpp"
 #include "sim/mesh_body_loop.hpp"
 #include "sim/time_step.hpp"
 
@@ -89,6 +91,10 @@ class Simulation {
   // per sphere (storage order), its links broken so far
   std::vector<std::uint32_t> brokenLinksPerSphere() const;
 
+  // the energy balance now (sim/energy.hpp): the ledger's sums and what the state stores
+  EnergyBalance energy() const;
+  const EnergyLedger& energyLedger() const { return energy_; }
+
   // The whole state as the sections of a checkpoint, field by field in storage order
   // (sim/simulation_state.cpp, docs/RELIABILITY.md): the time step, its reductions and the
   // counters; the bodies, their controls and the servo; every sphere at its half-step
@@ -131,6 +137,11 @@ class Simulation {
   std::size_t removedLinks_ = 0, initialLinks_ = 0;
   std::vector<std::uint32_t> removedPerSphere_;  // links compacted away, per sphere
   DensityScaling scaling_;
+  EnergyLedger energy_;
+  std::vector<RemovedLink> removedLinkStates_;  // of the last compaction
+  std::vector<Vec3> nodeVelocity_;              // the membrane's, before its step
+  void recordEnergy(const DissipationSums& law, const ExactSum& damping, const ExactSum& work,
+                    double workAhead);
 };
 
 }  // namespace demcrete

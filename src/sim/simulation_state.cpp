@@ -197,12 +197,19 @@ void readPairs(ByteReader& r, List& list, std::size_t aLimit, std::size_t bLimit
   if (feature) *feature = std::move(features);
 }
 
+// the ledger's sums, in the order of the checkpoint's section "energy"
+template <class Ledger>
+auto ledgerSums(Ledger& l) {
+  return std::array{&l.work,          &l.workIn,  &l.law.friction,      &l.law.rolling,
+                    &l.law.softening, &l.damping, &l.compactionRemoved, &l.softeningRemoved};
+}
+
 }  // namespace
 
 const std::vector<std::string>& Simulation::stateSections() {
   static const std::vector<std::string> names = {"time loop", "bodies",   "particles",
                                                  "links",     "contacts", "body contacts",
-                                                 "detection", "membrane"};
+                                                 "detection", "membrane", "energy"};
   return names;
 }
 
@@ -298,6 +305,16 @@ void Simulation::writeState(SectionWriter& out) const {
     m.f64(b.pressure);
     m.f64(b.volume);
     writePairs(m, b.contacts);
+  }
+
+  // the energy balance's ledger (sim/energy_ledger.hpp): exact sums as their digits
+  ByteWriter& e = out.add("energy");
+  e.flag(energy_.started);
+  e.f64(energy_.initial);
+  e.f64(energy_.workAhead);
+  for (const ExactSum* sum : ledgerSums(energy_)) {
+    e.flag(sum->invalid());
+    for (const std::int64_t digit : sum->canonical()) e.i64(digit);
   }
 }
 
@@ -462,6 +479,19 @@ void Simulation::readState(SectionReader& in) {
   } else {
     m.finish();
   }
+
+  ByteReader e = in.next("energy");
+  energy_.started = e.flag();
+  energy_.initial = e.f64();
+  energy_.workAhead = e.f64();
+  for (ExactSum* sum : ledgerSums(energy_)) {
+    const bool invalid = e.flag();
+    std::array<std::int64_t, ExactSum::digits> digits{};
+    for (std::int64_t& d : digits) d = e.i64();
+    if (!ExactSum::isCanonical(digits)) e.fail("an energy sum's digits are not canonical");
+    *sum = ExactSum::fromCanonical(digits, invalid);
+  }
+  e.finish();
 }
 
 }  // namespace demcrete

@@ -54,7 +54,7 @@ TEST(CheckpointFile, WriteReadWriteGivesTheSameBytes) {
     EXPECT_EQ(b.hash(), a.hash()) << "step " << step;
   }
   const std::vector<Span> spans = sectionsOf(checkpointAt150());
-  ASSERT_EQ(spans.size(), 12u);
+  ASSERT_EQ(spans.size(), 13u);
   EXPECT_EQ(spans.front().name, "identity");
   EXPECT_EQ(spans.back().name, "outputs");
   EXPECT_EQ(spans.back().end, checkpointAt150().size());
@@ -107,7 +107,7 @@ TEST(CheckpointFile, AForeignFileOrAnotherVersionIsRefused) {
   other[8] = 3;  // version 3 (before the servo's measured response), its header checksum fit
   const std::uint32_t crc = crc32(std::string_view(other).substr(0, 16));
   std::memcpy(other.data() + 16, &crc, 4);
-  EXPECT_NE(refusal(other).find("format version 3; this demcrete reads version 4"),
+  EXPECT_NE(refusal(other).find("format version 3; this demcrete reads version 5"),
             std::string::npos)
       << refusal(other);
 }

@@ -117,7 +117,7 @@ TEST(CheckpointValues, AStageEndedMustLieInTheLog) {
     ended.firstRow = firstRow;
     ended.rows = rows;
     EXPECT_REFUSED(restoreRefusal(twoStages(), lab.checkpoint()),
-                   "section 10 \"run log\": stage \"a\" with");
+                   "section 11 \"run log\": stage \"a\" with");
   }
 }
 
@@ -126,7 +126,7 @@ TEST(CheckpointValues, TheStageUnderWayMustLieInTheLog) {
   lab.start();
   lab.runTo(40);
   const std::string good = lab.checkpoint();
-  const Span runner = sectionsOf(good)[10];
+  const Span runner = sectionsOf(good)[11];
   ASSERT_EQ(runner.name, "runner");
   // the stage, the rate factor, the steps, under way; then its log: name, first step, steps,
   // what stopped it, first row
@@ -134,9 +134,9 @@ TEST(CheckpointValues, TheStageUnderWayMustLieInTheLog) {
   const std::size_t stoppedBy = firstStep + 16, firstRow = stoppedBy + 8 + u64At(good, stoppedBy);
   ASSERT_EQ(u64At(good, firstStep), 30u);
   EXPECT_REFUSED(restoreRefusal(twoStages(), withU64(good, firstRow, 1000)),
-                 "section 11 \"runner\": stage \"b\" under way from row 1000");
+                 "section 12 \"runner\": stage \"b\" under way from row 1000");
   EXPECT_REFUSED(restoreRefusal(twoStages(), withU64(good, firstStep, 41)),
-                 "section 11 \"runner\": stage \"b\" under way from row");
+                 "section 12 \"runner\": stage \"b\" under way from row");
   EXPECT_EQ(restoreRefusal(twoStages(), good), "");
 }
 

@@ -223,7 +223,7 @@ open(path, 'wb').write(data)
 PY
 }
 sections=("identity" "time loop" "bodies" "particles" "links" "contacts" "body contacts" \
-  "detection" "membrane" "run log" "runner" "outputs")
+  "detection" "membrane" "energy" "run log" "runner" "outputs")
 for k in "${!sections[@]}"; do
   cp "$work/good.checkpoint" "$work/bad/checkpoint"
   damage "$work/bad/checkpoint" "flip:$((k + 1))"

@@ -1,0 +1,75 @@
+// The energy balance of whole lab tests (sim/energy.hpp, curve.csv's E_ and D_ columns):
+// a quasi-static hydrostatic loading and unloading closes within 2 % (the impact issue's
+// bound) at every row past its first ones, with compaction, friction and damping each
+// counted; a tension test that breaks its links counts softening. Each check fails if a
+// branch's work went uncounted: the balance would miss it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "lab_test_fixture.hpp"
+#include "setup/protocol_config.hpp"
+
+namespace demcrete::test {
+namespace {
+
+ProtocolConfig pathOf(const std::string& stages) {
+  const toml::table t = toml::parse("[protocol]\ntype = \"path\"\n" + stages);
+  return readProtocolTable(t["protocol"].as_table());
+}
+
+// the largest |relative error| over the rows that have had `fraction` of the run's work in
+double worstError(const RunLog& log, double fraction) {
+  double worst = 0;
+  const double in = log.rows.back().energy.workIn;
+  for (const MacroState& m : log.rows)
+    if (m.energy.workIn >= fraction * in)
+      worst = std::max(worst, std::abs(m.energy.relativeError()));
+  return worst;
+}
+
+TEST(EnergyBalance, AHydrostaticLoadingAndUnloadingCloses) {
+  const ProtocolConfig c = pathOf(R"(
+[[protocol.stage]]
+name = "loading"
+axial = { stress = "150 MPa", stress_rate = "600 GPa/s" }
+lateral = { stress = "150 MPa", stress_rate = "600 GPa/s" }
+until = { stress_reached = true }
+[[protocol.stage]]
+name = "unloading"
+axial = { stress = "5 MPa", stress_rate = "600 GPa/s" }
+lateral = { stress = "5 MPa", stress_rate = "600 GPa/s" }
+until = { stress_reached = true }
+)");
+  const LabRun run = runLab(c, Material{}, 20);
+  const EnergyBalance& e = run.log.rows.back().energy;
+  std::printf(
+      "hydrostatic 150 MPa and back: work %.4g J in %.4g J, compaction %.4g, friction "
+      "%.4g, damping %.4g, elastic %.4g, error %.3g\n",
+      e.work, e.workIn, e.compaction, e.friction, e.damping, e.elastic, e.relativeError());
+  EXPECT_LT(std::abs(e.relativeError()), 0.02);
+  EXPECT_LT(worstError(run.log, 0.05), 0.02);
+  // every term it must count is there: the envelope's loops hold most of what stayed in
+  EXPECT_GT(e.compaction, 0.5 * e.work);
+  EXPECT_GT(e.friction, 0.0);
+  EXPECT_GT(e.damping, 0.0);
+  // unloaded: most of the stored energy came back out through the plates
+  EXPECT_LT(e.work, 0.9 * e.workIn);
+}
+
+TEST(EnergyBalance, ATensionTestThatBreaksItsLinksCountsTheirFracture) {
+  ProtocolConfig c = protocolOf("uniaxial-tension");
+  c.strain_rate = 1.0;
+  const LabRun run = runLab(c, Material{}, 20);
+  const EnergyBalance& e = run.log.rows.back().energy;
+  std::printf("tension: work %.4g J, softening %.4g, elastic %.4g, error %.3g, broken %zu\n",
+              e.work, e.softening, e.elastic, e.relativeError(), run.log.rows.back().broken);
+  ASSERT_GT(run.log.rows.back().broken, 0u);
+  EXPECT_GT(e.softening, 0.0);
+  EXPECT_LT(std::abs(e.relativeError()), 0.02);
+  EXPECT_LT(worstError(run.log, 0.05), 0.02);
+}
+
+}  // namespace
+}  // namespace demcrete::test
