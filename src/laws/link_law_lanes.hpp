@@ -165,7 +165,8 @@ template <class V>
     // the division only where some lane dissipated
     const V slip = select(sheared & greaterThan(ks, zero),
                           dot(trial - s.shear, s.shear + (trial + ks * k.shearIncrement)), zero);
-    if (any(valid & ~equal(slip, zero))) out.friction = slip / (2.0 * ks);
+    if (any(valid & ~equal(slip, zero)))
+      out.friction = select(greaterThan(ks, zero), slip / (2.0 * ks), zero);
   }
 
   // capMoment
@@ -187,7 +188,8 @@ template <class V>
                           dot(trialBending - s.bending, s.bending + bendingBefore) +
                               (trialTwisting - s.twisting) * (s.twisting + twistingBefore),
                           zero);
-    if (any(valid & ~equal(roll, zero))) out.rolling = roll / (2.0 * kr);
+    if (any(valid & ~equal(roll, zero)))
+      out.rolling = select(greaterThan(kr, zero), roll / (2.0 * kr), zero);
   }
 
   // momentOf, pairForces and LinkLaw::intactState

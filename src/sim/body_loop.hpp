@@ -57,11 +57,16 @@ inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
     // sphere beyond a bounded cylinder's end: it pushes on nothing and carries nothing
     if (!body.active || (body.shape == BodyShape::mesh && !mesh.touching[k]) ||
         !withinLength(body, p.position[list.a[k]])) {
-      // what its history held goes, as when a contact opens (laws/tangential.hpp)
-      if (dissipated && list.state[k].normal != Vec3{}) {
+      // what its springs held goes: the history as when a contact opens (laws/tangential.hpp),
+      // and the normal spring of its last step to friction too, but for a mesh feature the
+      // sphere left for its neighbour (whose contact takes the overlap on)
+      if (dissipated && (list.state[k].normal != Vec3{} || out.normalForce[k] != 0)) {
         const PairConstants c =
             pairConstants(sphereLaw.stiffness, p.radius[list.a[k]], p.radius[list.a[k]]);
-        dissipated->add(releasedOnOpening(c, list.state[k], list.state[k]));
+        Dissipation released = releasedOnOpening(c, list.state[k], list.state[k]);
+        if (!body.active || body.shape != BodyShape::mesh)
+          released.friction += 0.5 * out.normalForce[k] * out.normalForce[k] / c.kn;
+        dissipated->add(released);
       }
       out.forceOnB[k] = out.torqueOnA[k] = out.torqueOnB[k] = {};
       out.normalForce[k] = 0;

@@ -144,6 +144,9 @@ ExactSum bodyWork(const std::vector<BodyLoad>& before, const std::vector<Body>& 
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const BodyLoad& l = before[k];
     const Body& b = bodies[k];
+    // a membrane's body only reads its nodes (whatever the servo gives it to move by): the
+    // nodes' work is membraneWork's
+    if (b.shape == BodyShape::membrane) continue;
     // the spheres push on the body with l.force: the body does minus that on them, over the
     // half step before the positions and the half after
     const double powerBefore = dot(l.force, l.velocity) + dot(l.torque, l.angularVelocity) +

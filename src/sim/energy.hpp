@@ -15,7 +15,8 @@
 //   compaction and the softening of intact links as functions of their history;
 // - damping: Cundall's local damping, F_d . (v_before + v_after) / 2 dt per sphere, counted
 //   by the integrator (sim/integrator.hpp) in blocks of spheres.
-// `initial` is kinetic + elastic after the first step's forces. The error is what is left;
+// `initial` is kinetic + elastic (and what the links' histories hold) after the first step's
+// forces. The error is what is left;
 // relative to initial + the work put in, it is what the tests bound.
 #include <array>
 #include <cstddef>

@@ -36,12 +36,12 @@ template <class Law, class State>
 // pairs per block of the dissipation's sums (sim/energy_ledger.hpp: BlockSums)
 inline constexpr std::size_t pairBlockSize = 64;
 
-// every pair; what they dissipated is added to `dissipated`, when given (blocks of pairs
+// evaluate(k) -> Dissipation for every pair k < n, on the threads, in blocks of
+// pairBlockSize pairs; what they dissipated is added to `dissipated`, when given (each block
 // summed whole by one thread: the threads' split changes nothing)
-template <class Law, class State>
-void evaluatePairs(PairList<State>& list, const Law& law, const Particles& p, double dt,
-                   DissipationSums* dissipated = nullptr) {
-  const std::size_t n = list.size(), blocks = (n + pairBlockSize - 1) / pairBlockSize;
+template <class Evaluate>
+void forPairBlocks(std::size_t n, DissipationSums* dissipated, Evaluate evaluate) {
+  const std::size_t blocks = (n + pairBlockSize - 1) / pairBlockSize;
 #pragma omp parallel if (long(n) >= minParallelItems)
   {
     BlockSums<pairBlockSize> mine;
@@ -49,7 +49,7 @@ void evaluatePairs(PairList<State>& list, const Law& law, const Particles& p, do
     for (long block = 0; block < long(blocks); ++block) {
       const std::size_t end = std::min(n, std::size_t(block + 1) * pairBlockSize);
       for (std::size_t k = std::size_t(block) * pairBlockSize; k < end; ++k)
-        mine.add(k, evaluatePair(list, law, p, dt, k));
+        mine.add(k, evaluate(k));
     }
     mine.flush();
     if (dissipated) {
@@ -57,6 +57,14 @@ void evaluatePairs(PairList<State>& list, const Law& law, const Particles& p, do
       dissipated->add(mine.sums);
     }
   }
+}
+
+// every pair of the list
+template <class Law, class State>
+void evaluatePairs(PairList<State>& list, const Law& law, const Particles& p, double dt,
+                   DissipationSums* dissipated = nullptr) {
+  forPairBlocks(list.size(), dissipated,
+                [&](std::size_t k) { return evaluatePair(list, law, p, dt, k); });
 }
 
 }  // namespace demcrete

@@ -73,34 +73,19 @@ void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw, 
   MembraneContacts& list = m.contacts;
   InteractionResults& out = list.results;
   const double r = m.membrane.nodeRadius;
-  const std::size_t n = list.size(), blocks = (n + pairBlockSize - 1) / pairBlockSize;
-#pragma omp parallel if (long(n) >= minParallelItems)
-  {
-    BlockSums<pairBlockSize> mine;
-#pragma omp for schedule(static)
-    for (long block = 0; block < long(blocks); ++block) {
-      const std::size_t end = std::min(n, std::size_t(block + 1) * pairBlockSize);
-      for (std::size_t k = std::size_t(block) * pairBlockSize; k < end; ++k) {
-        const Index i = list.a[k], j = list.b[k];
-        const PairKinematics kin =
-            pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], m.position[j],
-                           m.velocity[j], Vec3{}, r, dt);
-        const LawResult res = law(kin, list.state[k]);
-        mine.add(k, res.dissipated);
-        const PairForces f = pairForces(kin, res);
-        out.forceOnB[k] = f.forceOnB;
-        out.torqueOnA[k] = f.torqueOnA;
-        out.torqueOnB[k] = {};  // a node does not spin
-        out.normalForce[k] = res.normalForce;
-        out.state[k] = res.state;
-      }
-    }
-    mine.flush();
-    if (dissipated) {
-#pragma omp critical(demcrete_dissipation)
-      dissipated->add(mine.sums);
-    }
-  }
+  forPairBlocks(list.size(), dissipated, [&](std::size_t k) {
+    const Index i = list.a[k], j = list.b[k];
+    const PairKinematics kin = pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i],
+                                              m.position[j], m.velocity[j], Vec3{}, r, dt);
+    const LawResult res = law(kin, list.state[k]);
+    const PairForces f = pairForces(kin, res);
+    out.forceOnB[k] = f.forceOnB;
+    out.torqueOnA[k] = f.torqueOnA;
+    out.torqueOnB[k] = {};  // a node does not spin
+    out.normalForce[k] = res.normalForce;
+    out.state[k] = res.state;
+    return res.dissipated;
+  });
 }
 
 void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts) {

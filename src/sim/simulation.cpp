@@ -164,7 +164,8 @@ void Simulation::step() {
     const StoredEnergy e =
         storedEnergy(particles, links, contacts, bodyContacts, membrane ? &*membrane : nullptr,
                      linkLaw_, contactLaw_, 0.5 * dt_);
-    energy_.initial = e.kinetic + e.elastic;
+    // (and what the links' histories hold already, counted in compaction and softening)
+    energy_.initial = e.kinetic + e.elastic + e.compaction + e.softening;
     energy_.started = true;
   }
   // the membrane: its pressure from its control, its nodes' forces

@@ -14,11 +14,6 @@
 namespace demcrete::test {
 namespace {
 
-ProtocolConfig pathOf(const std::string& stages) {
-  const toml::table t = toml::parse("[protocol]\ntype = \"path\"\n" + stages);
-  return readProtocolTable(t["protocol"].as_table());
-}
-
 // the largest |relative error| over the rows that have had `fraction` of the run's work in
 double worstError(const RunLog& log, double fraction) {
   double worst = 0;

@@ -9,6 +9,7 @@
 #include "protocol/analysis.hpp"
 #include "protocol/runner.hpp"
 #include "setup/packing.hpp"
+#include "setup/protocol_config.hpp"
 #include "sim/state_hash.hpp"
 
 namespace demcrete::test {
@@ -84,6 +85,12 @@ inline LabRun runLab(const ProtocolConfig& config, Material m, std::int64_t reco
   run.initialLinks = sim.initialLinks();
   run.hash = stateHash(sim);
   return run;
+}
+
+// a loading path from its stages' TOML (and any [protocol] settings before them)
+inline ProtocolConfig pathOf(const std::string& stages, const std::string& settings = "") {
+  const toml::table t = toml::parse("[protocol]\ntype = \"path\"\n" + settings + stages);
+  return readProtocolTable(t["protocol"].as_table());
 }
 
 inline ProtocolConfig protocolOf(const std::string& type) {

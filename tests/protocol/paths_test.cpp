@@ -16,11 +16,6 @@
 namespace demcrete::test {
 namespace {
 
-ProtocolConfig pathOf(const std::string& stages, const std::string& settings = "") {
-  const toml::table t = toml::parse("[protocol]\ntype = \"path\"\n" + settings + stages);
-  return readProtocolTable(t["protocol"].as_table());
-}
-
 const MacroState& lastRow(const RunLog& log, std::size_t stage) {
   const StageLog& s = log.stages.at(stage);
   return log.rows[s.firstRow + s.rows - 1];
