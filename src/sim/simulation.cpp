@@ -159,15 +159,9 @@ void Simulation::step() {
   if (membrane) gatherMembraneContacts(particles, membrane->contacts);
   if (anyHeld_) addHeldLayerForces(bodies, particles);
   const std::vector<BodyLoad> loads = bodyLoads(bodies);
+  // the energy balance starts from the first step's forces (sim/energy.hpp)
   const bool first = !energy_.started;
-  if (first) {
-    const StoredEnergy e =
-        storedEnergy(particles, links, contacts, bodyContacts, membrane ? &*membrane : nullptr,
-                     linkLaw_, contactLaw_, 0.5 * dt_);
-    // (and what the links' histories hold already, counted in compaction and softening)
-    energy_.initial = e.kinetic + e.elastic + e.compaction + e.softening;
-    energy_.started = true;
-  }
+  if (first) startEnergyBalance();
   // the membrane: its pressure from its control, its nodes' forces
   if (membrane) {
     setMembranePressure();
@@ -193,6 +187,17 @@ void Simulation::step() {
   recordEnergy(first ? DissipationSums{} : dissipated, damping, work, ahead.value());
   time_ += dt_;
   ++steps_;
+}
+
+// what the balance starts from: the energy stored after the first step's forces (and what
+// the links' histories hold, counted in compaction and softening), with the velocities
+// before its motion
+void Simulation::startEnergyBalance() {
+  const StoredEnergy e =
+      storedEnergy(particles, links, contacts, bodyContacts, membrane ? &*membrane : nullptr,
+                   linkLaw_, contactLaw_, 0.5 * dt_);
+  energy_.initial = e.kinetic + e.elastic + e.compaction + e.softening;
+  energy_.started = true;
 }
 
 // the step's terms into the ledger (the first step set what the balance starts from: the
