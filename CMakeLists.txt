@@ -93,11 +93,13 @@ add_library(demcrete_lib
   src/protocol/macro_state.cpp
   src/protocol/protocol.cpp
   src/setup/protocol_presets.cpp
+  src/setup/impact_config.cpp
   src/setup/stage_table.cpp
   src/protocol/runner.cpp
   src/protocol/runner_state.cpp
   src/protocol/quasistatic.cpp
   src/protocol/stage_run.cpp
+  src/protocol/impact.cpp
   src/protocol/run_checkpoint.cpp
   src/protocol/stop_request.cpp
   src/protocol/analysis.cpp

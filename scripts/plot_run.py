@@ -7,7 +7,9 @@ colour per stage: the loading path), stress_ratios (s2/s1 and s3/s1 against eps1
 oedometric path, k on a proportional one), and overview.png with stress_strain, p_ev,
 ev_eps1 and states (stress_path instead of ev_eps1 for a path of several stages); where
 the folder has broken_links.csv (a disc loaded across its diameter: the splitting test),
-crack_pattern and splitting_load too (scripts/crack_pattern.py).
+crack_pattern and splitting_load too (scripts/crack_pattern.py). An impact run (summary.json
+has "impact") gets projectile, energy, section and states instead (scripts/impact_plots.py),
+and its overview.png shows those four.
 Plate-based strains solid, interior strains dashed; compression positive.
 Usage: /usr/bin/python3 scripts/plot_run.py DIR"""
 import csv
@@ -21,6 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import crack_pattern  # noqa: E402
+import impact_plots  # noqa: E402
 
 STATES = ["tension", "softening", "compression_linear", "compression_hardening", "contact",
           "broken"]
@@ -134,11 +137,54 @@ PLOTS = [("stress_strain", stress_strain), ("q_eps1", q_eps1), ("p_ev", p_ev),
          ("stress_path", stress_path), ("stress_ratios", stress_ratios)]
 
 
+def save(fig, out, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
+    plt.close(fig)
+
+
+def impact_states(ax, c, s):
+    t = [1e3 * v for v in c["time"]]
+    for state in STATES:
+        ax.plot(t, c["n_" + state], label=state.replace("_", "-"))
+    ax.set(xlabel="time [ms]", ylabel="interactions", yscale="symlog",
+           title="interaction states (SPEC 4.5)")
+    ax.legend(fontsize=7)
+
+
+def plot_impact(folder, c, s):
+    """an impact run's plots and its overview"""
+    out = os.path.join(folder, "plots")
+    os.makedirs(out, exist_ok=True)
+    title = f"impact, {s.get('n_particles', '?')} spheres"
+    draws = [("projectile", (6, 4.5), lambda ax: impact_plots.draw_projectile(ax, c, s)),
+             ("energy", (6, 4.5), lambda ax: impact_plots.draw_energy(ax, c, s)),
+             ("section", (7, 4.5), lambda ax: impact_plots.draw_section(ax, folder, s)),
+             ("states", (6, 4.5), lambda ax: impact_states(ax, c, s))]
+    for name, size, draw in draws:
+        fig, ax = plt.subplots(figsize=size)
+        draw(ax)
+        fig.suptitle(title, fontsize=9)
+        fig.tight_layout()
+        save(fig, out, name)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8))
+    for ax, (_, _, draw) in zip(axes.flat, draws):
+        draw(ax)
+    fig.suptitle(f"{folder}: {title}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "overview.png"), dpi=110)
+    plt.close(fig)
+    print(out)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     folder = sys.argv[1]
     c, s = load(folder)
+    if "impact" in s:
+        plot_impact(folder, c, s)
+        return
     out = os.path.join(folder, "plots")
     os.makedirs(out, exist_ok=True)
     title = f"{s.get('protocol', '?')}, {s.get('n_particles', '?')} spheres"

@@ -23,6 +23,7 @@ demcrete_test(sim_tests unit
   sim/integrator_test.cpp
   sim/granular_test.cpp
   sim/energy_test.cpp
+  sim/free_body_test.cpp
   unit/core/exact_sum_test.cpp
 )
 demcrete_test(sample_tests unit
@@ -49,6 +50,7 @@ demcrete_test(membrane_tests unit
 )
 demcrete_test(unit_tests unit
   unit/core/rotation_test.cpp
+  unit/model/projectile_test.cpp
   unit/boundary/axis_control_test.cpp
   unit/boundary/servo_test.cpp
   unit/setup/config_test.cpp
@@ -81,7 +83,7 @@ add_subdirectory(fuzz)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp
                 protocol/energy_balance_test.cpp protocol/quasistatic_test.cpp protocol/cylinder_test.cpp
-                protocol/checkpoint_test.cpp protocol/membrane_run_test.cpp)
+                protocol/checkpoint_test.cpp protocol/membrane_run_test.cpp protocol/impact_test.cpp)
 endif()
 
 # the command-line scripts: each gets the binary and the source folder
@@ -105,7 +107,7 @@ endforeach()
 # of runs): minutes under ASan, so optimized builds only (the Debug build runs the
 # checkpoint file's tests, the launcher's and the fuzz regression inputs instead)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  foreach(name golden campaign checkpoint)
+  foreach(name golden campaign checkpoint impact)
     demcrete_cli_test(${name})
   endforeach()
 endif()

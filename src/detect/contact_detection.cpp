@@ -18,21 +18,53 @@ double bodyMoved(const Body& b, const BodyPose& pose) {
   return moved + chordOfTurn(pose.orientation, b.orientation) * pose.reach;
 }
 
-bool ContactDetection::stale(const Particles& particles, const std::vector<Body>& bodies,
-                             double othersMoved) const {
-  if (positionAtBuild_.size() != particles.size()) return true;
-  if (bodyPoseAtBuild_.size() != bodies.size()) return true;
-  double bodiesMoved = othersMoved;
-  for (std::size_t k = 0; k < bodies.size(); ++k) {
-    if (bodies[k].active && !bodyPoseAtBuild_[k].active) return true;
-    bodiesMoved = std::max(bodiesMoved, bodyMoved(bodies[k], bodyPoseAtBuild_[k]));
-  }
+double ContactDetection::spheresMoved(const Particles& particles) const {
   const long n = long(particles.size());
   double moved2 = 0;  // a max reduction is exact: deterministic for any thread count
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= minParallelItems)
   for (long i = 0; i < n; ++i)
     moved2 = std::max(moved2, squaredNorm(particles.position[i] - positionAtBuild_[i]));
-  return 2.0 * (std::sqrt(moved2) + bodiesMoved) > skin_;
+  return std::sqrt(moved2);
+}
+
+Staleness ContactDetection::staleness(const Particles& particles, const std::vector<Body>& bodies,
+                                      double othersMoved) const {
+  if (positionAtBuild_.size() != particles.size()) return Staleness::all;
+  if (bodyPoseAtBuild_.size() != bodies.size()) return Staleness::all;
+  double bodiesMoved = othersMoved, anyBodyMoved = 0;
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies[k].active && !bodyPoseAtBuild_[k].active) return Staleness::all;
+    if (bodies[k].freedom == BodyFreedom::prescribed)
+      bodiesMoved = std::max(bodiesMoved, bodyMoved(bodies[k], bodyPoseAtBuild_[k]));
+    if (bodies[k].active && !bodyPoseAtBodyBuild_[k].active) return Staleness::bodies;
+    anyBodyMoved = std::max(anyBodyMoved, bodyMoved(bodies[k], bodyPoseAtBodyBuild_[k]));
+  }
+  const double moved = spheresMoved(particles);
+  if (2.0 * (moved + bodiesMoved) > skin_) return Staleness::all;
+  if (2.0 * (moved + spheresMovedAtBodyBuild_ + anyBodyMoved) > skin_) return Staleness::bodies;
+  return Staleness::none;
+}
+
+std::vector<BodyPose> ContactDetection::posesOf(const Particles& particles,
+                                                const std::vector<Body>& bodies) const {
+  std::vector<BodyPose> poses;
+  if (bodies.empty()) return poses;
+  double largest = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    largest = std::max(largest, particles.radius[i]);
+  for (const Body& b : bodies) {
+    double farthest = 0;
+    for (const Vec3& x : particles.position) farthest = std::max(farthest, norm(x - b.position));
+    poses.push_back({b.position, b.normal, b.radius, farthest + largest, b.orientation, b.active});
+  }
+  return poses;
+}
+
+void ContactDetection::rebuildBodies(const Particles& particles, const std::vector<Body>& bodies,
+                                     std::vector<BodyMesh>& meshes, BodyContacts& bodyContacts) {
+  rebuildBodyContacts(particles, bodies, meshes, skin_, bodyContacts);
+  spheresMovedAtBodyBuild_ = spheresMoved(particles);
+  bodyPoseAtBodyBuild_ = posesOf(particles, bodies);
 }
 
 void ContactDetection::rebuild(const Particles& particles, const Links& links, Contacts& contacts,
@@ -57,18 +89,9 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   contacts = std::move(next);
   rebuildBodyContacts(particles, bodies, meshes, skin_, bodyContacts);
   positionAtBuild_ = particles.position;
-  bodyPoseAtBuild_.clear();
-  if (!bodies.empty()) {
-    double farthest = 0, largest = 0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      largest = std::max(largest, particles.radius[i]);
-    for (const Body& b : bodies) {
-      farthest = 0;
-      for (const Vec3& x : particles.position) farthest = std::max(farthest, norm(x - b.position));
-      bodyPoseAtBuild_.push_back(
-          {b.position, b.normal, b.radius, farthest + largest, b.orientation, b.active});
-    }
-  }
+  bodyPoseAtBuild_ = posesOf(particles, bodies);
+  bodyPoseAtBodyBuild_ = bodyPoseAtBuild_;
+  spheresMovedAtBodyBuild_ = 0;
   ++rebuilds_;
 }
 

@@ -29,38 +29,62 @@ struct BodyPose {
 // how far any point of body b within `reach` of it may have moved since `pose` [m]
 double bodyMoved(const Body& b, const BodyPose& pose);
 
+// what the lists of the last builds miss
+enum class Staleness { none, bodies, all };
+
 class ContactDetection {
  public:
   explicit ContactDetection(double skin) : skin_(skin) {}
 
   double skin() const { return skin_; }
-  // stale once the largest sphere displacement plus the largest body displacement since
-  // the last build exceeds half the skin (then no gap can have closed unseen);
-  // `othersMoved` is the largest displacement of other boundaries' points (membrane nodes)
+  // all stale once the largest sphere displacement plus the largest displacement of a body
+  // that is not free since the last build exceeds half the skin (then no gap can have
+  // closed unseen); `othersMoved` is the largest displacement of other boundaries' points
+  // (membrane nodes). Else the body contacts alone are stale once the spheres' and any
+  // body's displacement since their last build does: a free body (a projectile at 1,000
+  // m/s moves half the skin in a step or two) refreshes its contacts, not the spheres'.
+  Staleness staleness(const Particles& particles, const std::vector<Body>& bodies,
+                      double othersMoved = 0) const;
   bool stale(const Particles& particles, const std::vector<Body>& bodies,
-             double othersMoved = 0) const;
+             double othersMoved = 0) const {
+    return staleness(particles, bodies, othersMoved) != Staleness::none;
+  }
   // the sphere-sphere candidates and the sphere-body candidates (bodies may be empty; the
   // mesh bodies' triangles in `meshes`)
   void rebuild(const Particles& particles, const Links& links, Contacts& contacts,
                const std::vector<Body>& bodies, std::vector<BodyMesh>& meshes,
                BodyContacts& bodyContacts);
+  // the sphere-body candidates alone
+  void rebuildBodies(const Particles& particles, const std::vector<Body>& bodies,
+                     std::vector<BodyMesh>& meshes, BodyContacts& bodyContacts);
   std::size_t rebuilds() const { return rebuilds_; }
 
   // what staleness is measured from (the positions at the last build), for checkpoints
   const std::vector<Vec3>& positionsAtBuild() const { return positionAtBuild_; }
   const std::vector<BodyPose>& bodyPosesAtBuild() const { return bodyPoseAtBuild_; }
+  // and at the body contacts' last build, with the spheres' largest displacement since the
+  // last build then
+  const std::vector<BodyPose>& bodyPosesAtBodyBuild() const { return bodyPoseAtBodyBuild_; }
+  double spheresMovedAtBodyBuild() const { return spheresMovedAtBodyBuild_; }
   // back to a saved build, without rebuilding (the lists are restored with it)
-  void restore(std::vector<Vec3> positions, std::vector<BodyPose> bodyPoses, std::size_t rebuilds) {
+  void restore(std::vector<Vec3> positions, std::vector<BodyPose> bodyPoses,
+               std::vector<BodyPose> bodyPosesAtBodyBuild, double spheresMovedAtBodyBuild,
+               std::size_t rebuilds) {
     positionAtBuild_ = std::move(positions);
     bodyPoseAtBuild_ = std::move(bodyPoses);
+    bodyPoseAtBodyBuild_ = std::move(bodyPosesAtBodyBuild);
+    spheresMovedAtBodyBuild_ = spheresMovedAtBodyBuild;
     rebuilds_ = rebuilds;
   }
 
  private:
   double skin_;
   std::vector<Vec3> positionAtBuild_;
-  std::vector<BodyPose> bodyPoseAtBuild_;
+  std::vector<BodyPose> bodyPoseAtBuild_, bodyPoseAtBodyBuild_;
+  double spheresMovedAtBodyBuild_ = 0;
   std::size_t rebuilds_ = 0;
+  double spheresMoved(const Particles& particles) const;
+  std::vector<BodyPose> posesOf(const Particles& particles, const std::vector<Body>& bodies) const;
 };
 
 // removes the links that broke and whose spheres no longer touch (D > R_a + R_b), keeping

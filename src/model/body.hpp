@@ -13,20 +13,30 @@
 
 #include "core/quaternion.hpp"
 #include "model/interactions.hpp"
+#include "model/projectile.hpp"
 
 namespace demcrete {
 
 enum class BodyShape : std::uint8_t {
-  plane,     // `position` a point of it, `normal` its unit normal out of the specimen
-  cylinder,  // `position` the centre of its axis, `normal` the unit axis, `radius`,
-             // `length` (0: unbounded); the spheres inside it (`inside`) or outside
-  sphere,    // `position` its centre, `radius`; the spheres outside it
-  mesh,      // `position` and `orientation` its frame, `mesh` its triangles (the simulation's
-             // meshes[mesh], in that frame: detect/body_mesh.hpp)
-  membrane,  // a membrane (model/membrane_boundary.hpp) seen as a cylinder: `position` on
-             // its axis, `normal` the axis, `radius` the equivalent one; no body contacts
+  plane,       // `position` a point of it, `normal` its unit normal out of the specimen
+  cylinder,    // `position` the centre of its axis, `normal` the unit axis, `radius`,
+               // `length` (0: unbounded); the spheres inside it (`inside`) or outside
+  sphere,      // `position` its centre, `radius`; the spheres outside it
+  mesh,        // `position` and `orientation` its frame, `mesh` its triangles (the simulation's
+               // meshes[mesh], in that frame: detect/body_mesh.hpp)
+  membrane,    // a membrane (model/membrane_boundary.hpp) seen as a cylinder: `position` on
+               // its axis, `normal` the axis, `radius` the equivalent one; no body contacts
+  projectile,  // a cylinder with an ogive, hemispherical or flat nose (model/projectile.hpp):
+               // `position` its centre of mass, `normal` its axis toward the nose, `radius`
+               // and `length` its shank's, `nose` its nose; the spheres outside it
 };
-constexpr int bodyShapeCount = 5;
+constexpr int bodyShapeCount = 6;
+
+// how a body moves: as prescribed (or driven by its goal), or free under the spheres' load
+// on it (its `mass` and moments of inertia): along its `normal` only, or with all six
+// degrees of freedom
+enum class BodyFreedom : std::uint8_t { prescribed, axial, all };
+constexpr int bodyFreedomCount = 3;
 
 // which goal of a loading path drives a body (model/stage.hpp): the goal of a coordinate
 // axis (a plane normal to it), the lateral goal as a radial servo (a cylinder wall around
@@ -51,6 +61,14 @@ struct Body {
   double friction = 0;        // Coulomb coefficient with the spheres [-]
   bool active = true;         // false: removed (touches no sphere; stays put, and its
                               // position still bounds the other bodies' areas)
+  ProjectileNose nose;        // projectile: its nose
+  // free motion (freedom axial or all): its mass, its moments of inertia about `position`
+  // (its centre of mass) along `normal` and across it (a body symmetric about its normal),
+  // and its angular momentum about `position`
+  BodyFreedom freedom = BodyFreedom::prescribed;
+  double mass = 0;                                 // [kg]
+  double axialInertia = 0, transverseInertia = 0;  // [kg m^2]
+  Vec3 angularMomentum;                            // [kg m^2/s]
   // measured this step, of the spheres on it
   double normalForce = 0;  // compressive force [N] (negative only when it holds a glued
                            // layer in tension)
@@ -106,6 +124,16 @@ inline BodySurface surfaceOf(const Body& b, const Vec3& x) {
     }
     // a mesh's surface is its triangles' (detect/mesh_contact.hpp): no analytic distance
     case BodyShape::mesh: return {std::numeric_limits<double>::infinity(), {}};
+    case BodyShape::projectile: {
+      // in its meridian plane: u back from the tip along the axis, rho from the axis
+      const Vec3 tip = b.position + b.nose.tipDistance * b.normal;
+      const Vec3 r = tangentialPart(x - tip, b.normal);
+      const double rho = norm(r);
+      const Vec3 radial = rho > 0 ? r * (1.0 / rho) : anyPerpendicular(b.normal);
+      const MeridianSurface m =
+          projectileMeridian(b.nose, b.radius, b.length, dot(tip - x, b.normal), rho);
+      return {m.distance, (-m.du) * b.normal + m.drho * radial};
+    }
   }
   return {};
 }

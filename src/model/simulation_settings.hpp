@@ -20,6 +20,8 @@ struct SimulationSettings {
   bool densityScaling = false;  // per-sphere mass scaling to a common target step
   double targetTimeStep = 0;    // with densityScaling [s]; 0: safety * median of dt_i
   double timeStep = 0;          // imposed step [s]; 0: from the estimate
+  double maxTimeStep = 0;       // the estimate's step at most this [s] (an impact's: its
+                                // projectile moves a set share of R_min a step); 0: no cap
   bool spatialOrder = true;     // store the spheres in Morton order (false: sample order)
   // re-estimate the critical step this often [steps] and shorten dt when compaction has
   // stiffened the links (never with an imposed step or density scaling); 0: never

@@ -52,9 +52,13 @@ struct StopTest {
   double peakFraction = 0;          // past the peak of the axial load, under this fraction of it
   double peakMinStrain = 0;         // the peak counts from this axial strain increment on [-]
                                     // (0 unless peakFraction > 0)
+  double time = never;              // the stage's simulated time [s]
+  // an impact's projectile (protocol/impact.hpp): it has left the target's rear face; it has
+  // stopped (its speed under a fraction of the striking speed for a while)
+  bool projectileExit = false, projectileStopped = false;
   bool any() const {
     return stressReached || axialStrain < never || volumetricStrain < never || p || q ||
-           steps > 0 || peakFraction > 0;
+           steps > 0 || peakFraction > 0 || time < never || projectileExit || projectileStopped;
   }
   bool operator==(const StopTest&) const = default;
 };

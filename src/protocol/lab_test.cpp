@@ -136,13 +136,29 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
         shapeName(sample.shape.kind),
         sample.shape.round() && sample.shape.axis == 1 ? " with its axis along the loading axis y"
                                                        : ""));
+  // an impact: a free slab (no membrane) and the damping of the shot (none unless asked)
+  const bool impact = c.protocol.type == "impact";
+  if (impact && c.confinement.membrane)
+    throw ConfigError(
+        "specimen.confinement = \"membrane\": not with protocol.type = \"impact\"; allowed: "
+        "\"rigid\" (the faces are free in an impact)");
   Material material = c.material;
   material.interaction_range = interactionRangeOf(c, sample);
+  if (impact) material.damping = c.protocol.impact.damping;
 
-  Simulation sim(sample, material, c.simulation);
+  SimulationSettings settingsOfSim = c.simulation;
+  if (impact) {  // the projectile moves max_travel R_min a step at most
+    settingsOfSim.maxTimeStep = c.protocol.impact.max_travel *
+                                *std::min_element(sample.radius.begin(), sample.radius.end()) /
+                                c.protocol.impact.velocity;
+    // compaction under the nose stiffens the links within a few hundred steps
+    settingsOfSim.timeStepCheckInterval = impactTimeStepCheckInterval;
+  }
+  Simulation sim(sample, material, settingsOfSim);
   sim.servo = c.servo;
   for (const TriangleMesh& mesh : c.bodies.meshes) sim.addMesh(mesh);
   std::vector<Body> bodies = runBodies(sample, c.bodies.bodies, 0.0, material.platen_friction, 1);
+  if (impact) bodies.push_back(impactProjectile(c.protocol.impact, sample));
   if (c.confinement.membrane) {
     SpecimenMembrane m =
         specimenMembrane(sample, bodies, c.confinement, testPressure(c.protocol), 1);
@@ -201,11 +217,13 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     curve.append(curveHeader(sim.bodies));
     runner.start();
   }
-  // a disc loaded across its diameter: its broken links as they break (the crack pattern)
+  // a disc loaded across its diameter, and an impact: the broken links as they break (the
+  // crack pattern, the damage by depth)
   const bool splitting = loadedAcrossDiameter(sample.shape, sim.loadingAxis());
+  const bool breaks = splitting || impact;
   CrackRecord cracks;
-  if (splitting && options.resume) cracks.restore(std::move(saved.cracks), sim);
-  if (splitting) cracks.observe(sim);
+  if (breaks && options.resume) cracks.restore(std::move(saved.cracks), sim);
+  if (breaks) cracks.observe(sim);
   std::size_t rowsWritten = options.resume ? runner.log().rows.size() : 0;
   auto writeRows = [&] {
     const RunLog& log = runner.log();
@@ -257,7 +275,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     auto due = Clock::now() + std::chrono::duration<double>(c.checkpointInterval);
     while (!runner.done()) {
       runner.advance();
-      if (splitting) cracks.observe(sim);
+      if (breaks) cracks.observe(sim);
       writeRows();
       if (runner.done()) break;
       const bool stop =
@@ -308,6 +326,10 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
         crackBandFraction(cracks.links(), sample.box, sample.shape, sim.loadingAxis());
     summary["crack_band_width"] = crackBandWidthFraction * sample.shape.diameter;
   }
+  if (impact)
+    summary["impact"] = impactJson(c.protocol.impact, sample, test.log, runner.impact(),
+                                   sim.bodies[std::size_t(runner.impact().projectile)],
+                                   sim.timeStep(), cracks.links());
   summary["n_particles"] = sample.size();
   summary["n_links"] = sim.initialLinks();
   summary["links"] = material.links;
@@ -363,7 +385,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summaryFile.stream() << summary.dump(2) << "\n";
   std::vector<AtomicFile*> files = {&summaryFile, &resolvedFile};
   std::optional<AtomicFile> cracksFile;
-  if (splitting) {
+  if (breaks) {
     cracksFile.emplace(dir / "broken_links.csv");
     cracksFile->stream() << brokenLinksCsv(cracks.links());
     files.push_back(&*cracksFile);

@@ -31,8 +31,10 @@ namespace demcrete {
 // 2: the plates became bodies (a "bodies" and a "body contacts" section, the rows' body
 // readings); 3: a stage keeps the axial stress before its last reading (the servo's feed
 // forward of a ratio); 4: each body keeps its servo's measured response (the feed forward of
-// any moving target); 5: the energy balance's ledger (section "energy")
-inline constexpr std::uint32_t checkpointVersion = 5;
+// any moving target); 5: the energy balance's ledger (section "energy"); 6: free bodies (a
+// body's angular momentum, detection's body poses at the body contacts' own build, the
+// impact stage's stop-test memory)
+inline constexpr std::uint32_t checkpointVersion = 6;
 inline constexpr std::string_view checkpointMagic = "DMCRTCKP";
 
 // what a checkpoint belongs to: 64-bit FNV-1a hashes

@@ -41,6 +41,7 @@ ProtocolRunner::ProtocolRunner(Simulation& sim, const Protocol& protocol,
           "stage {} \"{}\": x and z goals differ, but {} takes both; allowed: one lateral goal",
           s + 1, stage.name, wall ? "the cylinder wall" : "the lateral plates' shared goal"));
   }
+  impact_ = impactWatch(sim, protocol);
 }
 
 ProtocolRunner::~ProtocolRunner() = default;
@@ -79,7 +80,8 @@ void ProtocolRunner::startStage() {
   stageLog_.firstStep = sim_.steps();
   stageLog_.firstRow = log_.rows.size();
   stageLog_.start = readPlates(sim_, log_.reference);
-  run_ = std::make_unique<StageRun>(stage, stageLog_.start, sim_.steps(), settings_.speedRamp);
+  run_ = std::make_unique<StageRun>(stage, stageLog_.start, sim_.steps(), settings_.speedRamp,
+                                    sim_.time());
   stageLog_.sense = run_->sense();
   if (log_.rows.empty() || log_.rows.back().step != sim_.steps()) record();
   if (progress_)
@@ -94,7 +96,16 @@ void ProtocolRunner::advance() {
   ++totalSteps_;
 
   const PlateReading now = readPlates(sim_, log_.reference);
-  std::string stop = run_->stop(now, sim_.steps(), c.stress_tolerance);
+  StopReading reading;
+  reading.time = sim_.time();
+  if (impact_.projectile >= 0) {
+    const ProjectileReading p = readProjectile(sim_, impact_);
+    log_.penetration = std::max(log_.penetration, p.depth);
+    reading.slow = p.speed < impact_.stoppedFraction * impact_.striking;
+    reading.beyondRear = p.beyondRear;
+    reading.stoppedTime = impact_.stoppedTime;
+  }
+  std::string stop = run_->stop(now, sim_.steps(), c.stress_tolerance, reading);
   if (stop.empty() && totalSteps_ >= c.max_steps) {
     stop = "max_steps";
     log_.maxStepsReached = true;
@@ -112,7 +123,9 @@ void ProtocolRunner::advance() {
     }
     if (progress_)
       progress_({stage_, protocol_.stages.size(), &stage.name, &log_.rows.back(), !stop.empty(),
-                 stop.empty() || log_.maxStepsReached ? run_->fraction(now, sim_.steps()) : 1.0});
+                 stop.empty() || log_.maxStepsReached
+                     ? run_->fraction(now, sim_.steps(), sim_.time())
+                     : 1.0});
   }
   if (settings_.snapshots && (!stop.empty() || (settings_.snapshotInterval > 0 &&
                                                 sim_.steps() % settings_.snapshotInterval == 0)))

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "protocol/impact.hpp"
 #include "protocol/macro_state.hpp"
 #include "protocol/protocol.hpp"
 #include "protocol/snapshots.hpp"
@@ -39,7 +40,8 @@ struct StageLog {
   std::string name;
   std::int64_t firstStep = 0, steps = 0;
   // "stress reached", "axial strain limit", "volumetric strain limit", "p reached",
-  // "q reached", "steps", "past the peak" or "max_steps"
+  // "q reached", "steps", "past the peak", "time", "projectile stopped", "projectile exit"
+  // or "max_steps"
   std::string stoppedBy;
   std::size_t firstRow = 0, rows = 0;  // its rows in RunLog::rows (its start is the row before
                                        // the first unless it is the test's first stage)
@@ -56,6 +58,8 @@ struct RunLog {
   std::size_t heldSpheres = 0;
   double rateFactorLowest = 1;
   bool maxStepsReached = false;
+  double penetration = 0;  // an impact: the deepest the projectile's tip went past the struck
+                           // face [m] (protocol/impact.hpp)
 };
 
 class ByteWriter;
@@ -81,6 +85,7 @@ class ProtocolRunner {
   void advance();
 
   const RunLog& log() const { return log_; }
+  const ImpactWatch& impact() const { return impact_; }
   RunLog& log() { return log_; }
   std::int64_t totalSteps() const { return totalSteps_; }
   double rateFactor() const { return factor_; }
@@ -106,6 +111,7 @@ class ProtocolRunner {
   StageLog stageLog_;
   double factor_ = 1;
   std::int64_t totalSteps_ = 0;
+  ImpactWatch impact_;
 };
 
 // the whole protocol at once: start(), advance() until done()

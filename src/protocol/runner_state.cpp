@@ -114,6 +114,7 @@ void ProtocolRunner::writeState(SectionWriter& out) const {
   w.u64(log_.heldSpheres);
   w.f64(log_.rateFactorLowest);
   w.flag(log_.maxStepsReached);
+  w.f64(log_.penetration);
 
   // the stage under way
   ByteWriter& r = out.add("runner");
@@ -160,6 +161,7 @@ void ProtocolRunner::readState(SectionReader& in) {
   log.heldSpheres = std::size_t(w.u64());
   log.rateFactorLowest = w.f64();
   log.maxStepsReached = w.flag();
+  log.penetration = w.f64();
   w.finish();
 
   ByteReader r = in.next("runner");

@@ -60,7 +60,7 @@ void controlBodies(Simulation& sim, const AxisGoal& goal, double servoTarget, in
 }
 
 StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep,
-                   double speedRamp)
+                   double speedRamp, double startTime)
     : stage_(stage),
       start_(start),
       last_(start),
@@ -82,6 +82,7 @@ StageRun::StageRun(const Stage& stage, const PlateReading& start, std::int64_t f
                : 1.0;
   pUp_ = stage.stop.p && start.p < *stage.stop.p;
   qUp_ = stage.stop.q && start.q < *stage.stop.q;
+  startTime_ = startTime;
 }
 
 void StageRun::control(Simulation& sim, const MacroReference& ref, double factor) {
@@ -110,7 +111,8 @@ void StageRun::control(Simulation& sim, const MacroReference& ref, double factor
   }
 }
 
-std::string StageRun::stop(const PlateReading& now, std::int64_t step, double tolerance) {
+std::string StageRun::stop(const PlateReading& now, std::int64_t step, double tolerance,
+                           const StopReading& reading) {
   previousAxial_ = last_.stress[0];
   last_ = now;
   const StopTest& t = stage_.stop;
@@ -134,10 +136,20 @@ std::string StageRun::stop(const PlateReading& now, std::int64_t step, double to
   if (t.q && (qUp_ ? now.q >= *t.q : now.q <= *t.q)) stop = "q reached";
   if (t.steps > 0 && step - firstStep_ >= t.steps) stop = "steps";
   if (t.peakFraction > 0 && peak_ > 0 && load < t.peakFraction * peak_) stop = "past the peak";
+  if (reading.time - startTime_ >= t.time) stop = "time";
+  if (t.projectileStopped) {
+    if (!reading.slow)
+      slowSince_ = -1;
+    else if (slowSince_ < 0)
+      slowSince_ = reading.time;
+    if (slowSince_ >= 0 && reading.time - slowSince_ >= reading.stoppedTime)
+      stop = "projectile stopped";
+  }
+  if (t.projectileExit && reading.beyondRear) stop = "projectile exit";
   return stop;
 }
 
-double StageRun::fraction(const PlateReading& now, std::int64_t step) const {
+double StageRun::fraction(const PlateReading& now, std::int64_t step, double time) const {
   const StopTest& t = stage_.stop;
   double f = 0;
   auto toward = [&](double from, double to, double at) {
@@ -159,6 +171,7 @@ double StageRun::fraction(const PlateReading& now, std::int64_t step) const {
   if (t.p) toward(start_.p, *t.p, now.p);
   if (t.q) toward(start_.q, *t.q, now.q);
   if (t.steps > 0) f = std::max(f, double(step - firstStep_) / double(t.steps));
+  if (std::isfinite(t.time)) f = std::max(f, (time - startTime_) / t.time);
   return std::clamp(f, 0.0, 1.0);
 }
 
@@ -176,6 +189,8 @@ void StageRun::write(ByteWriter& out) const {
   out.f64(peak_);
   out.flag(pUp_);
   out.flag(qUp_);
+  out.f64(startTime_);
+  out.f64(slowSince_);
 }
 
 void StageRun::read(ByteReader& in) {
@@ -192,6 +207,8 @@ void StageRun::read(ByteReader& in) {
   peak_ = in.f64();
   pUp_ = in.flag();
   qUp_ = in.flag();
+  startTime_ = in.f64();
+  slowSince_ = in.f64();
 }
 
 }  // namespace demcrete

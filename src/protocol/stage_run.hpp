@@ -36,12 +36,22 @@ void writeReading(ByteWriter& out, const PlateReading& r);
 PlateReading readReading(ByteReader& in);
 constexpr std::size_t readingBytes = 8 * 8;
 
+// what the stop tests read beside the plates: the simulated time, and an impact's projectile
+// (protocol/impact.hpp)
+struct StopReading {
+  double time = 0;          // since the run's start [s]
+  bool slow = false;        // the projectile's speed is under the stopped fraction
+  bool beyondRear = false;  // it has left the target's rear face
+  double stoppedTime = 0;   // how long it must stay slow [s]
+};
+
 // direction 0 axial, 1 and 2 lateral; a shared lateral goal keeps one ramp, in slot 1
 class StageRun {
  public:
   // speedRamp [s]: strain-rate goals reach full speed this long after the stage's start
   // (from the run's settings, not saved: a restored stage must be given the same)
-  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep, double speedRamp);
+  StageRun(const Stage& stage, const PlateReading& start, std::int64_t firstStep, double speedRamp,
+           double startTime = 0);
 
   const AxisGoal& goal(int d) const { return d == 0 ? stage_.axial : stage_.lateral[d - 1]; }
   const Ramp& ramp(int d) const { return ramps_[shared_ && d == 2 ? 1 : d]; }
@@ -52,9 +62,10 @@ class StageRun {
   // the plates' controls for the next step
   void control(Simulation& sim, const MacroReference& ref, double factor);
   // after a step: what stops the stage now ("" while none does)
-  std::string stop(const PlateReading& now, std::int64_t step, double tolerance);
+  std::string stop(const PlateReading& now, std::int64_t step, double tolerance,
+                   const StopReading& reading = {});
   // how far the stage has come, as far as its stop tests tell (0 .. 1)
-  double fraction(const PlateReading& now, std::int64_t step) const;
+  double fraction(const PlateReading& now, std::int64_t step, double time = 0) const;
 
   // everything but the stage itself
   void write(ByteWriter& out) const;
@@ -72,6 +83,8 @@ class StageRun {
   std::array<Ramp, 3> ramps_;
   double sense_ = 1, peak_ = 0;
   bool pUp_ = false, qUp_ = false;
+  double startTime_ = 0;
+  double slowSince_ = -1;  // when the projectile became slow (-1: it is not)
 };
 
 }  // namespace demcrete

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "record/mesh_polydata.hpp"
 
@@ -59,7 +61,42 @@ TriangleMesh analyticBodyTriangles(const Body& b, const Box& extent, int facets)
                                         std::sin(polar) * (std::cos(a) * u + std::sin(a) * v));
       });
     }
-    case BodyShape::mesh: break;
+    case BodyShape::projectile: {
+      // rings from the tip back: the nose in `facets / 2` rings (a flat nose: its face's
+      // rim), the shank's end; a fan closes the tip and the tail, so that no triangle is
+      // degenerate
+      std::vector<std::pair<double, double>> ring;  // (u, rho)
+      const int rings = b.nose.length > 0 ? std::max(2, facets / 2) : 0;
+      for (int i = 1; i <= rings; ++i) {
+        const double at = b.nose.length * i / rings;
+        ring.emplace_back(at, projectileSection(b.nose, b.radius, b.length, at));
+      }
+      if (rings == 0) ring.emplace_back(0.0, b.radius);
+      ring.emplace_back(b.nose.length + b.length, b.radius);
+      const Vec3 tip = b.position + b.nose.tipDistance * b.normal;
+      TriangleMesh m;
+      m.vertex.push_back(tip);
+      for (const auto& [at, rho] : ring)
+        for (int j = 0; j < facets; ++j) {
+          const double angle = 2 * pi * j / facets;
+          m.vertex.push_back(tip - at * b.normal +
+                             rho * (std::cos(angle) * u + std::sin(angle) * v));
+        }
+      m.vertex.push_back(tip - (b.nose.length + b.length) * b.normal);
+      const Index tail = Index(m.vertex.size() - 1);
+      auto id = [&](std::size_t i, int j) { return Index(1 + i * facets + (j % facets)); };
+      for (int j = 0; j < facets; ++j) m.triangle.push_back({0, id(0, j + 1), id(0, j)});
+      for (std::size_t i = 0; i + 1 < ring.size(); ++i)
+        for (int j = 0; j < facets; ++j) {
+          m.triangle.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+          m.triangle.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+        }
+      for (int j = 0; j < facets; ++j)
+        m.triangle.push_back({tail, id(ring.size() - 1, j), id(ring.size() - 1, j + 1)});
+      return m;
+    }
+    case BodyShape::mesh:
+    case BodyShape::membrane: break;
   }
   return {};
 }

@@ -75,6 +75,10 @@ Body readBody(const toml::table& t, const std::string& where, const std::filesys
       tables.meshScales.push_back(scale);
       break;
     }
+    // not among the shapes a [[body]] names: a membrane comes of [specimen], a projectile
+    // of [protocol.projectile]
+    case BodyShape::membrane:
+    case BodyShape::projectile: break;
   }
   // what the specimen's geometry reads (boundary/specimen_geometry.hpp) must hold
   const bool axial = b.goal == BodyGoal::x || b.goal == BodyGoal::y || b.goal == BodyGoal::z;

@@ -10,8 +10,13 @@ namespace demcrete {
 
 namespace {
 
-const std::vector<std::string> protocolTypes = {
-    "uniaxial-compression", "uniaxial-tension", "brazilian", "hydrostatic", "triaxial", "path"};
+const std::vector<std::string> protocolTypes = {"uniaxial-compression",
+                                                "uniaxial-tension",
+                                                "brazilian",
+                                                "hydrostatic",
+                                                "triaxial",
+                                                "path",
+                                                "impact"};
 
 // the presets' loading rates unless given: the fastest that keep every result of the
 // convergence study within 1 % of a run at a quarter of today's rates and within half the
@@ -35,13 +40,14 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
     throw ConfigError(
         "protocol is missing; allowed: a [protocol] table with type = one of "
         "\"uniaxial-compression\", \"uniaxial-tension\", \"brazilian\", \"hydrostatic\", "
-        "\"triaxial\", \"path\"");
+        "\"triaxial\", \"path\", \"impact\"");
   TableReader r(*table, "protocol");
   ProtocolConfig c;
   if (!r.has("type"))
     throw ConfigError(
         "protocol.type is missing; allowed: one of \"uniaxial-compression\", "
-        "\"uniaxial-tension\", \"brazilian\", \"hydrostatic\", \"triaxial\", \"path\"");
+        "\"uniaxial-tension\", \"brazilian\", \"hydrostatic\", \"triaxial\", \"path\", "
+        "\"impact\"");
   c.type = r.choice("type", "", protocolTypes);
 
   c.stress_tolerance =
@@ -69,7 +75,8 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
     r.finish();
     return c;
   }
-  if (c.type != "hydrostatic") {
+  if (c.type == "impact") c.impact = readImpact(r);
+  if (c.type != "hydrostatic" && c.type != "impact") {
     const double rate = uniaxial(c) ? uniaxialStrainRate : triaxialStrainRate;
     c.strain_rate = r.quantity("strain_rate", Dimension::rate, rate, positive());
     c.modulus_strain =
@@ -134,7 +141,7 @@ toml::table protocolTable(const ProtocolConfig& c) {
                 {"rate_factor_max", c.rate_factor_max},
                 {"max_steps", c.max_steps},
                 {"speed_ramp_transits", c.speed_ramp_transits}};
-  if (c.type != "hydrostatic" && c.type != "path") {
+  if (c.type != "hydrostatic" && c.type != "path" && c.type != "impact") {
     t.insert("strain_rate", c.strain_rate);
     t.insert("modulus_strain", c.modulus_strain);
   }
@@ -153,6 +160,7 @@ toml::table protocolTable(const ProtocolConfig& c) {
     t.insert("loading", c.loading);
     if (c.loading == "stress") t.insert("axial_stress_rate", c.axial_stress_rate);
   }
+  if (c.type == "impact") insertImpact(t, c.impact);
   if (c.type == "path") {
     t.insert("modulus_strain", c.modulus_strain);
     t.insert("glue_ends", c.glue_ends);

@@ -17,6 +17,9 @@
 //               axial_strain_limit (0.02), peak_fraction (0: off), unload (false)
 //   path:       [[protocol.stage]] tables (setup/stage_table.hpp), modulus_strain,
 //               glue_ends (false: the end layers glued to the platens), held_layer
+//   impact:     the shot and [protocol.projectile] (setup/impact_config.hpp): one stage,
+//               every face free (removed), until the projectile has left the rear face,
+//               has stopped, or the duration has passed
 // Every type resolves to its stage list (`stages`: a preset's expansion,
 // setup/protocol_presets.hpp); a preset given with a stage list (as config.resolved.toml
 // writes it) must list exactly its expansion. Unknown keys, keys of another test and bad
@@ -28,12 +31,13 @@
 #include <toml++/toml.h>
 
 #include "model/stage.hpp"
+#include "setup/impact_config.hpp"
 
 namespace demcrete {
 
 struct ProtocolConfig {
   std::string type;          // uniaxial-compression | uniaxial-tension | brazilian | hydrostatic |
-                             // triaxial | path
+                             // triaxial | path | impact
   double strain_rate = 1.0;  // axial, compression positive magnitude [1/s]
   double modulus_strain = 1e-3;  // E and nu from the slope up to this axial strain [-]
   double stress_tolerance = 0.01;
@@ -53,6 +57,7 @@ struct ProtocolConfig {
   std::string loading = "strain";
   double axial_stress_rate = defaultStressRate;  // [Pa/s]
   bool glue_ends = false;                        // path: the end layers glued to the platens
+  ImpactConfig impact;                           // impact: the shot
   std::vector<Stage> stages;                     // as read (a path) or expanded (a preset)
 };
 

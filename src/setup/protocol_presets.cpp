@@ -50,6 +50,13 @@ std::vector<Stage> presetStages(const ProtocolConfig& c) {
   } else if (c.type == "brazilian") {
     // the disc's flat faces (z) and its sides (x) free: every lateral plate removed
     stages.push_back(sharedStage("splitting", strainRate(c.strain_rate), removed(), loadingStop));
+  } else if (c.type == "impact") {
+    // a free specimen (its faces' plates removed) until the projectile is through, has
+    // stopped, or the duration has passed
+    StopTest stop;
+    stop.time = c.impact.duration;
+    stop.projectileExit = stop.projectileStopped = true;
+    stages.push_back(sharedStage("impact", removed(), removed(), stop));
   } else if (c.type == "hydrostatic") {
     const AxisGoal up = stress(c.p_max, c.pressure_rate);
     stages.push_back(sharedStage("hydrostatic", up, up, whenStressReached()));

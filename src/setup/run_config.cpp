@@ -69,6 +69,8 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
   if (c.pack) checkConfinementShape(c.confinement, c.pack->settings.shape);
   c.bodies = readBodyTables(top.array("body"), configDir);
 
+  // a wave problem takes a shorter step than a quasi-static test (setup/impact_config.hpp)
+  if (c.protocol.type == "impact") c.simulation.timeStepSafety = impactTimeStepSafety;
   if (const toml::table* sim = top.subtable("simulation")) readSimulationTable(*sim, c);
   if (const toml::table* out = top.subtable("output")) {
     TableReader r(*out, "output");

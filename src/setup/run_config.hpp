@@ -13,9 +13,10 @@
 //   [[body]]     rigid bodies beside the specimen's own, or replacing them by name
 //                (setup/body_config.hpp)
 //   [simulation] time_step_safety (1.6: the results within 1 % of 0.8's and 0.25 of the
-//                rates', docs/QUASISTATIC.md), density_scaling (false), record_interval
-//                (100 steps), servo_gain (0.2), servo_max_speed ("1 m/s"), interior_margin (3, in
-//                R_max: the interior strain's spheres lie farther from every plate)
+//                rates', docs/QUASISTATIC.md; an impact's 1.0, setup/impact_config.hpp),
+//                density_scaling (false), record_interval (100 steps), servo_gain (0.2),
+//                servo_max_speed ("1 m/s"), interior_margin (3, in R_max: the interior strain's
+//                spheres lie farther from every plate)
 //   [output]     snapshots (true: ParaView files at the start and at each stage's end),
 //                snapshot_interval (0 steps: no others), slice_axis ("none" | "x" | "y" |
 //                "z"), slice_position (the box's centre), slice_thickness (2 R_max),

@@ -40,9 +40,10 @@ AxisGoal readGoal(const toml::table& t, const std::string& where, bool axial) {
         "(with stress_rate), hold = true, ratio",
         where, kinds.empty() ? "no goal" : fmt::format("{} together", fmt::join(kinds, " and "))));
   const std::string& kind = kinds[0];
-  if (axial && (kind == "removed" || kind == "ratio"))
+  if (axial && kind == "ratio")
     throw ConfigError(fmt::format(
-        "{} = {}: not on the axial goal; allowed there: fixed, strain_rate, stress, hold",
+        "{} = {}: not on the axial goal; allowed there: fixed, removed, strain_rate, stress, "
+        "hold",
         r.name(kind), describe(*t.get(kind))));
   AxisGoal g;
   if (kind == "fixed") {
@@ -80,7 +81,7 @@ AxisGoal readGoal(const toml::table& t, const std::string& where, bool axial) {
 StopTest readStop(const toml::table& t, double modulusStrain) {
   TableReader r(t, "until");
   r.allow({"stress_reached", "axial_strain", "volumetric_strain", "p", "q", "steps",
-           "peak_fraction", "peak_min_strain"});
+           "peak_fraction", "peak_min_strain", "time", "projectile_exit", "projectile_stopped"});
   StopTest s;
   if (r.has("stress_reached")) {
     requireTrue(r, "stress_reached");
@@ -93,6 +94,15 @@ StopTest readStop(const toml::table& t, double modulusStrain) {
   if (r.has("p")) s.p = r.quantity("p", Dimension::stress, 0, anyFinite());
   if (r.has("q")) s.q = r.quantity("q", Dimension::stress, 0, anyFinite());
   if (r.has("steps")) s.steps = r.positiveInteger("steps", 1);
+  if (r.has("time")) s.time = r.quantity("time", Dimension::time, 0, positive());
+  if (r.has("projectile_exit")) {
+    requireTrue(r, "projectile_exit");
+    s.projectileExit = true;
+  }
+  if (r.has("projectile_stopped")) {
+    requireTrue(r, "projectile_stopped");
+    s.projectileStopped = true;
+  }
   if (r.has("peak_fraction")) {
     s.peakFraction = r.quantity("peak_fraction", Dimension::none, 0,
                                 {[](double v) { return v > 0 && v < 1; }, "a number in (0, 1)"});
@@ -106,7 +116,8 @@ StopTest readStop(const toml::table& t, double modulusStrain) {
   if (!s.any())
     throw ConfigError(
         "until = {}: no stop test; allowed: at least one of stress_reached, axial_strain, "
-        "volumetric_strain, p, q, steps, peak_fraction");
+        "volumetric_strain, p, q, steps, peak_fraction, time, projectile_exit, "
+        "projectile_stopped");
   return s;
 }
 
@@ -206,14 +217,19 @@ namespace {
 // in none (the strains are measured from the plates that are there at the start)
 void checkRemovedThroughout(const std::vector<Stage>& stages,
                             const std::vector<std::string>& where) {
-  for (int d = 0; d < 2; ++d) {
-    const bool first = stages.front().lateral[d].drive == Drive::removed;
+  // d = 0 the axial platens (a free specimen), 1 and 2 the lateral directions
+  auto goal = [](const Stage& s, int d) -> const AxisGoal& {
+    return d == 0 ? s.axial : s.lateral[d - 1];
+  };
+  for (int d = 0; d < 3; ++d) {
+    const bool first = goal(stages.front(), d).drive == Drive::removed;
     for (std::size_t k = 1; k < stages.size(); ++k)
-      if ((stages[k].lateral[d].drive == Drive::removed) != first)
+      if ((goal(stages[k], d).drive == Drive::removed) != first)
         throw ConfigError(fmt::format(
             "{}: {} plates {}; allowed: removed plates (removed = true) in every stage or in "
             "none",
-            where[k], stages[k].lateralShared ? "lateral" : (d == 0 ? "x" : "z"),
+            where[k],
+            d == 0 ? "axial" : (stages[k].lateralShared ? "lateral" : (d == 1 ? "x" : "z")),
             first ? "back after the first stage removed them"
                   : "removed, the first stage has them"));
   }
@@ -327,6 +343,9 @@ toml::table stageTable(const Stage& s) {
   if (u.p) until.insert("p", *u.p);
   if (u.q) until.insert("q", *u.q);
   if (u.steps > 0) until.insert("steps", u.steps);
+  if (u.time < StopTest::never) until.insert("time", u.time);
+  if (u.projectileExit) until.insert("projectile_exit", true);
+  if (u.projectileStopped) until.insert("projectile_stopped", true);
   if (u.peakFraction > 0) {
     until.insert("peak_fraction", u.peakFraction);
     until.insert("peak_min_strain", u.peakMinStrain);

@@ -47,6 +47,8 @@ constexpr std::array units{
     Unit{"GPa/s", Dimension::stressRate, 1e9},
     Unit{"m/s", Dimension::speed, 1.0},
     Unit{"mm/s", Dimension::speed, 1e-3},
+    Unit{"kg", Dimension::mass, 1.0},
+    Unit{"g", Dimension::mass, 1e-3},
     Unit{"N", Dimension::force, 1.0},
     Unit{"kN", Dimension::force, 1e3},
 };
@@ -72,6 +74,7 @@ std::string_view baseUnit(Dimension d) {
     case Dimension::force: return "N";
     case Dimension::stressRate: return "Pa/s";
     case Dimension::speed: return "m/s";
+    case Dimension::mass: return "kg";
   }
   return "?";
 }

@@ -20,7 +20,8 @@ enum class Dimension {
   rate,
   force,
   stressRate,
-  speed
+  speed,
+  mass
 };
 
 // the unit a bare number is read in, and the units a string may carry, for messages

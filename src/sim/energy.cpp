@@ -1,6 +1,5 @@
 #include "sim/energy.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/parallel.hpp"
@@ -52,9 +51,10 @@ void addContacts(StoredSums& total, const List& list, const Particles& p,
 
 }  // namespace
 
-StoredEnergy storedEnergy(const Particles& p, const Links& links, const Contacts& contacts,
-                          const BodyContacts& bodyContacts, const MembraneBoundary* membrane,
-                          const LinkLaw& linkLaw, const ContactLaw& contactLaw, double toForces) {
+StoredEnergy storedEnergy(const Particles& p, const std::vector<Body>& bodies, const Links& links,
+                          const Contacts& contacts, const BodyContacts& bodyContacts,
+                          const MembraneBoundary* membrane, const LinkLaw& linkLaw,
+                          const ContactLaw& contactLaw, double toForces) {
   StoredSums total;
   const bool anyHeld = !p.heldBy.empty();
   addOver(p.size(), total, [&](std::size_t i, StoredSums& s) {
@@ -64,6 +64,13 @@ StoredEnergy storedEnergy(const Particles& p, const Links& links, const Contacts
                      toForces * (dot(p.velocity[i], p.force[i]) + dot(p.spin[i], p.torque[i]));
     if (e != 0) s.kinetic.add(e);
   });
+  for (const Body& b : bodies) {
+    if (b.freedom == BodyFreedom::prescribed) continue;
+    const double e = 0.5 * b.mass * squaredNorm(b.velocity) +
+                     0.5 * dot(b.angularVelocity, b.angularMomentum) +
+                     toForces * (dot(b.velocity, b.force) + dot(b.angularVelocity, b.torque));
+    if (e != 0) total.kinetic.add(e);
+  }
   const LinkNormal& normal = linkLaw.normalLaw;
   addOver(links.size(), total, [&](std::size_t k, StoredSums& s) {
     const Index a = links.a[k], b = links.b[k];
@@ -126,16 +133,14 @@ void retireLinks(EnergyLedger& ledger, const std::vector<RemovedLink>& removed, 
   }
 }
 
-std::vector<BodyLoad> bodyLoads(const std::vector<Body>& bodies) {
-  std::vector<BodyLoad> loads;
-  loads.reserve(bodies.size());
+void bodyLoads(const std::vector<Body>& bodies, std::vector<BodyLoad>& loads) {
+  loads.clear();
   for (const Body& b : bodies) {
     // the radial direction is the contact normal of a wall's inside, against it otherwise
     const bool outward = b.shape == BodyShape::cylinder && b.inside;
     loads.push_back({b.force, b.torque, outward ? b.normalForce : -b.normalForce, b.velocity,
                      b.angularVelocity, b.radialVelocity});
   }
-  return loads;
 }
 
 ExactSum bodyWork(const std::vector<BodyLoad>& before, const std::vector<Body>& bodies, double dt,
@@ -147,6 +152,7 @@ ExactSum bodyWork(const std::vector<BodyLoad>& before, const std::vector<Body>& 
     // a membrane's body only reads its nodes (whatever the servo gives it to move by): the
     // nodes' work is membraneWork's
     if (b.shape == BodyShape::membrane) continue;
+    if (b.freedom != BodyFreedom::prescribed) continue;  // part of the system
     // the spheres push on the body with l.force: the body does minus that on them, over the
     // half step before the positions and the half after
     const double powerBefore = dot(l.force, l.velocity) + dot(l.torque, l.angularVelocity) +

@@ -9,7 +9,9 @@
 //   before and after it (the leapfrog's own work), less the half past x_n;
 // - kinetic: the spheres' translation and rotation, 1/2 m v(n+1/2)^2 - dt/2 v(n+1/2) . F_n
 //   (leapfrog's 1/2 m v(n-1/2) . v(n+1/2) without damping), with any density scaling (the
-//   masses the time loop moves), not the spheres glued to a body;
+//   masses the time loop moves), not the spheres glued to a body; and the free bodies'
+//   (a projectile), 1/2 m v^2 + 1/2 w . L - dt/2 (v . F + w . T) the same way: a free
+//   body is part of the system, so the spheres' load on it is no work;
 // - elastic: stored in links, contacts, body and membrane contacts (laws/law_energy.hpp);
 // - friction, rolling, softening: as the law counted them (LawResult::dissipated), with
 //   compaction and the softening of intact links as functions of their history;
@@ -61,9 +63,10 @@ struct StoredEnergy {
 };
 // `toForces`: -dt/2 after a step (the velocities are half a step past the forces' positions),
 // +dt/2 before the first motion (half a step before them)
-StoredEnergy storedEnergy(const Particles& p, const Links& links, const Contacts& contacts,
-                          const BodyContacts& bodyContacts, const MembraneBoundary* membrane,
-                          const LinkLaw& linkLaw, const ContactLaw& contactLaw, double toForces);
+StoredEnergy storedEnergy(const Particles& p, const std::vector<Body>& bodies, const Links& links,
+                          const Contacts& contacts, const BodyContacts& bodyContacts,
+                          const MembraneBoundary* membrane, const LinkLaw& linkLaw,
+                          const ContactLaw& contactLaw, double toForces);
 
 EnergyBalance energyBalance(const EnergyLedger& ledger, const StoredEnergy& stored);
 
@@ -81,10 +84,11 @@ struct BodyLoad {
   Vec3 velocity, angularVelocity;
   double radialVelocity = 0;
 };
-std::vector<BodyLoad> bodyLoads(const std::vector<Body>& bodies);
+void bodyLoads(const std::vector<Body>& bodies, std::vector<BodyLoad>& loads);
 // the work of the bodies on the spheres over the step, after the servo, and its half past
 // the step's positions (added to `ahead`); `afterOnly`: the half past them alone (the first
-// step, whose positions the balance starts from) [J]
+// step, whose positions the balance starts from); a free body does none (its kinetic
+// energy is counted instead) [J]
 ExactSum bodyWork(const std::vector<BodyLoad>& before, const std::vector<Body>& bodies, double dt,
                   ExactSum& ahead, bool afterOnly = false);
 // the work of the membrane's nodes on the spheres, from the nodes' velocities before the

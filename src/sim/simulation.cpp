@@ -127,6 +127,7 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
     dt_ = target;
   } else {
     dt_ = settings.timeStepSafety * criticalTimeStep_;
+    if (settings.maxTimeStep > 0) dt_ = std::min(dt_, settings.maxTimeStep);
   }
   if (!(dt_ > 0) || dt_ == std::numeric_limits<double>::infinity())
     throw std::runtime_error("no interaction in the sample: no time step can be estimated");
@@ -138,12 +139,16 @@ void Simulation::step() {
     checkTimeStep();
 
   // refresh the contact candidates once spheres, bodies or membrane nodes moved more than
-  // half the skin
-  if (detection_.stale(particles, bodies, membrane ? membraneMoved(*membrane) : 0.0)) {
+  // half the skin (a free body's motion: its contacts with the spheres)
+  const Staleness stale =
+      detection_.staleness(particles, bodies, membrane ? membraneMoved(*membrane) : 0.0);
+  if (stale == Staleness::all) {
     removedLinkStates_.clear();
     removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_, &removedLinkStates_);
     retireLinks(energy_, removedLinkStates_, linkLaw_, particles);
     rebuildContacts();
+  } else if (stale == Staleness::bodies) {
+    detection_.rebuildBodies(particles, bodies, meshes_, bodyContacts);
   }
 
   // forces: every interaction writes its own result (and what it dissipated), then every
@@ -158,7 +163,7 @@ void Simulation::step() {
   gatherForces(particles, contacts, bodyContacts);
   if (membrane) gatherMembraneContacts(particles, membrane->contacts);
   if (anyHeld_) addHeldLayerForces(bodies, particles);
-  const std::vector<BodyLoad> loads = bodyLoads(bodies);
+  bodyLoads(bodies, bodyLoads_);
   // the energy balance starts from the first step's forces (sim/energy.hpp)
   const bool first = !energy_.started;
   if (first) startEnergyBalance();
@@ -168,13 +173,15 @@ void Simulation::step() {
     membraneNodeForces(*membrane, bodies, loadingAxis_, contactLaw_);
   }
 
-  // boundaries: the servo sets each driven body's velocity from its measured stress
+  // boundaries: the servo sets each driven body's velocity from its measured stress, the
+  // spheres' load each free body's
   updateServo(bodies, bodyControls, servoResponse, servo, dt_);
+  accelerateFreeBodies(bodies, dt_);
 
   // motion: spheres, membrane nodes (the end rings with their platens), then bodies; the
   // energy balance counts the damping's and the boundaries' work over it
   ExactSum damping, ahead;
-  ExactSum work = bodyWork(loads, bodies, dt_, ahead, first);
+  ExactSum work = bodyWork(bodyLoads_, bodies, dt_, ahead, first);
   integrate(particles, bodies, damping_, dt_, simdPath_, &damping);
   if (membrane) {
     nodeVelocity_ = membrane->velocity;
@@ -194,8 +201,8 @@ void Simulation::step() {
 // before its motion
 void Simulation::startEnergyBalance() {
   const StoredEnergy e =
-      storedEnergy(particles, links, contacts, bodyContacts, membrane ? &*membrane : nullptr,
-                   linkLaw_, contactLaw_, 0.5 * dt_);
+      storedEnergy(particles, bodies, links, contacts, bodyContacts,
+                   membrane ? &*membrane : nullptr, linkLaw_, contactLaw_, 0.5 * dt_);
   energy_.initial = e.kinetic + e.elastic + e.compaction + e.softening;
   energy_.started = true;
 }
@@ -214,7 +221,7 @@ void Simulation::recordEnergy(const DissipationSums& law, const ExactSum& dampin
 
 EnergyBalance Simulation::energy() const {
   return energyBalance(
-      energy_, storedEnergy(particles, links, contacts, bodyContacts,
+      energy_, storedEnergy(particles, bodies, links, contacts, bodyContacts,
                             membrane ? &*membrane : nullptr, linkLaw_, contactLaw_, -0.5 * dt_));
 }
 

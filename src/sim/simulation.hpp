@@ -140,6 +140,7 @@ class Simulation {
   EnergyLedger energy_;
   std::vector<RemovedLink> removedLinkStates_;  // of the last compaction
   std::vector<Vec3> nodeVelocity_;              // the membrane's, before its step
+  std::vector<BodyLoad> bodyLoads_;             // the bodies' loads, before the servo
   void startEnergyBalance();
   void recordEnergy(const DissipationSums& law, const ExactSum& damping, const ExactSum& work,
                     double workAhead);

@@ -24,7 +24,7 @@ constexpr std::size_t quaternionBytes = 4 * 8;
 // its servo's response: four doubles, a count and a flag
 constexpr std::size_t servoResponseBytes = 4 * 8 + 8 + 1;
 constexpr std::size_t bodyBytes =
-    2 + 6 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8 + servoResponseBytes + 4 + quaternionBytes;
+    2 + 7 * vec3Bytes + 6 * 8 + 1 + 1 + 1 + 8 + servoResponseBytes + 4 + quaternionBytes;
 constexpr std::size_t poseBytes = 2 * vec3Bytes + 2 * 8 + quaternionBytes + 1;
 
 void write(ByteWriter& w, const Quaternion& q) {
@@ -254,6 +254,7 @@ void Simulation::writeState(SectionWriter& out) const {
     w.flag(seen.feeding);
     w.u32(b.mesh);
     write(w, b.orientation);
+    w.vec3(b.angularMomentum);
   }
   w.f64(servo.gain);
   w.f64(servo.maxSpeed);
@@ -281,14 +282,17 @@ void Simulation::writeState(SectionWriter& out) const {
   // what detection measures staleness from
   ByteWriter& d = out.add("detection");
   d.list(detection_.positionsAtBuild(), [&](const Vec3& x) { d.vec3(x); });
-  d.list(detection_.bodyPosesAtBuild(), [&](const BodyPose& pose) {
+  auto writePose = [&](const BodyPose& pose) {
     d.vec3(pose.position);
     d.vec3(pose.normal);
     d.f64(pose.radius);
     d.f64(pose.reach);
     write(d, pose.orientation);
     d.flag(pose.active);
-  });
+  };
+  d.list(detection_.bodyPosesAtBuild(), writePose);
+  d.list(detection_.bodyPosesAtBodyBuild(), writePose);
+  d.f64(detection_.spheresMovedAtBodyBuild());
   d.u64(detection_.rebuilds());
 
   // the membrane, if any: its nodes, the pressure, its contacts, its nodes at the last build
@@ -351,7 +355,13 @@ void Simulation::readState(SectionReader& in) {
   std::vector<ServoResponse> response(bodyCount);
   for (std::size_t n = 0; n < bodyCount; ++n) {
     Body& b = readBodies[n];
-    b.name = bodies[n].name;  // from the config, as every constant
+    // from the config, as every constant
+    b.name = bodies[n].name;
+    b.nose = bodies[n].nose;
+    b.freedom = bodies[n].freedom;
+    b.mass = bodies[n].mass;
+    b.axialInertia = bodies[n].axialInertia;
+    b.transverseInertia = bodies[n].transverseInertia;
     b.shape = BodyShape(w.below(bodyShapeCount, "body shape"));
     b.goal = BodyGoal(int(w.below(std::uint8_t(BodyGoal::radial) + 2, "body goal")) - 1);
     if (b.shape != bodies[n].shape || b.goal != bodies[n].goal)
@@ -386,6 +396,7 @@ void Simulation::readState(SectionReader& in) {
       w.fail(fmt::format("body {} of mesh {}; this simulation's is of mesh {}", n, b.mesh,
                          bodies[n].mesh));
     b.orientation = readQuaternion(w);
+    b.angularMomentum = w.vec3();
   }
   servo.gain = w.f64();
   servo.maxSpeed = w.f64();
@@ -439,7 +450,7 @@ void Simulation::readState(SectionReader& in) {
 
   ByteReader d = in.next("detection");
   std::vector<Vec3> positions = d.list<Vec3>(vec3Bytes, [&] { return d.vec3(); });
-  std::vector<BodyPose> poses = d.list<BodyPose>(poseBytes, [&] {
+  auto readPose = [&] {
     BodyPose pose;
     pose.position = d.vec3();
     pose.normal = d.vec3();
@@ -448,14 +459,22 @@ void Simulation::readState(SectionReader& in) {
     pose.orientation = readQuaternion(d);
     pose.active = d.flag();
     return pose;
-  });
+  };
+  std::vector<BodyPose> poses = d.list<BodyPose>(poseBytes, readPose);
+  std::vector<BodyPose> bodyPoses = d.list<BodyPose>(poseBytes, readPose);
+  const double spheresMoved = d.f64();
   const std::size_t rebuilds = std::size_t(d.u64());
-  if (positions.size() != n || poses.size() != bodies.size())
+  if (positions.size() != n || poses.size() != bodies.size() || bodyPoses.size() != bodies.size())
+    d.fail(fmt::format(
+        "positions of {} spheres and {} bodies ({} at the body contacts' build) at the last "
+        "build; allowed: {} and {}",
+        positions.size(), poses.size(), bodyPoses.size(), n, bodies.size()));
+  if (!(spheresMoved >= 0))
     d.fail(
-        fmt::format("positions of {} spheres and {} bodies at the last build; allowed: {} and {}",
-                    positions.size(), poses.size(), n, bodies.size()));
+        fmt::format("spheres moved {} m at the body contacts' build; allowed: >= 0", spheresMoved));
   d.finish();
-  detection_.restore(std::move(positions), std::move(poses), rebuilds);
+  detection_.restore(std::move(positions), std::move(poses), std::move(bodyPoses), spheresMoved,
+                     rebuilds);
 
   ByteReader m = in.next("membrane");
   if (m.flag() != membrane.has_value())

@@ -10,7 +10,7 @@ if(DEMCRETE_FUZZ)
   # the library's sources the targets reach, instrumented (a shorter build than the whole)
   set(fuzz_sources
     setup/config_reader setup/units setup/material_config setup/run_config setup/pack_config
-    setup/protocol_config setup/protocol_presets setup/stage_table setup/sample_file
+    setup/protocol_config setup/protocol_presets setup/impact_config setup/stage_table setup/sample_file
     setup/packing setup/overlap_relaxation setup/stl_file
     record/atomic_file record/binary_sections record/durable_file record/vtk_polydata
     calibrate/target_curves
@@ -20,7 +20,8 @@ if(DEMCRETE_FUZZ)
     detect/cell_grid detect/contact_detection detect/incidence detect/body_detection
     detect/link_detection detect/spatial_order detect/mesh_topology laws/material_laws
     protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots
-    protocol/runner protocol/runner_state protocol/stage_run protocol/run_checkpoint
+    protocol/runner protocol/runner_state protocol/stage_run protocol/impact
+    protocol/run_checkpoint
     protocol/splitting setup/body_config setup/confinement_config setup/membrane_mesh
     sim/membrane_loop detect/membrane_detection boundary/membrane_pressure detect/body_mesh
     detect/mesh_contact detect/mesh_grid record/body_polydata record/mesh_polydata

@@ -247,9 +247,13 @@ TEST(PathConfig, BadInput) {
   expectError(
       head + "axial = { ratio = 0.5 }\nlateral = { fixed = true }\nuntil = { steps = 10 }\n",
       {"protocol stage 1 \"squeeze\"", "axial.ratio = 0.5", "not on the axial goal"});
+  // the axial platens may be removed (a free specimen: an impact), but not brought back
   expectError(
-      head + "axial = { removed = true }\nlateral = { fixed = true }\nuntil = { steps = 10 }\n",
-      {"axial.removed = true", "not on the axial goal"});
+      head +
+          "axial = { removed = true }\nlateral = { fixed = true }\nuntil = { steps = 1 }\n"
+          "[[protocol.stage]]\nname = \"back\"\naxial = { fixed = true }\n"
+          "lateral = { fixed = true }\nuntil = { steps = 1 }\n",
+      {"protocol stage 2 \"back\"", "axial plates back after the first stage removed them"});
   // an unknown key, in a goal, in the stop tests and in the stage
   expectError(head + "axial = { stres = 1 }\nlateral = { fixed = true }\nuntil = { steps = 10 }\n",
               {"protocol stage 1 \"squeeze\"", "axial.stres = 1", "unknown key", "exactly one"});

@@ -1,0 +1,155 @@
+#include "protocol/impact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "protocol/runner.hpp"
+#include "setup/config_reader.hpp"
+
+namespace demcrete {
+
+namespace {
+
+int bodyNamed(const std::vector<Body>& bodies, const std::string& name) {
+  for (std::size_t n = 0; n < bodies.size(); ++n)
+    if (bodies[n].name == name) return int(n);
+  return -1;
+}
+
+}  // namespace
+
+ImpactWatch impactWatch(const Simulation& sim, const Protocol& protocol) {
+  ImpactWatch w;
+  bool needed = false;
+  for (const Stage& s : protocol.stages)
+    needed = needed || s.stop.projectileExit || s.stop.projectileStopped;
+  w.projectile = bodyNamed(sim.bodies, "projectile");
+  if (w.projectile >= 0 && sim.bodies[w.projectile].freedom == BodyFreedom::prescribed)
+    w.projectile = -1;
+  if (w.projectile < 0) {
+    if (needed)
+      throw ConfigError(
+          "protocol: a stage stops on the projectile (projectile_exit, projectile_stopped), but "
+          "there is none; allowed: those stop tests with type = \"impact\"");
+    return w;
+  }
+  const ImpactConfig& c = protocol.config.impact;
+  w.face = bodyNamed(sim.bodies, c.face);
+  const std::string rear = std::string(c.face.substr(0, 2)) + (c.face[2] == 'h' ? "lo" : "hi");
+  w.rear = bodyNamed(sim.bodies, rear);
+  if (w.face < 0 || w.rear < 0 || sim.bodies[w.face].shape != BodyShape::plane ||
+      sim.bodies[w.rear].shape != BodyShape::plane)
+    throw ConfigError(fmt::format(
+        "protocol.face = \"{}\": the specimen has no plane {} and {} opposite; allowed: a box "
+        "specimen's face",
+        c.face, c.face, rear));
+  w.striking = c.velocity;
+  w.stoppedFraction = c.stopped_fraction;
+  w.stoppedTime = c.stopped_time;
+  return w;
+}
+
+double lowestAlong(const Body& b, const Vec3& n) {
+  const Vec3 tip = b.position + b.nose.tipDistance * b.normal;
+  const Vec3 shoulder = tip - b.nose.length * b.normal, tail = shoulder - b.length * b.normal;
+  const double across = dot(b.normal, n),
+               rim = b.radius * std::sqrt(std::max(0.0, 1 - across * across));
+  return std::min({dot(tip, n), dot(shoulder, n) - rim, dot(tail, n) - rim});
+}
+
+ProjectileReading readProjectile(const Simulation& sim, const ImpactWatch& w) {
+  ProjectileReading r;
+  if (w.projectile < 0) return r;
+  const Body& b = sim.bodies[w.projectile];
+  const Body& face = sim.bodies[w.face];
+  const Body& rear = sim.bodies[w.rear];
+  r.speed = norm(b.velocity);
+  r.depth = dot(face.position - (b.position + b.nose.tipDistance * b.normal), face.normal);
+  r.beyondRear = lowestAlong(b, rear.normal) > dot(rear.position, rear.normal);
+  return r;
+}
+
+Body impactProjectile(const ImpactConfig& c, const Sample& sample) {
+  if (sample.shape.kind != ShapeKind::box)
+    throw ConfigError(fmt::format(
+        "protocol.type = \"impact\": the sample is a {}; allowed: a box sample (a slab)",
+        shapeName(sample.shape.kind)));
+  Body b = projectileBody(c);
+  const Shot shot = shotAt(c, sample.box);
+  const double rMin = *std::min_element(sample.radius.begin(), sample.radius.end());
+  const double standoff = c.standoff.value_or(rMin);
+  aimProjectile(b, shot, standoff, c.velocity);
+  std::size_t overlapping = 0;
+  for (std::size_t i = 0; i < sample.size(); ++i)
+    if (surfaceOf(b, sample.position[i]).distance < sample.radius[i]) ++overlapping;
+  if (overlapping > 0)
+    throw ConfigError(fmt::format(
+        "protocol.standoff = {} m: the projectile overlaps {} spheres of the target at the "
+        "start; allowed: a standoff (or impact_point, angle) that leaves it clear of them",
+        standoff, overlapping));
+  // the shot line reaches the face after standoff / velocity
+  if (c.duration <= standoff / c.velocity)
+    throw ConfigError(fmt::format(
+        "protocol.duration = {} s: the projectile reaches the target only after {} s, so no "
+        "stop test can be met; allowed: longer",
+        c.duration, standoff / c.velocity));
+  return b;
+}
+
+nlohmann::ordered_json impactJson(const ImpactConfig& c, const Sample& sample, const RunLog& log,
+                                  const ImpactWatch& watch, const Body& projectile, double dt,
+                                  const std::vector<BrokenLink>& broken) {
+  const Shot shot = shotAt(c, sample.box);
+  // the residual velocity: the mean along the shot line over the last window of rows
+  double sum = 0;
+  std::size_t rows = 0;
+  const double end = log.rows.empty() ? 0 : log.rows.back().time;
+  for (auto m = log.rows.rbegin(); m != log.rows.rend() && m->time >= end - c.residual_window;
+       ++m, ++rows)
+    sum += dot(m->bodies.at(watch.projectile).velocity, shot.direction);
+  const double residual = rows > 0 ? sum / double(rows) : 0;
+  const std::string stoppedBy = log.stages.empty() ? "" : log.stages.back().stoppedBy;
+  // the links broken by depth from the struck face
+  const int axis = boxPlaneAxis(shot.face), side = boxPlaneSide(shot.face);
+  const double thickness = component(sample.box.hi - sample.box.lo, axis);
+  const double face = component(side > 0 ? sample.box.hi : sample.box.lo, axis);
+  constexpr int bins = 10;
+  std::vector<std::size_t> counts(bins, 0);
+  for (const BrokenLink& l : broken) {
+    const double depth = double(side) * (face - component(l.midpoint, axis));
+    counts[std::size_t(std::clamp(int(depth / thickness * bins), 0, bins - 1))]++;
+  }
+  const double rMin = *std::min_element(sample.radius.begin(), sample.radius.end());
+  auto vec = [](const Vec3& v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); };
+  return {{"face", c.face},
+          {"impact_point", vec(shot.point)},
+          {"direction", vec(shot.direction)},
+          {"target_box", {{"lo", vec(sample.box.lo)}, {"hi", vec(sample.box.hi)}}},
+          {"striking_velocity", c.velocity},
+          {"residual_velocity", residual},
+          {"residual_rows", rows},
+          {"perforated", stoppedBy == "projectile exit"},
+          {"stopped_by", stoppedBy},
+          {"penetration_depth", log.penetration},
+          {"kinetic_energy_lost",
+           0.5 * projectile.mass * (c.velocity * c.velocity - residual * residual)},
+          {"travel_per_step", c.velocity * dt / rMin},
+          {"largest_radius", *std::max_element(sample.radius.begin(), sample.radius.end())},
+          {"target_thickness", thickness},
+          {"broken_links_by_depth",
+           {{"bin", thickness / bins}, {"counts", counts}, {"total", broken.size()}}},
+          {"projectile",
+           {{"nose", c.nose},
+            {"crh", c.crh},
+            {"diameter", c.diameter},
+            {"shank_length", c.shank_length},
+            {"nose_length", projectile.nose.length},
+            {"mass", projectile.mass},
+            {"axial_inertia", projectile.axialInertia},
+            {"transverse_inertia", projectile.transverseInertia},
+            {"freedom", c.freedom}}}};
+}
+
+}  // namespace demcrete

@@ -1,0 +1,182 @@
+#include "setup/impact_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "setup/config_reader.hpp"
+
+namespace demcrete {
+
+namespace {
+
+const std::vector<std::string> noses = {"ogive", "hemispherical", "flat"};
+const std::vector<std::string> freedoms = {"axial", "all"};
+const std::vector<std::string> faces = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
+
+// the shot tilts toward this axis from a face normal to `axis`
+int tiltAxis(int axis) { return axis == 0 ? 1 : 0; }
+
+// Simpson's rule over [lo, hi] in `intervals` (even) intervals
+template <class F>
+double simpson(F f, double lo, double hi, int intervals) {
+  const double h = (hi - lo) / intervals;
+  double sum = f(lo) + f(hi);
+  for (int i = 1; i < intervals; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * f(lo + i * h);
+  return sum * h / 3.0;
+}
+
+// the nose's quadrature: fine enough that the volume is exact to 1e-9 of itself
+constexpr int noseIntervals = 2048;
+
+}  // namespace
+
+ImpactConfig readImpact(TableReader& r) {
+  ImpactConfig c;
+  c.velocity = r.requiredQuantity(
+      "velocity", Dimension::speed,
+      {[](double v) { return v > 0; }, "a striking speed > 0 (toward the target)"});
+  c.face = r.choice("face", c.face, faces);
+  if (r.has("impact_point")) c.impact_point = r.vector("impact_point", Dimension::length, {});
+  c.angle = r.quantity("angle", Dimension::angle, c.angle, halfOpen(0, 90));
+  if (r.has("standoff")) c.standoff = r.quantity("standoff", Dimension::length, 0, nonNegative());
+  c.duration = r.requiredQuantity("duration", Dimension::time, positive());
+  c.damping = r.quantity("damping", Dimension::none, c.damping, halfOpen(0, 1));
+  c.residual_window = r.quantity("residual_window", Dimension::time, c.residual_window, positive());
+  c.stopped_fraction =
+      r.quantity("stopped_fraction", Dimension::none, c.stopped_fraction, halfOpen(1e-6, 1));
+  c.stopped_time = r.quantity("stopped_time", Dimension::time, c.stopped_time, positive());
+  c.max_travel = r.quantity("max_travel", Dimension::none, c.max_travel, closed(1e-4, 0.1));
+
+  const toml::table* table = r.subtable("projectile");
+  if (!table)
+    throw ConfigError(
+        "protocol.projectile is missing; allowed: a [protocol.projectile] table with nose, "
+        "diameter, shank_length, crh (an ogive's) and mass");
+  TableReader p(*table, "protocol.projectile");
+  c.nose = p.choice("nose", c.nose, noses);
+  c.diameter = p.requiredQuantity("diameter", Dimension::length, positive());
+  c.shank_length = p.requiredQuantity("shank_length", Dimension::length, positive());
+  if (c.nose == "ogive")
+    c.crh = p.requiredQuantity(
+        "crh", Dimension::none,
+        {[](double v) { return v >= 0.5; },
+         "a calibre-radius-head >= 0.5 (0.5 is a hemisphere; nose = \"flat\" for none)"});
+  else
+    c.crh = c.nose == "hemispherical" ? 0.5 : 0.0;
+  c.mass = p.requiredQuantity("mass", Dimension::mass, positive());
+  c.freedom = p.choice("freedom", c.freedom, freedoms);
+  c.friction = p.quantity("friction", Dimension::none, c.friction, nonNegative());
+  if (p.has("axial_inertia"))
+    c.axial_inertia = p.quantity("axial_inertia", Dimension::none, 0, positive());
+  if (p.has("transverse_inertia"))
+    c.transverse_inertia = p.quantity("transverse_inertia", Dimension::none, 0, positive());
+  p.finish();
+  return c;
+}
+
+void insertImpact(toml::table& t, const ImpactConfig& c) {
+  t.insert("velocity", c.velocity);
+  t.insert("face", c.face);
+  if (c.impact_point)
+    t.insert("impact_point", toml::array{c.impact_point->x, c.impact_point->y, c.impact_point->z});
+  t.insert("angle", c.angle);
+  if (c.standoff) t.insert("standoff", *c.standoff);
+  t.insert("duration", c.duration);
+  t.insert("damping", c.damping);
+  t.insert("residual_window", c.residual_window);
+  t.insert("stopped_fraction", c.stopped_fraction);
+  t.insert("stopped_time", c.stopped_time);
+  t.insert("max_travel", c.max_travel);
+  toml::table p{{"nose", c.nose}, {"diameter", c.diameter}, {"shank_length", c.shank_length},
+                {"mass", c.mass}, {"freedom", c.freedom},   {"friction", c.friction}};
+  if (c.nose == "ogive") p.insert("crh", c.crh);
+  if (c.axial_inertia) p.insert("axial_inertia", *c.axial_inertia);
+  if (c.transverse_inertia) p.insert("transverse_inertia", *c.transverse_inertia);
+  t.insert("projectile", p);
+}
+
+ProjectileMass projectileMass(const ProjectileNose& nose, double a, double shank) {
+  const double pi = std::numbers::pi, l = nose.length, back = l + shank;
+  auto f = [&](double u) { return projectileSection(nose, a, shank, u); };
+  // the integrals of pi f^2 u^k (k = 0, 1, 2) and of f^4
+  double v = pi * a * a * shank, s1 = pi * a * a * (back * back - l * l) / 2,
+         s2 = pi * a * a * (back * back * back - l * l * l) / 3, f4 = a * a * a * a * shank;
+  if (l > 0) {
+    v += simpson([&](double u) { return pi * f(u) * f(u); }, 0, l, noseIntervals);
+    s1 += simpson([&](double u) { return pi * f(u) * f(u) * u; }, 0, l, noseIntervals);
+    s2 += simpson([&](double u) { return pi * f(u) * f(u) * u * u; }, 0, l, noseIntervals);
+    f4 += simpson([&](double u) { return std::pow(f(u), 4); }, 0, l, noseIntervals);
+  }
+  ProjectileMass m;
+  m.volume = v;
+  m.tipDistance = s1 / v;
+  const double uc = m.tipDistance;
+  // a disc of radius f: (1/2) m f^2 about its axis, (1/4) m f^2 across; then parallel axes
+  m.axial = 0.5 * pi * f4 / v;
+  m.transverse = (0.25 * pi * f4 + s2 - 2 * uc * s1 + uc * uc * v) / v;
+  return m;
+}
+
+Body projectileBody(const ImpactConfig& c) {
+  Body b;
+  b.name = "projectile";
+  b.shape = BodyShape::projectile;
+  b.goal = BodyGoal::none;
+  b.radius = 0.5 * c.diameter;
+  b.length = c.shank_length;
+  b.nose.crh = c.crh;
+  b.nose.length = noseLength(b.radius, c.crh);
+  const ProjectileMass m = projectileMass(b.nose, b.radius, b.length);
+  b.nose.tipDistance = m.tipDistance;
+  b.normal = {0, 1, 0};
+  b.friction = c.friction;
+  b.freedom = c.freedom == "all" ? BodyFreedom::all : BodyFreedom::axial;
+  b.mass = c.mass;
+  b.axialInertia = c.axial_inertia.value_or(c.mass * m.axial);
+  b.transverseInertia = c.transverse_inertia.value_or(c.mass * m.transverse);
+  return b;
+}
+
+Shot shotAt(const ImpactConfig& c, const Box& box) {
+  Shot s;
+  s.face = int(std::find(faces.begin(), faces.end(), c.face) - faces.begin());
+  const int axis = boxPlaneAxis(s.face), side = boxPlaneSide(s.face);
+  const Vec3 inward = double(-side) * axisVector(axis);
+  const double tilt = c.angle * std::numbers::pi / 180.0;
+  s.direction = std::cos(tilt) * inward + std::sin(tilt) * axisVector(tiltAxis(axis));
+  const Vec3 centre = 0.5 * (box.lo + box.hi);
+  s.point = c.impact_point.value_or(centre);
+  if (!c.impact_point) component(s.point, axis) = component(side > 0 ? box.hi : box.lo, axis);
+  // on the face, within its rectangle
+  const double plane = component(side > 0 ? box.hi : box.lo, axis);
+  bool on = std::abs(component(s.point, axis) - plane) <= 1e-9 * norm(box.hi - box.lo);
+  for (int d = 0; d < 3; ++d)
+    if (d != axis)
+      on = on && component(s.point, d) >= component(box.lo, d) &&
+           component(s.point, d) <= component(box.hi, d);
+  if (!on)
+    throw ConfigError(fmt::format(
+        "protocol.impact_point = [{}, {}, {}]: not on the face {} struck; allowed: a point of "
+        "that face of the specimen's box [{}, {}, {}] - [{}, {}, {}] m",
+        s.point.x, s.point.y, s.point.z, c.face, box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y,
+        box.hi.z));
+  return s;
+}
+
+void aimProjectile(Body& b, const Shot& shot, double standoff, double velocity) {
+  b.normal = shot.direction;
+  // its frame turned from +y onto the shot line
+  const Vec3 up{0, 1, 0}, turn = cross(up, shot.direction);
+  const double sine = norm(turn), angle = std::atan2(sine, dot(up, shot.direction));
+  b.orientation = rotationQuaternion(sine > 0 ? turn * (angle / sine)
+                                              : (angle > 0 ? Vec3{angle, 0, 0} : Vec3{}));
+  b.position = shot.point - (standoff + b.nose.tipDistance) * shot.direction;
+  b.velocity = velocity * shot.direction;
+  b.angularVelocity = b.angularMomentum = {};
+}
+
+}  // namespace demcrete

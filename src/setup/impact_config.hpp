@@ -1,0 +1,98 @@
+#pragma once
+// The shot of `[protocol] type = "impact"` (docs/IMPACT.md): a rigid projectile
+// ([protocol.projectile], model/projectile.hpp) fired at the specimen, free under the
+// spheres' load on it. Keys, with their defaults:
+//   [protocol]  velocity (the striking speed, toward the target, required), face ("y_hi":
+//               the face struck), impact_point ([x, y, z] on that face: its centre),
+//               angle (0 deg: the obliquity, the shot line tilted from the face's inward
+//               normal toward the next axis: x for a y face, y for an x face, x for a z
+//               face), standoff (from the nose's tip to the face at the start: the smallest
+//               sphere radius), duration (the simulated time at most, required),
+//               damping (0: none; Cundall's local damping is not physical in a wave
+//               problem), residual_window ("0.1 ms": the residual velocity's mean),
+//               stopped_fraction (0.01) and stopped_time ("0.1 ms"): the projectile has
+//               stopped once its speed stays under that fraction of the striking speed that
+//               long; max_travel (0.05: the time step at most so short that the projectile
+//               moves this share of the smallest sphere radius a step at the striking speed)
+//   [protocol.projectile]  nose ("ogive" | "hemispherical" | "flat"), diameter,
+//               shank_length, crh (ogive: >= 0.5), mass (all required), freedom ("axial":
+//               along its axis only | "all": six degrees of freedom), friction (0, with the
+//               spheres), axial_inertia and transverse_inertia (about its centre of mass:
+//               a uniform solid's)
+// Errors are ConfigErrors naming the key, the value and what is allowed.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "core/vec3.hpp"
+#include "model/body.hpp"
+#include "model/sample.hpp"
+
+namespace demcrete {
+
+class TableReader;
+
+// an impact re-estimates the critical step this often [steps]: compaction under the nose
+// stiffens the links within a few hundred steps (a quasi-static test checks every 1,000)
+inline constexpr std::int64_t impactTimeStepCheckInterval = 20;
+// an impact's time_step_safety unless [simulation] gives one: 1.6, the quasi-static tests',
+// let a sphere struck at 150 m/s blow up within 200 steps (1,200 spheres, 30 mm slab); at
+// 1.0 the same shot closes its energy balance to 3e-4, and 0.8 changes its residual
+// velocity by 1 % (docs/IMPACT.md)
+inline constexpr double impactTimeStepSafety = 1.0;
+
+struct ImpactConfig {
+  std::string nose = "ogive";
+  double diameter = 0, shank_length = 0, crh = 0;  // [m], [m], [-]
+  double mass = 0;                                 // [kg]
+  std::string freedom = "axial";
+  double friction = 0;
+  std::optional<double> axial_inertia, transverse_inertia;  // [kg m^2]
+  double velocity = 0;                                      // [m/s]
+  std::string face = "y_hi";
+  std::optional<Vec3> impact_point;  // [m]
+  double angle = 0;                  // [deg]
+  std::optional<double> standoff;    // [m]
+  double duration = 0;               // [s]
+  double damping = 0;                // Cundall's coefficient [-]
+  double residual_window = 1e-4;     // [s]
+  double stopped_fraction = 0.01;    // [-]
+  double stopped_time = 1e-4;        // [s]
+  double max_travel = 0.05;          // [R_min per step]
+  bool operator==(const ImpactConfig&) const = default;
+};
+
+// the impact keys of the [protocol] table `r` reads, and its [protocol.projectile]
+ImpactConfig readImpact(TableReader& r);
+// the same keys into the resolved [protocol] table
+void insertImpact(toml::table& protocol, const ImpactConfig& c);
+
+// a uniform solid projectile's volume, its centre of mass behind the tip and its moments
+// of inertia about it per unit mass (the nose integrated by Simpson's rule)
+struct ProjectileMass {
+  double volume = 0;                 // [m^3]
+  double tipDistance = 0;            // [m]
+  double axial = 0, transverse = 0;  // [m^2]
+};
+ProjectileMass projectileMass(const ProjectileNose& nose, double radius, double shank);
+
+// the projectile as a free body named "projectile": its shape, mass and inertia, its axis
+// along +y at the origin, at rest
+Body projectileBody(const ImpactConfig& c);
+
+// the shot at a box specimen: the struck face (its plane body's index among the six:
+// boxPlaneNames), the unit direction of flight and the point struck
+struct Shot {
+  int face = 3;
+  Vec3 direction, point;
+};
+// ConfigErrors: an impact point off the face, an angle of 90 deg or more
+Shot shotAt(const ImpactConfig& c, const Box& box);
+
+// the projectile on the shot line, its tip `standoff` short of the face, its axis and its
+// velocity along the line
+void aimProjectile(Body& projectile, const Shot& shot, double standoff, double velocity);
+
+}  // namespace demcrete
