@@ -32,16 +32,18 @@ Staleness ContactDetection::staleness(const Particles& particles, const std::vec
   if (positionAtBuild_.size() != particles.size()) return Staleness::all;
   if (bodyPoseAtBuild_.size() != bodies.size()) return Staleness::all;
   double bodiesMoved = othersMoved, anyBodyMoved = 0;
+  bool putBack = false;  // a body active again since the body contacts' build
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     if (bodies[k].active && !bodyPoseAtBuild_[k].active) return Staleness::all;
     if (bodies[k].freedom == BodyFreedom::prescribed)
       bodiesMoved = std::max(bodiesMoved, bodyMoved(bodies[k], bodyPoseAtBuild_[k]));
-    if (bodies[k].active && !bodyPoseAtBodyBuild_[k].active) return Staleness::bodies;
+    putBack = putBack || (bodies[k].active && !bodyPoseAtBodyBuild_[k].active);
     anyBodyMoved = std::max(anyBodyMoved, bodyMoved(bodies[k], bodyPoseAtBodyBuild_[k]));
   }
   const double moved = spheresMoved(particles);
   if (2.0 * (moved + bodiesMoved) > skin_) return Staleness::all;
-  if (2.0 * (moved + spheresMovedAtBodyBuild_ + anyBodyMoved) > skin_) return Staleness::bodies;
+  if (putBack || 2.0 * (moved + spheresMovedAtBodyBuild_ + anyBodyMoved) > skin_)
+    return Staleness::bodies;
   return Staleness::none;
 }
 

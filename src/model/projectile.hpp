@@ -57,7 +57,11 @@ inline MeridianSurface projectileMeridian(const ProjectileNose& nose, double a, 
     // the arc's centre at (l, -(s - a)); its points' directions from it run from the
     // shoulder (0, 1) to the tip (-l / s, (s - a) / s)
     const double cu = u - l, cr = rho + (s - a), r = std::hypot(cu, cr);
-    if (cu * s >= -l * r) return {r - s, -cu / r, -cr / r};
+    if (cu * s >= -l * r) {
+      // inside, a short shank's tail may be nearer than the arc
+      if (r < s && u - back > r - s) return {u - back, -1, 0};
+      return {r - s, -cu / r, -cr / r};
+    }
     return toward(-u, -rho);  // beyond the tip: the tip is nearest
   }
   if (u < 0) {  // ahead of a flat nose
@@ -74,6 +78,20 @@ inline MeridianSurface projectileMeridian(const ProjectileNose& nose, double a, 
   if (u - back > m.distance) m = {u - back, -1, 0};
   if (s == 0 && -u > m.distance) m = {-u, 1, 0};
   return m;
+}
+
+// the largest of u w_u + rho w_rho over the solid's meridian section, for w_rho >= 0: where
+// a linear function is highest on it (the tip, the shoulder's and the tail's rims, or the
+// nose's arc where the arc's outward normal is along w)
+inline double projectileSupport(const ProjectileNose& nose, double a, double shank, double wu,
+                                double wrho) {
+  const double l = nose.length, back = l + shank, s = nose.arcRadius(a);
+  double best = std::max({0.0, l * wu + a * wrho, back * wu + a * wrho});
+  const double w = std::hypot(wu, wrho);
+  // the arc's point along w from its centre (l, -(s - a)), if the arc holds that direction
+  if (s > 0 && w > 0 && wu <= 0 && wu * s >= -l * w)
+    best = std::max(best, l * wu - (s - a) * wrho + s * w);
+  return best;
 }
 
 }  // namespace demcrete

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <set>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -25,9 +28,9 @@ ImpactWatch impactWatch(const Simulation& sim, const Protocol& protocol) {
   bool needed = false;
   for (const Stage& s : protocol.stages)
     needed = needed || s.stop.projectileExit || s.stop.projectileStopped;
-  w.projectile = bodyNamed(sim.bodies, "projectile");
-  if (w.projectile >= 0 && sim.bodies[w.projectile].freedom == BodyFreedom::prescribed)
-    w.projectile = -1;
+  for (std::size_t n = 0; n < sim.bodies.size(); ++n)
+    if (sim.bodies[n].name == "projectile" && sim.bodies[n].freedom != BodyFreedom::prescribed)
+      w.projectile = int(n);
   if (w.projectile < 0) {
     if (needed)
       throw ConfigError(
@@ -48,15 +51,16 @@ ImpactWatch impactWatch(const Simulation& sim, const Protocol& protocol) {
   w.striking = c.velocity;
   w.stoppedFraction = c.stopped_fraction;
   w.stoppedTime = c.stopped_time;
+  w.exitTime = c.residual_window;
   return w;
 }
 
 double lowestAlong(const Body& b, const Vec3& n) {
+  // a point tip - u axis + rho e (e across the axis) gives dot(tip, n) - (u n_a + rho n_r)
+  // at best, with n_a = axis . n and n_r the length of n across the axis
   const Vec3 tip = b.position + b.nose.tipDistance * b.normal;
-  const Vec3 shoulder = tip - b.nose.length * b.normal, tail = shoulder - b.length * b.normal;
-  const double across = dot(b.normal, n),
-               rim = b.radius * std::sqrt(std::max(0.0, 1 - across * across));
-  return std::min({dot(tip, n), dot(shoulder, n) - rim, dot(tail, n) - rim});
+  const double along = dot(b.normal, n), across = norm(n - along * b.normal);
+  return dot(tip, n) - projectileSupport(b.nose, b.radius, b.length, along, across);
 }
 
 ProjectileReading readProjectile(const Simulation& sim, const ImpactWatch& w) {
@@ -98,9 +102,79 @@ Body impactProjectile(const ImpactConfig& c, const Sample& sample) {
   return b;
 }
 
+Craters cratersOf(const Particles& p, const std::vector<Vec3>& start,
+                  const std::vector<std::uint32_t>& linksAtStart,
+                  const std::vector<std::uint32_t>& linksNow, const Box& box, const Shot& shot) {
+  const std::size_t n = p.size();
+  if (n == 0) return {};
+  const int axis = boxPlaneAxis(shot.face), side = boxPlaneSide(shot.face);
+  const int h = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;  // the face's two axes
+  const double face = component(side > 0 ? box.hi : box.lo, axis);
+  const double thickness = component(box.hi - box.lo, axis);
+  double diameters = 0, solid = 0, rMin = p.radius[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    diameters += 2 * p.radius[i];
+    solid += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
+    rMin = std::min(rMin, p.radius[i]);
+  }
+  const double meanDiameter = diameters / double(n);
+  const Vec3 size = box.hi - box.lo;
+  const double compacity = solid / (size.x * size.y * size.z);
+  const double cell = 0.25 * rMin;
+  // the target's own drift (a free slab takes the projectile's momentum): the median
+  // displacement, component by component, robust to the spheres thrown out
+  Vec3 drift;
+  std::vector<double> moved(n);
+  for (int d = 0; d < 3; ++d) {
+    for (std::size_t i = 0; i < n; ++i) moved[i] = component(p.position[i] - start[i], d);
+    std::nth_element(moved.begin(), moved.begin() + long(n / 2), moved.end());
+    component(drift, d) = moved[n / 2];
+  }
+  std::set<std::pair<long, long>> footprint[2];
+  Craters out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool away = norm(p.position[i] - start[i] - drift) > meanDiameter;
+    const bool loose = linksAtStart[i] > 0 && linksNow[i] == 0;
+    if (!away && !loose) continue;
+    const bool entry = double(side) * (face - component(start[i], axis)) < 0.5 * thickness;
+    Crater& c = entry ? out.entry : out.exit;
+    ++c.spheres;
+    const double r = p.radius[i];
+    c.volume += 4.0 / 3.0 * std::numbers::pi * r * r * r / compacity;
+    // the cells whose centres its disc covers
+    const double x = component(start[i], h), y = component(start[i], v);
+    for (long a = long(std::floor((x - r) / cell)); a <= long(std::floor((x + r) / cell)); ++a)
+      for (long b = long(std::floor((y - r) / cell)); b <= long(std::floor((y + r) / cell)); ++b) {
+        const double dx = (double(a) + 0.5) * cell - x, dy = (double(b) + 0.5) * cell - y;
+        if (dx * dx + dy * dy <= r * r) footprint[entry ? 0 : 1].insert({a, b});
+      }
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double area = double(footprint[k].size()) * cell * cell;
+    (k == 0 ? out.entry : out.exit).diameter = 2 * std::sqrt(area / std::numbers::pi);
+  }
+  return out;
+}
+
+Craters cratersOf(const Simulation& sim, const std::vector<Vec3>& start, const Box& box,
+                  const Shot& shot) {
+  const std::size_t n = sim.particles.size();
+  std::vector<std::uint32_t> atStart = sim.removedLinksPerSphere(), now(n, 0);
+  atStart.resize(n, 0);
+  const Links& l = sim.links;
+  for (std::size_t k = 0; k < l.size(); ++k) {
+    ++atStart[l.a[k]];
+    ++atStart[l.b[k]];
+    if (l.state.broken(k)) continue;
+    ++now[l.a[k]];
+    ++now[l.b[k]];
+  }
+  return cratersOf(sim.particles, start, atStart, now, box, shot);
+}
+
 nlohmann::ordered_json impactJson(const ImpactConfig& c, const Sample& sample, const RunLog& log,
                                   const ImpactWatch& watch, const Body& projectile, double dt,
-                                  const std::vector<BrokenLink>& broken) {
+                                  const std::vector<BrokenLink>& broken, const Craters& craters) {
   const Shot shot = shotAt(c, sample.box);
   // the residual velocity: the mean along the shot line over the last window of rows
   double sum = 0;
@@ -140,6 +214,14 @@ nlohmann::ordered_json impactJson(const ImpactConfig& c, const Sample& sample, c
           {"target_thickness", thickness},
           {"broken_links_by_depth",
            {{"bin", thickness / bins}, {"counts", counts}, {"total", broken.size()}}},
+          {"entry_crater",
+           {{"diameter", craters.entry.diameter},
+            {"volume", craters.entry.volume},
+            {"spheres", craters.entry.spheres}}},
+          {"exit_crater",
+           {{"diameter", craters.exit.diameter},
+            {"volume", craters.exit.volume},
+            {"spheres", craters.exit.spheres}}},
           {"projectile",
            {{"nose", c.nose},
             {"crh", c.crh},

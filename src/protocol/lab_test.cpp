@@ -142,6 +142,17 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     throw ConfigError(
         "specimen.confinement = \"membrane\": not with protocol.type = \"impact\"; allowed: "
         "\"rigid\" (the faces are free in an impact)");
+  // the waves are what an impact computes: the spheres keep their masses
+  if (impact && c.simulation.densityScaling)
+    throw ConfigError(
+        "simulation.density_scaling = true: not with protocol.type = \"impact\"; allowed: "
+        "false");
+  if (impact)
+    for (const Body& b : c.bodies.bodies)
+      if (b.name == "projectile")
+        throw ConfigError(
+            "body.name = \"projectile\": the name of the impact's projectile; allowed: another "
+            "name");
   Material material = c.material;
   material.interaction_range = interactionRangeOf(c, sample);
   if (impact) material.damping = c.protocol.impact.damping;
@@ -329,7 +340,9 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   if (impact)
     summary["impact"] = impactJson(c.protocol.impact, sample, test.log, runner.impact(),
                                    sim.bodies[std::size_t(runner.impact().projectile)],
-                                   sim.timeStep(), cracks.links());
+                                   saved.initialTimeStep, cracks.links(),
+                                   cratersOf(sim, test.log.reference.position0, sample.box,
+                                             shotAt(c.protocol.impact, sample.box)));
   summary["n_particles"] = sample.size();
   summary["n_links"] = sim.initialLinks();
   summary["links"] = material.links;

@@ -104,6 +104,7 @@ void ProtocolRunner::advance() {
     reading.slow = p.speed < impact_.stoppedFraction * impact_.striking;
     reading.beyondRear = p.beyondRear;
     reading.stoppedTime = impact_.stoppedTime;
+    reading.exitTime = impact_.exitTime;
   }
   std::string stop = run_->stop(now, sim_.steps(), c.stress_tolerance, reading);
   if (stop.empty() && totalSteps_ >= c.max_steps) {

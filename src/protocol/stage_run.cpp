@@ -145,7 +145,10 @@ std::string StageRun::stop(const PlateReading& now, std::int64_t step, double to
     if (slowSince_ >= 0 && reading.time - slowSince_ >= reading.stoppedTime)
       stop = "projectile stopped";
   }
-  if (t.projectileExit && reading.beyondRear) stop = "projectile exit";
+  if (t.projectileExit) {
+    if (reading.beyondRear && exitSince_ < 0) exitSince_ = reading.time;
+    if (exitSince_ >= 0 && reading.time - exitSince_ >= reading.exitTime) stop = "projectile exit";
+  }
   return stop;
 }
 
@@ -191,6 +194,7 @@ void StageRun::write(ByteWriter& out) const {
   out.flag(qUp_);
   out.f64(startTime_);
   out.f64(slowSince_);
+  out.f64(exitSince_);
 }
 
 void StageRun::read(ByteReader& in) {
@@ -209,6 +213,7 @@ void StageRun::read(ByteReader& in) {
   qUp_ = in.flag();
   startTime_ = in.f64();
   slowSince_ = in.f64();
+  exitSince_ = in.f64();
 }
 
 }  // namespace demcrete

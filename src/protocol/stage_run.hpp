@@ -43,6 +43,8 @@ struct StopReading {
   bool slow = false;        // the projectile's speed is under the stopped fraction
   bool beyondRear = false;  // it has left the target's rear face
   double stoppedTime = 0;   // how long it must stay slow [s]
+  double exitTime = 0;      // how long it flies on past the rear face (its residual velocity's
+                            // window) [s]
 };
 
 // direction 0 axial, 1 and 2 lateral; a shared lateral goal keeps one ramp, in slot 1
@@ -85,6 +87,7 @@ class StageRun {
   bool pUp_ = false, qUp_ = false;
   double startTime_ = 0;
   double slowSince_ = -1;  // when the projectile became slow (-1: it is not)
+  double exitSince_ = -1;  // when it first was past the rear face (-1: not yet)
 };
 
 }  // namespace demcrete

@@ -71,9 +71,9 @@ ImpactConfig readImpact(TableReader& r) {
   c.freedom = p.choice("freedom", c.freedom, freedoms);
   c.friction = p.quantity("friction", Dimension::none, c.friction, nonNegative());
   if (p.has("axial_inertia"))
-    c.axial_inertia = p.quantity("axial_inertia", Dimension::none, 0, positive());
+    c.axial_inertia = p.quantity("axial_inertia", Dimension::inertia, 0, positive());
   if (p.has("transverse_inertia"))
-    c.transverse_inertia = p.quantity("transverse_inertia", Dimension::none, 0, positive());
+    c.transverse_inertia = p.quantity("transverse_inertia", Dimension::inertia, 0, positive());
   p.finish();
   return c;
 }

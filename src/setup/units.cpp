@@ -49,6 +49,8 @@ constexpr std::array units{
     Unit{"mm/s", Dimension::speed, 1e-3},
     Unit{"kg", Dimension::mass, 1.0},
     Unit{"g", Dimension::mass, 1e-3},
+    Unit{"kg m^2", Dimension::inertia, 1.0},
+    Unit{"g mm^2", Dimension::inertia, 1e-9},
     Unit{"N", Dimension::force, 1.0},
     Unit{"kN", Dimension::force, 1e3},
 };
@@ -75,6 +77,7 @@ std::string_view baseUnit(Dimension d) {
     case Dimension::stressRate: return "Pa/s";
     case Dimension::speed: return "m/s";
     case Dimension::mass: return "kg";
+    case Dimension::inertia: return "kg m^2";
   }
   return "?";
 }

@@ -21,7 +21,8 @@ enum class Dimension {
   force,
   stressRate,
   speed,
-  mass
+  mass,
+  inertia
 };
 
 // the unit a bare number is read in, and the units a string may carry, for messages

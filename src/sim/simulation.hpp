@@ -88,6 +88,8 @@ class Simulation {
   // links broken so far: flagged in the list plus those compacted away
   std::size_t brokenLinks() const;
   std::size_t initialLinks() const { return initialLinks_; }
+  // each sphere's links compacted away so far (broken, its spheres apart)
+  const std::vector<std::uint32_t>& removedLinksPerSphere() const { return removedPerSphere_; }
   // per sphere (storage order), its links broken so far
   std::vector<std::uint32_t> brokenLinksPerSphere() const;
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "protocol/impact.hpp"
 #include "protocol/lab_test.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/run_config.hpp"
@@ -97,6 +98,24 @@ TEST_F(Impact, AProjectilePerforatesTheSlabAndTheBalanceCloses) {
   EXPECT_GT(i["kinetic_energy_lost"].get<double>(), 0.1 * 1600);
   // the time step: the projectile moved max_travel (0.05) R_min a step at most
   EXPECT_LE(i["travel_per_step"].get<double>(), 0.05 * (1 + 1e-12));
+  // the residual velocity's window lies wholly past the rear face (y = 0, outward -y)
+  Body p = t.bodies.back();
+  ASSERT_EQ(p.name, "projectile");
+  const double end = t.log.rows.back().time;
+  std::size_t window = 0;
+  for (const MacroState& m : t.log.rows) {
+    if (m.time < end - 1e-4) continue;
+    p.position = m.bodies.back().position;
+    EXPECT_GT(lowestAlong(p, {0, -1, 0}), 0.0) << "row at " << m.time;
+    ++window;
+  }
+  EXPECT_EQ(window, i["residual_rows"].get<std::size_t>());
+  // the craters: spheres gone by both faces, each counted once
+  const std::size_t entry = i["entry_crater"]["spheres"], exit = i["exit_crater"]["spheres"];
+  EXPECT_GT(entry, 0u);
+  EXPECT_GT(exit, 0u);
+  EXPECT_LE(entry + exit, 800u);
+  EXPECT_GT(i["entry_crater"]["diameter"].get<double>(), 0.010);  // wider than the projectile
   // the links broke through the whole thickness
   std::size_t layers = 0;
   for (const auto& n : i["broken_links_by_depth"]["counts"]) layers += n.get<std::size_t>() > 0;
@@ -147,6 +166,9 @@ normal = [0, -1, 0]
   const double depth = i["penetration_depth"];
   EXPECT_GT(depth, 0.005);
   EXPECT_LT(depth, 0.04);
+  // a crater by the struck face wider than the projectile, a smaller one at the rear
+  EXPECT_GT(i["entry_crater"]["diameter"].get<double>(), 0.010);
+  EXPECT_GT(i["entry_crater"]["volume"].get<double>(), i["exit_crater"]["volume"].get<double>());
   EXPECT_LT(t.summary["energy"]["relative_error_highest"].get<double>(), 0.01);
 }
 
@@ -174,6 +196,15 @@ TEST_F(Impact, BadShotsAreRefusedNamingTheKey) {
                 .find("protocol.duration"),
             std::string::npos);
   EXPECT_NE(refusal(with("[protocol.projectile]", "[protocol.bullet]")).find("protocol.projectile"),
+            std::string::npos);
+  // scaled masses would change the waves; a [[body]] may not take the projectile's name
+  EXPECT_NE(refusal(with("record_interval = 10", "record_interval = 10\ndensity_scaling = true"))
+                .find("simulation.density_scaling = true"),
+            std::string::npos);
+  EXPECT_NE(refusal(slab + shot +
+                    "[[body]]\nname = \"projectile\"\nshape = \"sphere\"\n"
+                    "radius = \"1 mm\"\nposition = [\"0.5 m\", 0, 0]\n")
+                .find("body.name = \"projectile\""),
             std::string::npos);
 }
 

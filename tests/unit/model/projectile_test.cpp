@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "model/body.hpp"
+#include "protocol/impact.hpp"
 #include "setup/impact_config.hpp"
 
 namespace demcrete {
@@ -89,6 +90,87 @@ TEST(Projectile, AFlatAndAHemisphericalNose) {
   EXPECT_NEAR(at.distance, norm(x - c) - a, 1e-15);
   const Vec3 n = (c - x) * (1.0 / norm(c - x));
   EXPECT_NEAR(norm(at.normal - n), 0, 1e-14);
+}
+
+TEST(Projectile, InsideAShortShanksNoseTheTailMayBeNearest) {
+  // a hemisphere of 5 mm on a 2 mm shank: on the axis 0.5 mm ahead of the shoulder, the
+  // tail is 2.5 mm behind, the arc 4.5 mm ahead
+  const double a = 0.005, L = 0.002;
+  const Body b = projectile(0.5, a, L);
+  const BodySurface at = surfaceOf(b, {0, -(a - 0.0005), 0});
+  EXPECT_NEAR(at.distance, -0.0025, 1e-15);
+  EXPECT_NEAR(at.normal.y, 1, 1e-15);  // against the tail's outward normal (-y)
+}
+
+TEST(Projectile, ItsLowestPointAlongAnyDirectionIsTheSurfacesOwn) {
+  // against a fine sampling of the surface of revolution, for an ogive and a hemisphere
+  for (double crh : {0.5, 3.0}) {
+    const Body b = projectile(crh);
+    const double back = b.nose.length + b.length;
+    for (const Vec3 n : {Vec3{0, 1, 0}, Vec3{0, -1, 0}, Vec3{1, 0, 0}, Vec3{0.6, -0.8, 0},
+                         Vec3{0.6, 0.8, 0}, Vec3{0, 0.28, -0.96}}) {
+      double lowest = 1e9;
+      for (int i = 0; i <= 4000; ++i) {
+        const double u = back * i / 4000;
+        const double rho = projectileSection(b.nose, b.radius, b.length, u);
+        for (int j = 0; j < 360; ++j) {
+          const double t = 2 * pi * j / 360;
+          const Vec3 x{rho * std::cos(t), -u, rho * std::sin(t)};  // the tip at the origin
+          lowest = std::min(lowest, dot(x, n));
+        }
+      }
+      EXPECT_NEAR(lowestAlong(b, n), lowest, 2e-5 * b.radius)
+          << "crh " << crh << " n " << n.x << " " << n.y << " " << n.z;
+      EXPECT_LE(lowestAlong(b, n), lowest + 1e-15);
+    }
+  }
+}
+
+TEST(Projectile, CratersCountTheSpheresGoneByWhereTheyStarted) {
+  // a cubic lattice of 1 mm spheres 2 mm apart in a 40 x 10 x 40 mm slab struck on y_hi:
+  // the columns within 6 mm of the shot line moved away in the top two layers (entry), those
+  // within 4 mm lost their links in the bottom layer (exit)
+  Particles p;
+  std::vector<Vec3> start;
+  std::vector<std::uint32_t> before, now;
+  const Box box{{0, 0, 0}, {0.04, 0.01, 0.04}};
+  std::size_t entry = 0, exit = 0, entryColumns = 0, exitColumns = 0;
+  for (int i = 0; i < 20; ++i)
+    for (int k = 0; k < 20; ++k) {
+      const Vec3 c{0.001 + 0.002 * i, 0, 0.001 + 0.002 * k};
+      const double rho = std::hypot(c.x - 0.02, c.z - 0.02);
+      entryColumns += rho < 0.006;
+      exitColumns += rho < 0.004;
+      for (int j = 0; j < 5; ++j) {
+        Vec3 x{c.x, 0.001 + 0.002 * j, c.z};
+        start.push_back(x);
+        p.radius.push_back(0.001);
+        before.push_back(j == 2 ? 0 : 6);  // the middle layer had no links: never loose
+        now.push_back(before.back());
+        if (rho < 0.006 && j >= 3) {
+          x.y += 0.005;  // more than a mean diameter (2 mm)
+          ++entry;
+        }
+        if (rho < 0.004 && j == 0) {
+          now.back() = 0;
+          ++exit;
+        }
+        if (j == 2) now.back() = 0;
+        p.position.push_back(x);
+      }
+    }
+  Shot shot;
+  shot.face = 3;  // y_hi
+  const Craters c = cratersOf(p, start, before, now, box, shot);
+  EXPECT_EQ(c.entry.spheres, entry);
+  EXPECT_EQ(c.exit.spheres, exit);
+  const double compacity = 2000 * 4.0 / 3 * pi * 1e-9 / (0.04 * 0.01 * 0.04);
+  EXPECT_NEAR(c.entry.volume, entry * 4.0 / 3 * pi * 1e-9 / compacity, 1e-18);
+  // the footprint: the columns' discs, which touch but do not overlap
+  EXPECT_NEAR(pi * c.entry.diameter * c.entry.diameter / 4, entryColumns * pi * 1e-6,
+              0.05 * entryColumns * pi * 1e-6);  // the raster of R_min / 4 cells: +3.5 %
+  EXPECT_NEAR(pi * c.exit.diameter * c.exit.diameter / 4, exitColumns * pi * 1e-6,
+              0.05 * exitColumns * pi * 1e-6);
 }
 
 TEST(Projectile, MassPropertiesOfAFlatNoseAreACylindersAndOfAHemisphereTheirsToo) {
