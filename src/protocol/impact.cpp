@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <set>
 #include <utility>
 
 #include <fmt/format.h>
@@ -130,7 +129,7 @@ Craters cratersOf(const Particles& p, const std::vector<Vec3>& start,
     std::nth_element(moved.begin(), moved.begin() + long(n / 2), moved.end());
     component(drift, d) = moved[n / 2];
   }
-  std::set<std::pair<long, long>> footprint[2];
+  std::vector<std::pair<long, long>> footprint[2];  // covered cells, then sorted and unique
   Craters out;
   for (std::size_t i = 0; i < n; ++i) {
     const bool away = norm(p.position[i] - start[i] - drift) > meanDiameter;
@@ -146,11 +145,13 @@ Craters cratersOf(const Particles& p, const std::vector<Vec3>& start,
     for (long a = long(std::floor((x - r) / cell)); a <= long(std::floor((x + r) / cell)); ++a)
       for (long b = long(std::floor((y - r) / cell)); b <= long(std::floor((y + r) / cell)); ++b) {
         const double dx = (double(a) + 0.5) * cell - x, dy = (double(b) + 0.5) * cell - y;
-        if (dx * dx + dy * dy <= r * r) footprint[entry ? 0 : 1].insert({a, b});
+        if (dx * dx + dy * dy <= r * r) footprint[entry ? 0 : 1].push_back({a, b});
       }
   }
   for (int k = 0; k < 2; ++k) {
-    const double area = double(footprint[k].size()) * cell * cell;
+    std::sort(footprint[k].begin(), footprint[k].end());
+    const auto cells = std::unique(footprint[k].begin(), footprint[k].end()) - footprint[k].begin();
+    const double area = double(cells) * cell * cell;
     (k == 0 ? out.entry : out.exit).diameter = 2 * std::sqrt(area / std::numbers::pi);
   }
   return out;
@@ -204,7 +205,8 @@ nlohmann::ordered_json impactJson(const ImpactConfig& c, const Sample& sample, c
           {"striking_velocity", c.velocity},
           {"residual_velocity", residual},
           {"residual_rows", rows},
-          {"perforated", stoppedBy == "projectile exit"},
+          {"perforated", log.exitTime >= 0},
+          {"exit_time", log.exitTime >= 0 ? nlohmann::ordered_json(log.exitTime) : nullptr},
           {"stopped_by", stoppedBy},
           {"penetration_depth", log.penetration},
           {"kinetic_energy_lost",

@@ -33,7 +33,8 @@ namespace demcrete {
 // forward of a ratio); 4: each body keeps its servo's measured response (the feed forward of
 // any moving target); 5: the energy balance's ledger (section "energy"); 6: free bodies (a
 // body's angular momentum, detection's body poses at the body contacts' own build, the
-// impact stage's stop-test memory)
+// impact's stop-test memory: the stage's time, slowness and exit, the run's penetration and
+// exit time)
 inline constexpr std::uint32_t checkpointVersion = 6;
 inline constexpr std::string_view checkpointMagic = "DMCRTCKP";
 

@@ -100,7 +100,8 @@ void ProtocolRunner::advance() {
   reading.time = sim_.time();
   if (impact_.projectile >= 0) {
     const ProjectileReading p = readProjectile(sim_, impact_);
-    log_.penetration = std::max(log_.penetration, p.depth);
+    if (p.beyondRear && log_.exitTime < 0) log_.exitTime = sim_.time();
+    if (log_.exitTime < 0) log_.penetration = std::max(log_.penetration, p.depth);
     reading.slow = p.speed < impact_.stoppedFraction * impact_.striking;
     reading.beyondRear = p.beyondRear;
     reading.stoppedTime = impact_.stoppedTime;

@@ -59,7 +59,8 @@ struct RunLog {
   double rateFactorLowest = 1;
   bool maxStepsReached = false;
   double penetration = 0;  // an impact: the deepest the projectile's tip went past the struck
-                           // face [m] (protocol/impact.hpp)
+                           // face before it left the rear face [m] (protocol/impact.hpp)
+  double exitTime = -1;    // when all of it had first passed the rear face [s] (-1: never)
 };
 
 class ByteWriter;

@@ -115,6 +115,7 @@ void ProtocolRunner::writeState(SectionWriter& out) const {
   w.f64(log_.rateFactorLowest);
   w.flag(log_.maxStepsReached);
   w.f64(log_.penetration);
+  w.f64(log_.exitTime);
 
   // the stage under way
   ByteWriter& r = out.add("runner");
@@ -162,6 +163,7 @@ void ProtocolRunner::readState(SectionReader& in) {
   log.rateFactorLowest = w.f64();
   log.maxStepsReached = w.flag();
   log.penetration = w.f64();
+  log.exitTime = w.f64();
   w.finish();
 
   ByteReader r = in.next("runner");

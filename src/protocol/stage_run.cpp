@@ -137,7 +137,8 @@ std::string StageRun::stop(const PlateReading& now, std::int64_t step, double to
   if (t.steps > 0 && step - firstStep_ >= t.steps) stop = "steps";
   if (t.peakFraction > 0 && peak_ > 0 && load < t.peakFraction * peak_) stop = "past the peak";
   if (reading.time - startTime_ >= t.time) stop = "time";
-  if (t.projectileStopped) {
+  // once through the target it flies on: it stops nowhere
+  if (t.projectileStopped && exitSince_ < 0) {
     if (!reading.slow)
       slowSince_ = -1;
     else if (slowSince_ < 0)
@@ -145,8 +146,10 @@ std::string StageRun::stop(const PlateReading& now, std::int64_t step, double to
     if (slowSince_ >= 0 && reading.time - slowSince_ >= reading.stoppedTime)
       stop = "projectile stopped";
   }
-  if (t.projectileExit) {
+  if (t.projectileExit || t.projectileStopped) {
     if (reading.beyondRear && exitSince_ < 0) exitSince_ = reading.time;
+  }
+  if (t.projectileExit) {
     if (exitSince_ >= 0 && reading.time - exitSince_ >= reading.exitTime) stop = "projectile exit";
   }
   return stop;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "protocol/impact.hpp"
@@ -110,6 +111,15 @@ TEST_F(Impact, AProjectilePerforatesTheSlabAndTheBalanceCloses) {
     ++window;
   }
   EXPECT_EQ(window, i["residual_rows"].get<std::size_t>());
+  // a duration that ends while it flies on past the rear face: still a perforation
+  const double exitTime = i["exit_time"];
+  EXPECT_LT(exitTime, end - 1e-4 + 1e-12);
+  std::string shorter = shot;
+  shorter.replace(shorter.find("0.3 ms"), 6, fmt::format("{} s", exitTime + 5e-5));
+  const LabTest cutRun = run(slab + shorter, "cut");
+  const auto& cut = cutRun.summary["impact"];
+  EXPECT_EQ(cut["stopped_by"], "time");
+  EXPECT_TRUE(cut["perforated"].get<bool>());
   // the craters: spheres gone by both faces, each counted once
   const std::size_t entry = i["entry_crater"]["spheres"], exit = i["exit_crater"]["spheres"];
   EXPECT_GT(entry, 0u);
