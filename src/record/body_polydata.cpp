@@ -85,14 +85,15 @@ TriangleMesh analyticBodyTriangles(const Body& b, const Box& extent, int facets)
       m.vertex.push_back(tip - (b.nose.length + b.length) * b.normal);
       const Index tail = Index(m.vertex.size() - 1);
       auto id = [&](std::size_t i, int j) { return Index(1 + i * facets + (j % facets)); };
-      for (int j = 0; j < facets; ++j) m.triangle.push_back({0, id(0, j + 1), id(0, j)});
+      // each triangle's normal points out of the projectile
+      for (int j = 0; j < facets; ++j) m.triangle.push_back({0, id(0, j), id(0, j + 1)});
       for (std::size_t i = 0; i + 1 < ring.size(); ++i)
         for (int j = 0; j < facets; ++j) {
-          m.triangle.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
-          m.triangle.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+          m.triangle.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+          m.triangle.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
         }
       for (int j = 0; j < facets; ++j)
-        m.triangle.push_back({tail, id(ring.size() - 1, j), id(ring.size() - 1, j + 1)});
+        m.triangle.push_back({tail, id(ring.size() - 1, j + 1), id(ring.size() - 1, j)});
       return m;
     }
     case BodyShape::mesh:

@@ -9,6 +9,7 @@
 
 #include "model/body.hpp"
 #include "protocol/impact.hpp"
+#include "record/body_polydata.hpp"
 #include "setup/impact_config.hpp"
 
 namespace demcrete {
@@ -171,6 +172,26 @@ TEST(Projectile, CratersCountTheSpheresGoneByWhereTheyStarted) {
               0.05 * entryColumns * pi * 1e-6);  // the raster of R_min / 4 cells: +3.5 %
   EXPECT_NEAR(pi * c.exit.diameter * c.exit.diameter / 4, exitColumns * pi * 1e-6,
               0.05 * exitColumns * pi * 1e-6);
+}
+
+TEST(Projectile, ItsSnapshotSurfaceIsClosedWithItsNormalsOutward) {
+  for (double crh : {0.0, 0.5, 3.0}) {
+    const Body b = projectile(crh);
+    const TriangleMesh m = analyticBodyTriangles(b, Box{}, 32);
+    double volume = 0;
+    for (const auto& [i, j, k] : m.triangle) {
+      const Vec3 &x = m.vertex[i], &y = m.vertex[j], &z = m.vertex[k];
+      const Vec3 n = cross(y - x, z - x);
+      ASSERT_GT(norm(n), 0);  // none degenerate
+      // convex: every face looks away from the centre of mass
+      EXPECT_GT(dot(n, (x + y + z) * (1.0 / 3) - b.position), 0) << "crh " << crh;
+      volume += dot(x - b.position, cross(y - b.position, z - b.position)) / 6;
+    }
+    // the facets' volume a little under the solid's (inscribed rings)
+    const double exact = projectileMass(b.nose, b.radius, b.length).volume;
+    EXPECT_LT(volume, exact);
+    EXPECT_GT(volume, 0.98 * exact) << "crh " << crh;
+  }
 }
 
 TEST(Projectile, MassPropertiesOfAFlatNoseAreACylindersAndOfAHemisphereTheirsToo) {
