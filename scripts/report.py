@@ -27,6 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TEST_PLOTS = ["stress_strain", "q_eps1", "p_ev", "states", "stress_path"]
+IMPACT_PLOTS = ["projectile", "energy", "section", "states"]  # plot_run.py's for an impact run
 MAX_STEPS = 3  # the exit status of a run whose stage ended at max_steps (results written)
 RESULTS = [("young", "E [GPa]", 1e-9), ("poisson", "nu [-]", 1), ("sigma_c", "sigma_c [MPa]", 1e-6),
            ("sigma_t", "sigma_t [MPa]", 1e-6),
@@ -115,7 +116,7 @@ def limit_state_figure(tests, root):
     shown = False
     # every test's loading path, faint, under the transitions
     for k, t in enumerate(tests):
-        if "summary" not in t:
+        if "summary" not in t or "impact" in t["summary"]:  # a shot has no loading path
             continue
         curve = read_csv(os.path.join(root, t["folder"], "curve.csv"))
         ax.plot(curve["p"] / 1e6, curve["q"] / 1e6, color=f"C{k % 10}", lw=0.8, alpha=0.5,
@@ -217,6 +218,59 @@ def grown(tests):
     return f"; as cores came free, these went on with more: {', '.join(more)}" if more else ""
 
 
+def plots_of(summary):
+    return IMPACT_PLOTS if "impact" in summary else TEST_PLOTS
+
+
+def impact_section(tests, root):
+    """the shots: a table of each, and the residual velocity against the striking velocity
+    beside Hanchak et al.'s with the Recht-Ipson fits and the ballistic limits
+    (scripts/ballistic.py; it also writes DIR/ballistic.json)"""
+    if not any("impact" in t.get("summary", {}) for t in tests):
+        return []
+    done = subprocess.run([sys.executable, os.path.join(HERE, "ballistic.py"), root],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:  # the rest of the report still comes out
+        return ["<h2>Impact</h2><p class='failed'>scripts/ballistic.py failed: "
+                f"{html.escape(done.stderr.strip().splitlines()[-1] if done.stderr.strip() else '?')}</p>"]
+    result = json.load(open(os.path.join(root, "ballistic.json")))
+    out = ["<h2>Impact</h2><table><tr><th>shot</th><th>Vs [m/s]</th><th>Vr [m/s]</th>"
+           "<th>Hanchak Vr [m/s]</th><th>within 10 % or 40 m/s</th><th>penetration [mm]</th>"
+           "<th>entry crater [mm]</th><th>exit crater [mm]</th><th>broken links</th>"
+           "<th>energy balance</th><th>steps</th><th>wall [s]</th></tr>"]
+    summaries = {t["name"]: t["summary"] for t in tests if "impact" in t.get("summary", {})}
+    for shot in result["shots"]:
+        s = summaries[shot["name"]]
+        i = s["impact"]
+        data = shot["data_residual_velocity"]
+        ok = {None: "-", True: "yes", False: "<span class='failed'>no</span>"}[shot["within_tolerance"]]
+        vr = f"{shot['residual_velocity']:.0f}" if shot["perforated"] else "0 (stopped)"
+        out.append(f"<tr><td>{html.escape(shot['name'])}</td><td>{shot['striking_velocity']:.0f}</td>"
+                   f"<td>{vr}</td><td>{'-' if data is None else data}</td><td>{ok}</td>"
+                   f"<td>{1e3 * i['penetration_depth']:.0f}</td>"
+                   f"<td>{1e3 * i['entry_crater']['diameter']:.0f}</td>"
+                   f"<td>{1e3 * i['exit_crater']['diameter']:.0f}</td>"
+                   f"<td>{i['broken_links_by_depth']['total']}</td>"
+                   f"<td>{s['energy']['relative_error_highest']:.1e}</td><td>{s['steps']}</td>"
+                   f"<td>{s['wall_s']:.0f}</td></tr>")
+    out.append("</table>")
+    df, f = result["data_fit"], result["fit"]
+    out.append(f"<p>Recht-Ipson fits, Vr = a (Vs^p - Vbl^p)^(1/p): the test data's gives a "
+               f"ballistic limit of {df['vbl']:.0f} m/s (p {df['p']:.2f}, a {df['a']:.2f}, rms "
+               f"{df['rms']:.1f} m/s)")
+    if f:
+        out.append(f"; ours {f['vbl']:.0f} m/s, {100 * f['vbl_error']:+.1f} % from it (p "
+                   f"{f['p']:.2f}, a {f['a']:.2f}, rms {f['rms']:.1f} m/s"
+                   f"{'' if f['free'] else '; a and p held at 1 and 2: too few shots to fit them'})")
+    lo, hi = result["bracket"]
+    if lo is not None or hi is not None:
+        out.append(f". Our shots put it above {'-' if lo is None else f'{lo:.0f}'} m/s (the fastest "
+                   f"that stopped) and below {'-' if hi is None else f'{hi:.0f}'} m/s (the slowest through)")
+    out.append(".</p>")
+    out.append(f"<img alt='ballistic' src='{embed(os.path.join(root, 'plots', 'ballistic.png'))}'>")
+    return out
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -229,7 +283,7 @@ def main():
         # a failed test shows no results: its folder may hold an earlier run's
         if t["status"] in (0, MAX_STEPS) and os.path.exists(os.path.join(folder, "summary.json")):
             t["summary"] = json.load(open(os.path.join(folder, "summary.json")))
-            plots = [os.path.join(folder, "plots", p + ".png") for p in TEST_PLOTS]
+            plots = [os.path.join(folder, "plots", p + ".png") for p in plots_of(t["summary"])]
             if not all(os.path.exists(p) for p in plots):
                 subprocess.run([sys.executable, os.path.join(HERE, "plot_run.py"), folder],
                                check=True, stdout=subprocess.DEVNULL)
@@ -300,6 +354,7 @@ def main():
     limit = limit_state_figure(tests, root)
     if limit:
         out.append(f"<h2>Limit states and loading paths</h2><img alt='limit states' src='{limit}'>")
+    out += impact_section(tests, root)
     overlays = triaxial_figures(tests, root)
     if overlays:
         out.append("<h2>Triaxial tests together</h2>")
@@ -311,7 +366,7 @@ def main():
             continue
         folder = os.path.join(root, t["folder"])
         out += stages_table(t["summary"])
-        for plot in TEST_PLOTS:
+        for plot in plots_of(t["summary"]):
             out.append(f"<img alt='{plot}' src='{embed(os.path.join(folder, 'plots', plot + '.png'))}'>")
         # the splitting test's crack pattern (scripts/crack_pattern.py)
         cracks = os.path.join(folder, "plots", "crack_pattern.png")

@@ -100,6 +100,14 @@ set_tests_properties(architecture.floors PROPERTIES LABELS unit)
 add_test(NAME scripts.paper_findings COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
          ${CMAKE_CURRENT_SOURCE_DIR}/regression/paper_findings_test.py)
 set_tests_properties(scripts.paper_findings PROPERTIES LABELS unit)
+# the Recht-Ipson fit and the ballistic limit, by hand, on Hanchak's shots and on a synthetic campaign
+add_test(NAME scripts.ballistic COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/regression/ballistic_test.py)
+set_tests_properties(scripts.ballistic PROPERTIES LABELS unit)
+# the codes' DIF curves by hand, and the DIF of a synthetic campaign of uniaxial tests
+add_test(NAME scripts.dif_study COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+         ${CMAKE_CURRENT_SOURCE_DIR}/regression/dif_study_test.py)
+set_tests_properties(scripts.dif_study PROPERTIES LABELS unit)
 foreach(name law pack bench run paths brazilian granular)
   demcrete_cli_test(${name})
 endforeach()

@@ -102,7 +102,7 @@ mean_links unless the material gives interaction_range, the specimen's bodies (a
 plates at its faces, a cylinder's platens and wall; fixed until controlled), `specimen` the
 [specimen] table (confinement = "membrane": the membrane in place of a cylinder's wall, its
 default stiffness taken at `pressure` [Pa], the test's confinement), and
-`settings` the [simulation] table (time_step_safety 1.6, density_scaling, servo_gain,
+`settings` the [simulation] table (time_step_safety 1.6, skin 0.2, density_scaling, servo_gain,
 servo_max_speed, interior_margin; record_interval: run's default `every`). The same
 controls and steps as a loading path give the same bits as `demcrete run`.)")
       .def(py::init([](const PySample& sample, py::handle material, py::handle settings,

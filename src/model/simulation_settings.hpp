@@ -14,6 +14,13 @@ namespace demcrete {
 // (docs/QUASISTATIC.md)
 inline constexpr double maxTimeStepSafety = 2.0;
 
+// the widest Verlet skin a config may ask for, in R_min: beyond it the lists hold more
+// pairs than a rebuild saves
+inline constexpr double maxSkinFraction = 4.0;
+// the blow-up guard (sim/motion_check.hpp) stops a run once a sphere has moved this share of
+// the skin in one step: beyond half of it a gap can close between two detections unseen
+inline constexpr double blowUpSkinFraction = 0.5;
+
 struct SimulationSettings {
   double timeStepSafety = 0.5;  // dt = safety * min over spheres of sqrt(m / K) [-]
   double skinFraction = 0.2;    // Verlet skin of contact detection, in R_min [-]

@@ -355,6 +355,8 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["dt_final"] = sim.timeStep();
   summary["critical_dt"] = sim.criticalTimeStep();
   summary["time_step_reductions"] = sim.timeStepReductions();
+  summary["skin"] = c.simulation.skinFraction;  // the Verlet skin, in R_min
+  summary["contact_rebuilds"] = sim.detection().rebuilds();
   summary["density_scaling"] = c.simulation.densityScaling;
   // which damping the energy balance's D_damping is
   summary["damping"] = {{"kind", material.damping > 0 ? "local (Cundall)" : "none"},

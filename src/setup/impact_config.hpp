@@ -42,6 +42,14 @@ inline constexpr std::int64_t impactTimeStepCheckInterval = 20;
 // 1.0 the same shot closes its energy balance to 3e-4, and 0.8 changes its residual
 // velocity by 1 % (docs/IMPACT.md)
 inline constexpr double impactTimeStepSafety = 1.0;
+// an impact's Verlet skin unless [simulation] gives one, in R_min (the lab tests' 0.2): the
+// spheres the nose throws aside move half of 0.2 in a step or two, and every such move
+// rebuilds the whole list (docs/PERFORMANCE.md, "Impact": 1.34 times faster than 0.2, and
+// faster than 0.5 or 2, over the first 0.2 ms of a shot through the Hanchak slab)
+inline constexpr double impactSkinFraction = 1.0;
+// the debris of an impact moves up to this many times the projectile's travel in a step; the
+// skin must leave the blow-up guard room for it (setup/run_config.cpp)
+inline constexpr double impactDebrisTravel = 2.0;
 
 struct ImpactConfig {
   std::string nose = "ogive";

@@ -37,6 +37,8 @@ void readSimulationTable(const toml::table& table, RunConfig& c) {
   c.simulation.timeStepSafety =
       r.quantity("time_step_safety", Dimension::none, c.simulation.timeStepSafety,
                  closed(1e-3, maxTimeStepSafety));
+  c.simulation.skinFraction =
+      r.quantity("skin", Dimension::none, c.simulation.skinFraction, closed(0.01, maxSkinFraction));
   c.simulation.densityScaling = r.flag("density_scaling", c.simulation.densityScaling);
   c.recordInterval = r.positiveInteger("record_interval", c.recordInterval);
   c.servo.gain = r.quantity("servo_gain", Dimension::none, c.servo.gain, closed(1e-6, 1.0));
@@ -70,8 +72,24 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
   c.bodies = readBodyTables(top.array("body"), configDir);
 
   // a wave problem takes a shorter step than a quasi-static test (setup/impact_config.hpp)
-  if (c.protocol.type == "impact") c.simulation.timeStepSafety = impactTimeStepSafety;
+  // and a wider skin: its fragments fly at hundreds of m/s (setup/impact_config.hpp)
+  if (c.protocol.type == "impact") {
+    c.simulation.timeStepSafety = impactTimeStepSafety;
+    c.simulation.skinFraction = impactSkinFraction;
+  }
   if (const toml::table* sim = top.subtable("simulation")) readSimulationTable(*sim, c);
+  // the blow-up guard (sim/motion_check.hpp, blowUpSkinFraction) stops a run once a sphere moves a
+  // share of the skin in a step: the debris of an impact moves up to about twice the projectile's
+  // travel
+  if (c.protocol.type == "impact" && c.simulation.skinFraction * blowUpSkinFraction <
+                                         impactDebrisTravel * c.protocol.impact.max_travel)
+    throw ConfigError(fmt::format(
+        "simulation.skin = {}: allowed for an impact: at least {} (the debris moves up to {} "
+        "times protocol.max_travel = {} R_min a step, and the blow-up guard stops a run at {} of "
+        "the skin)",
+        c.simulation.skinFraction,
+        impactDebrisTravel * c.protocol.impact.max_travel / blowUpSkinFraction, impactDebrisTravel,
+        c.protocol.impact.max_travel, blowUpSkinFraction));
   if (const toml::table* out = top.subtable("output")) {
     TableReader r(*out, "output");
     c.snapshots = r.flag("snapshots", c.snapshots);
@@ -99,6 +117,7 @@ toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string
       {"material", material},
       {"protocol", protocolTable(c.protocol)},
       {"simulation", toml::table{{"time_step_safety", c.simulation.timeStepSafety},
+                                 {"skin", c.simulation.skinFraction},
                                  {"density_scaling", c.simulation.densityScaling},
                                  {"record_interval", c.recordInterval},
                                  {"servo_gain", c.servo.gain},

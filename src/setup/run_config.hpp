@@ -14,7 +14,8 @@
 //                (setup/body_config.hpp)
 //   [simulation] time_step_safety (1.6: the results within 1 % of 0.8's and 0.25 of the
 //                rates', docs/QUASISTATIC.md; an impact's 1.0, setup/impact_config.hpp),
-//                density_scaling (false), record_interval (100 steps), servo_gain (0.2),
+//                skin (0.2 R_min, the Verlet skin; an impact's 1.0), density_scaling
+//                (false), record_interval (100 steps), servo_gain (0.2),
 //                servo_max_speed ("1 m/s"), interior_margin (3, in R_max: the interior strain's
 //                spheres lie farther from every plate)
 //   [output]     snapshots (true: ParaView files at the start and at each stage's end),

@@ -13,7 +13,7 @@
 
 namespace demcrete {
 
-inline constexpr double blowUpSkinFraction = 0.5;
+// blowUpSkinFraction: model/simulation_settings.hpp (a config's skin is checked against it)
 inline constexpr std::int64_t motionCheckInterval = 200;  // [steps]
 
 // what went wrong, in one line: the step, the sphere (storage and sample index), what it did,

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -14,6 +15,7 @@
 #include "protocol/impact.hpp"
 #include "protocol/lab_test.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/impact_config.hpp"
 #include "setup/run_config.hpp"
 
 namespace demcrete::test {
@@ -153,6 +155,27 @@ TEST_F(Impact, HalfTheStepChangesTheResidualVelocityByLittle) {
   EXPECT_LT(std::abs(residual - full), 0.02 * full);
 }
 
+TEST_F(Impact, TheWiderSkinChangesTheCostNotTheShot) {
+  // an impact's skin is 1 R_min (setup/impact_config.hpp): the lab tests' 0.2 rebuilds the
+  // list far more often, and gives nearly the same shot (the order of the sums differs, and a
+  // broken link gives way to a contact at the next full rebuild)
+  const LabTest wide = run(slab + shot, "wide");
+  std::string narrow = slab + shot;
+  narrow.replace(narrow.find("record_interval"), 0, "skin = 0.2\n");
+  const LabTest n = run(narrow, "narrow");
+  EXPECT_EQ(wide.summary["skin"].get<double>(), impactSkinFraction);
+  EXPECT_EQ(n.summary["skin"].get<double>(), 0.2);
+  const auto rebuilds = [](const LabTest& t) {
+    return t.summary["contact_rebuilds"].get<double>();
+  };
+  std::printf("contact rebuilds: %.0f at skin 1, %.0f at 0.2\n", rebuilds(wide), rebuilds(n));
+  EXPECT_LT(3 * rebuilds(wide), rebuilds(n));
+  const double a = wide.summary["impact"]["residual_velocity"];
+  const double b = n.summary["impact"]["residual_velocity"];
+  EXPECT_NEAR(a, b, 5e-3 * b);
+  EXPECT_EQ(wide.summary["steps"], n.summary["steps"]);
+}
+
 TEST_F(Impact, ASupportedSlabStopsASlowerProjectile) {
   std::string thick = slab;
   thick.replace(thick.find("800"), 3, "1600");
@@ -194,6 +217,11 @@ TEST_F(Impact, BadShotsAreRefusedNamingTheKey) {
   EXPECT_NE(refusal(with("crh = 2", "crh = 0.3")).find("protocol.projectile.crh = 0.3"),
             std::string::npos);
   EXPECT_NE(refusal(with("\"400 m/s\"", "\"-400 m/s\"")).find("protocol.velocity"),
+            std::string::npos);
+  // a skin the debris outruns: the blow-up guard would stop the run (at least 0.2 for the
+  // default max_travel 0.05; 0.2 itself is allowed, TheWiderSkinChangesTheCostNotTheShot)
+  EXPECT_NE(refusal(with("record_interval", "skin = 0.19\nrecord_interval"))
+                .find("simulation.skin = 0.19: allowed for an impact: at least 0.2"),
             std::string::npos);
   // the projectile inside the target: nearly along the face, its nose dips into it
   EXPECT_NE(refusal(with("duration", "angle = 85\nstandoff = 0\nduration")).find("overlaps"),

@@ -41,6 +41,39 @@ fi
 DEMCRETE_VTK_READER=xml /usr/bin/python3 "$root/tests/regression/vtk_check.py" "$work/a" \
   > "$work/vtk.log" 2>&1 || fail "VTK files: $(cat "$work/vtk.log")"
 
+# a campaign of shots (as examples/impact/hanchak_campaign.toml, on a small slab): its report
+# has the impact table and the residual against the striking velocity, every image loads,
+# and ballistic.json holds the shots with the data's fit
+{
+  printf '[pack]\nn_particles = 800\nbox = ["60 mm", "20 mm", "60 mm"]\nradius_ratio = 2\n'
+  printf 'compacity = 0.58\nseed = 3\n[output]\nsnapshot_interval = 1000\n'
+  for v in 60 400; do
+    printf '[[test]]\nname = "v%s"\n[test.protocol]\ntype = "impact"\nvelocity = "%s m/s"\n' $v $v
+    printf 'duration = "0.6 ms"\nprojectile = { crh = 2, diameter = "10 mm", '
+    printf 'shank_length = "20 mm", mass = "20 g" }\n'
+  done
+} > "$work/shots.toml"
+"$bin" campaign "$work/shots.toml" --out "$work/shots" > /dev/null 2> "$work/log" ||
+  fail "the campaign of shots failed: $(tail -3 "$work/log")"
+/usr/bin/python3 - "$work/shots" <<'PY' || fail "ballistic.json of the campaign"
+import json, os, sys
+b = json.load(open(os.path.join(sys.argv[1], "ballistic.json")))
+names = [s["name"] for s in b["shots"]]
+assert names == ["v60", "v400"], names
+slow, fast = b["shots"]
+assert not slow["perforated"] and slow["residual_velocity"] == 0, slow
+assert fast["perforated"] and 0 < fast["residual_velocity"] < 400, fast
+# two shots fix a = 1 and p = 2: Vbl = sqrt(Vs^2 - Vr^2) of the one through
+f = b["fit"]
+assert (f["a"], f["p"], f["free"]) == (1.0, 2.0, False), f
+assert abs(f["vbl"] - (400**2 - fast["residual_velocity"]**2) ** 0.5) < 0.01, f
+assert b["bracket"] == [60, 400], b["bracket"]
+assert abs(b["data_fit"]["vbl"] - 346) < 1, b["data_fit"]
+PY
+grep -q "<h2>Impact</h2>" "$work/shots/report.html" || fail "the report has no impact section"
+images=$(report_images "$work/shots/report.html")
+[ "$images" -ge 9 ] || fail "the campaign's report embeds $images images, under 9 (4 a shot, the fit)"
+
 # bad shots: one line, exit 2
 refuse() {
   local from=$1 to=$2 fragment=$3

@@ -83,7 +83,7 @@ TEST(Examples, EveryConfigReads) {
   }
   for (const auto& [kind, n] : kinds) std::printf("%d %s configs\n", n, kind.c_str());
   EXPECT_GE(kinds["run"], 18);
-  EXPECT_EQ(kinds["campaign"], 4);
+  EXPECT_EQ(kinds["campaign"], 6);
   EXPECT_GE(kinds["calibration"], 2);
   EXPECT_EQ(kinds["law"], 2);
 }

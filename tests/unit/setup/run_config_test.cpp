@@ -85,6 +85,8 @@ TEST(RunConfig, BadInput) {
   // the step's safety factor: up to 2 (docs/QUASISTATIC.md), the limit itself allowed
   expectError(sample + "[protocol]\ntype = \"hydrostatic\"\n[simulation]\ntime_step_safety = 2.5\n",
               {"simulation.time_step_safety = 2.5", "a number in [0.001, 2]"});
+  expectError(sample + "[protocol]\ntype = \"hydrostatic\"\n[simulation]\nskin = 5\n",
+              {"simulation.skin = 5", "a number in [0.01, 4]"});
   expectError(sample + "[protocol]\ntype = \"hydrostatic\"\nspeed_ramp_transits = -1\n",
               {"protocol.speed_ramp_transits = -1", ">= 0"});
 }
@@ -106,6 +108,10 @@ TEST(RunConfig, TheLabTestsDefaultsOfTheConvergenceStudy) {
   EXPECT_DOUBLE_EQ(read("type = \"hydrostatic\"\n", "[simulation]\ntime_step_safety = 2\n")
                        .simulation.timeStepSafety,
                    2.0);
+  // the Verlet skin: 0.2 R_min, or as [simulation] gives it
+  EXPECT_DOUBLE_EQ(read("type = \"hydrostatic\"\n").simulation.skinFraction, 0.2);
+  EXPECT_DOUBLE_EQ(
+      read("type = \"hydrostatic\"\n", "[simulation]\nskin = 0.7\n").simulation.skinFraction, 0.7);
 }
 
 }  // namespace
