@@ -9,9 +9,11 @@ The fit is least squares in Vr over every shot, those that stopped included (a s
 Vbl is predicted 0). For given Vbl and p the best a is linear: a = sum(g Vr) / sum(g g), with
 g = (Vs^p - Vbl^p)^(1/p). Vbl and p are searched on a grid (0.5 m/s, 0.01) and then on a grid
 a hundred times finer around the best: deterministic, with no starting point to choose.
-With fewer than three shots, or fewer than two through, a, p and Vbl are not all defined by
-the shots: the fit then holds the classic a = 1, p = 2. The bracket (the fastest shot that
-stopped, the slowest through) is given beside it.
+Each shot through is one equation (a shot that stopped only says Vbl lies above it), so a, p
+and Vbl are all fitted from three shots through; with two, p is held at 2; with one, the
+classic a = 1, p = 2. A shot whose run ended before its projectile was through or had
+stopped (its duration or max_steps) is "unfinished" and left out. The bracket (the fastest
+shot that stopped, the slowest through) is given beside the fit.
 
 Usage: /usr/bin/python3 scripts/ballistic.py DIR  (a `demcrete campaign` folder)"""
 import json
@@ -26,6 +28,7 @@ HANCHAK_48 = [(301, 0), (360, 67), (381, 136), (434, 214), (606, 449), (746, 605
               (1058, 947)]
 P_RANGE = (1.0, 4.0)  # the exponent's search range
 MAX_STEPS = 3  # the exit status of a run that ended at max_steps (results written)
+FIXED = {"all": "", "a": " (p held at 2: two shots through)", "none": " (a = 1, p = 2: one shot through)"}
 
 
 def recht_ipson(vs, vbl, a, p):
@@ -63,9 +66,17 @@ def fit(vs, vr, p=None, a=None):
     return {"vbl": float(vbl), "a": float(ab), "p": float(pb), "rms": float(np.sqrt(sse / len(vs)))}
 
 
+def outcome(impact):
+    """"through" (perforated), "stopped" (its speed fell under stopped_fraction and stayed) or
+    "unfinished" (the run's duration or max_steps came first: the shot says nothing)"""
+    if impact["perforated"]:
+        return "through"
+    return "stopped" if impact.get("stopped_by") == "projectile stopped" else "unfinished"
+
+
 def shots(root):
-    """(name, Vs, Vr, perforated) of each finished impact test of a campaign folder, by Vs
-    (a run that ended at its duration, exit status 3 or 0, counts: its projectile is in)"""
+    """(name, Vs, Vr, outcome) of each impact test of a campaign folder with results (exit
+    status 0, or 3 at max_steps), by Vs; Vr is 0 unless the shot went through"""
     campaign = json.load(open(os.path.join(root, "campaign.json")))
     out = []
     for t in campaign["tests"]:
@@ -74,8 +85,9 @@ def shots(root):
             continue
         impact = json.load(open(path)).get("impact")
         if impact:
-            vr = impact["residual_velocity"] if impact["perforated"] else 0.0
-            out.append((t["name"], impact["striking_velocity"], max(vr, 0.0), impact["perforated"]))
+            how = outcome(impact)
+            vr = max(impact["residual_velocity"], 0.0) if how == "through" else 0.0
+            out.append((t["name"], impact["striking_velocity"], vr, how))
     return sorted(out, key=lambda s: s[1])
 
 
@@ -101,20 +113,28 @@ def analyse(root):
     data_fit = fit(*zip(*HANCHAK_48))
     result = {"data": [{"striking_velocity": v, "residual_velocity": r} for v, r in HANCHAK_48],
               "data_fit": data_fit, "shots": [], "fit": None}
-    for name, vs, vr, through in ours:
+    for name, vs, vr, how in ours:
+        done = how != "unfinished"
         result["shots"].append({"name": name, "striking_velocity": vs, "residual_velocity": vr,
-                                "perforated": through, "data_residual_velocity": nearest_data(vs),
-                                "within_tolerance": agreement(vs, vr)})
-    through = [s for s in ours if s[3] and s[2] > 0]
-    stopped = [s for s in ours if not (s[3] and s[2] > 0)]
+                                "perforated": how == "through", "outcome": how,
+                                "data_residual_velocity": nearest_data(vs),
+                                "within_tolerance": agreement(vs, vr) if done else None})
+    # an unfinished shot is in neither the fit nor the bracket; a perforation with nothing
+    # left in the residual window counts as one that stopped
+    through = [s for s in ours if s[3] == "through" and s[2] > 0]
+    held = [s for s in ours if s[3] != "unfinished" and s not in through]
     # the limit lies between the fastest shot that stopped and the slowest through
-    result["bracket"] = [max((s[1] for s in stopped), default=None),
+    result["bracket"] = [max((s[1] for s in held), default=None),
                          min((s[1] for s in through), default=None)]
+    lo, hi = result["bracket"]
+    result["bracket_ordered"] = lo is None or hi is None or lo < hi
     if through:
-        vs, vr = [s[1] for s in ours], [s[2] for s in ours]
-        # a, p and Vbl free take three shots, two through; fewer fix the classic a = 1, p = 2
-        free = len(ours) >= 3 and len(through) >= 2
-        f = fit(vs, vr) if free else fit(vs, vr, p=2.0, a=1.0)
+        used = through + held
+        vs, vr = [s[1] for s in used], [s[2] for s in used]
+        # each shot through is one equation (a stopped one only bounds Vbl from below): a, p
+        # and Vbl free take three; two fix p = 2; one fixes a = 1 and p = 2
+        free = "all" if len(through) >= 3 else "a" if len(through) == 2 else "none"
+        f = fit(vs, vr) if free == "all" else fit(vs, vr, p=2.0) if free == "a" else fit(vs, vr, p=2.0, a=1.0)
         f["free"] = free
         f["vbl_error"] = f["vbl"] / data_fit["vbl"] - 1.0
         result["fit"] = f
@@ -128,9 +148,12 @@ def draw(ax, result):
     ax.plot(data[:, 0], data[:, 1], "ks", label="Hanchak et al. 1992, 48 MPa")
     ax.plot(v, recht_ipson(v, df["vbl"], df["a"], df["p"]), "k--", lw=1,
             label=f"their fit: Vbl {df['vbl']:.0f} m/s, p {df['p']:.2f}, a {df['a']:.2f}")
-    if result["shots"]:
-        ours = np.array([(s["striking_velocity"], s["residual_velocity"]) for s in result["shots"]])
-        ax.plot(ours[:, 0], ours[:, 1], "o", color="tab:red", label="demcrete")
+    for done, face, label in ((True, "tab:red", "demcrete"), (False, "white", "demcrete, unfinished")):
+        pts = [(s["striking_velocity"], s["residual_velocity"]) for s in result["shots"]
+               if (s["outcome"] != "unfinished") == done]
+        if pts:
+            pts = np.array(pts)
+            ax.plot(pts[:, 0], pts[:, 1], "o", color="tab:red", mfc=face, label=label)
     f = result["fit"]
     if f:
         ax.plot(v, recht_ipson(v, f["vbl"], f["a"], f["p"]), "-", color="tab:red", lw=1,
@@ -145,21 +168,22 @@ def draw(ax, result):
 
 
 def table(result):
-    lines = ["shot                  Vs [m/s]  Vr [m/s]  data Vr  within"]
+    lines = ["shot                  Vs [m/s]  Vr [m/s]  data Vr  within  outcome"]
     for s in result["shots"]:
         d = s["data_residual_velocity"]
         ok = {None: "-", True: "yes", False: "no"}[s["within_tolerance"]]
         lines.append(f"{s['name']:<20} {s['striking_velocity']:9.1f} {s['residual_velocity']:9.1f} "
-                     f"{'-' if d is None else d:>8} {ok:>7}")
+                     f"{'-' if d is None else d:>8} {ok:>7}  {s['outcome']}")
     df, f = result["data_fit"], result["fit"]
     lines.append(f"data's fit: Vbl {df['vbl']:.1f} m/s, p {df['p']:.3f}, a {df['a']:.3f}, "
                  f"rms {df['rms']:.1f} m/s")
     if f:
         lines.append(f"our fit: Vbl {f['vbl']:.1f} m/s ({100 * f['vbl_error']:+.1f} %), p {f['p']:.3f}, "
-                     f"a {f['a']:.3f}, rms {f['rms']:.1f} m/s{'' if f['free'] else ' (a, p fixed)'}")
+                     f"a {f['a']:.3f}, rms {f['rms']:.1f} m/s{FIXED[f['free']]}")
     lo, hi = result["bracket"]
     lines.append(f"our limit lies above {lo if lo is not None else '-'} m/s (the fastest shot that "
-                 f"stopped) and below {hi if hi is not None else '-'} m/s (the slowest through)")
+                 f"stopped) and below {hi if hi is not None else '-'} m/s (the slowest through)"
+                 f"{'' if result['bracket_ordered'] else ': out of order, a faster shot stopped'}")
     return "\n".join(lines)
 
 

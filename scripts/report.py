@@ -244,7 +244,8 @@ def impact_section(tests, root):
         i = s["impact"]
         data = shot["data_residual_velocity"]
         ok = {None: "-", True: "yes", False: "<span class='failed'>no</span>"}[shot["within_tolerance"]]
-        vr = f"{shot['residual_velocity']:.0f}" if shot["perforated"] else "0 (stopped)"
+        vr = {"through": f"{shot['residual_velocity']:.0f}", "stopped": "0 (stopped)",
+              "unfinished": "<span class='failed'>unfinished</span>"}[shot["outcome"]]
         out.append(f"<tr><td>{html.escape(shot['name'])}</td><td>{shot['striking_velocity']:.0f}</td>"
                    f"<td>{vr}</td><td>{'-' if data is None else data}</td><td>{ok}</td>"
                    f"<td>{1e3 * i['penetration_depth']:.0f}</td>"
@@ -261,11 +262,12 @@ def impact_section(tests, root):
     if f:
         out.append(f"; ours {f['vbl']:.0f} m/s, {100 * f['vbl_error']:+.1f} % from it (p "
                    f"{f['p']:.2f}, a {f['a']:.2f}, rms {f['rms']:.1f} m/s"
-                   f"{'' if f['free'] else '; a and p held at 1 and 2: too few shots to fit them'})")
+                   f"{ {'all': '', 'a': '; p held at 2: two shots through', 'none': '; a = 1, p = 2: one shot through'}[f['free']] })")
     lo, hi = result["bracket"]
     if lo is not None or hi is not None:
         out.append(f". Our shots put it above {'-' if lo is None else f'{lo:.0f}'} m/s (the fastest "
-                   f"that stopped) and below {'-' if hi is None else f'{hi:.0f}'} m/s (the slowest through)")
+                   f"that stopped) and below {'-' if hi is None else f'{hi:.0f}'} m/s (the slowest through)"
+                   f"{'' if result['bracket_ordered'] else ': out of order, a faster shot stopped'}")
     out.append(".</p>")
     out.append(f"<img alt='ballistic' src='{embed(os.path.join(root, 'plots', 'ballistic.png'))}'>")
     return out

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/simulation_settings.hpp"
 #include "sim/simulation.hpp"
 
 namespace demcrete {

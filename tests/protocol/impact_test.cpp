@@ -223,6 +223,13 @@ TEST_F(Impact, BadShotsAreRefusedNamingTheKey) {
   EXPECT_NE(refusal(with("record_interval", "skin = 0.19\nrecord_interval"))
                 .find("simulation.skin = 0.19: allowed for an impact: at least 0.2"),
             std::string::npos);
+  // the bound follows max_travel: 4 x 0.1 = 0.4, which itself runs
+  std::string fast = with("duration", "max_travel = 0.1\nduration");
+  fast.replace(fast.find("record_interval"), 0, "skin = 0.39\n");
+  EXPECT_NE(refusal(fast).find("simulation.skin = 0.39: allowed for an impact: at least 0.4"),
+            std::string::npos);
+  fast.replace(fast.find("skin = 0.39"), std::string("skin = 0.39").size(), "skin = 0.4");
+  EXPECT_EQ(refusal(fast), "(accepted)");
   // the projectile inside the target: nearly along the face, its nose dips into it
   EXPECT_NE(refusal(with("duration", "angle = 85\nstandoff = 0\nduration")).find("overlaps"),
             std::string::npos);

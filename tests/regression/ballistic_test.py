@@ -52,7 +52,7 @@ def test_two_shots_fix_a_and_p(tmp_path):
     tests = [write_shot(tmp_path, "slow", 60.0, -2.0, False), write_shot(tmp_path, "fast", 400.0, 300.0, True)]
     (tmp_path / "campaign.json").write_text(json.dumps({"tests": tests}))
     r = ballistic.analyse(str(tmp_path))
-    assert (r["fit"]["a"], r["fit"]["p"], r["fit"]["free"]) == (1.0, 2.0, False)
+    assert (r["fit"]["a"], r["fit"]["p"], r["fit"]["free"]) == (1.0, 2.0, "none")
     assert r["fit"]["vbl"] == pytest.approx(264.575, abs=0.01)
     assert r["bracket"] == [60.0, 400.0]
 
@@ -63,6 +63,40 @@ def test_a_perforation_with_nothing_left_is_no_fit(tmp_path):
     (tmp_path / "campaign.json").write_text(json.dumps({"tests": tests}))
     r = ballistic.analyse(str(tmp_path))
     assert r["fit"] is None and r["bracket"] == [350.0, None]
+
+
+def test_two_through_hold_p(tmp_path):
+    # two equations, three unknowns: p is held at 2, and a curve of p = 2 off the grids
+    # (Vbl 351.23, a 0.9) comes back, whatever stopped below it
+    truth = (351.23, 0.9, 2.0)
+    tests = [write_shot(tmp_path, "s", 300.0, 0.0, False)]
+    tests += [write_shot(tmp_path, f"v{v}", v, float(ballistic.recht_ipson([v], *truth)[0]), True)
+              for v in (500.0, 700.0)]
+    (tmp_path / "campaign.json").write_text(json.dumps({"tests": tests}))
+    f = ballistic.analyse(str(tmp_path))["fit"]
+    assert (f["free"], f["p"]) == ("a", 2.0)
+    assert f["vbl"] == pytest.approx(351.23, abs=0.01) and f["a"] == pytest.approx(0.9, abs=1e-4)
+
+
+def test_unfinished_shots_are_left_out(tmp_path):
+    # a run that ended at its duration with the projectile in the slab, and one at max_steps
+    # (exit status 3): neither is a stop, so neither moves the bracket or the fit
+    tests = [write_shot(tmp_path, "stop", 300.0, 0.0, False),
+             write_shot(tmp_path, "time", 340.0, 4.0, False, stopped_by="time"),
+             write_shot(tmp_path, "steps", 345.0, 9.0, False, status=3, stopped_by="max_steps"),
+             write_shot(tmp_path, "through", 400.0, 200.0, True)]
+    (tmp_path / "campaign.json").write_text(json.dumps({"tests": tests}))
+    r = ballistic.analyse(str(tmp_path))
+    assert [s["outcome"] for s in r["shots"]] == ["stopped", "unfinished", "unfinished", "through"]
+    assert r["bracket"] == [300.0, 400.0] and r["bracket_ordered"]
+    assert r["fit"]["vbl"] == pytest.approx((400**2 - 200**2) ** 0.5, abs=0.01)  # one through
+
+
+def test_a_bracket_out_of_order_is_flagged(tmp_path):
+    tests = [write_shot(tmp_path, "a", 420.0, 0.0, False), write_shot(tmp_path, "b", 400.0, 100.0, True)]
+    (tmp_path / "campaign.json").write_text(json.dumps({"tests": tests}))
+    r = ballistic.analyse(str(tmp_path))
+    assert r["bracket"] == [420.0, 400.0] and not r["bracket_ordered"]
 
 
 def test_no_perforation_is_refused():
@@ -79,10 +113,13 @@ def test_agreement_rule():
     assert ballistic.agreement(500.0, 300.0) is None             # no shot of the data there
 
 
-def write_shot(root, name, vs, vr, through, status=0):
+def write_shot(root, name, vs, vr, through, status=0, stopped_by=None):
     folder = root / name
     folder.mkdir()
-    impact = {"striking_velocity": vs, "residual_velocity": vr, "perforated": through}
+    if stopped_by is None:
+        stopped_by = "projectile exit" if through else "projectile stopped"
+    impact = {"striking_velocity": vs, "residual_velocity": vr, "perforated": through,
+              "stopped_by": stopped_by}
     (folder / "summary.json").write_text(json.dumps({"impact": impact}))
     return {"name": name, "folder": name, "status": status}
 
@@ -99,7 +136,7 @@ def test_campaign_folder(tmp_path):
     result = json.loads((tmp_path / "ballistic.json").read_text())
     assert [s["name"] for s in result["shots"]] == ["v301", "v360", "v434", "v606", "v746", "v1058"]
     assert result["shots"][0]["residual_velocity"] == 0.0   # stopped (a rebound is not a residual)
-    assert result["fit"]["vbl"] == pytest.approx(330.0, abs=0.5) and result["fit"]["free"]
+    assert result["fit"]["vbl"] == pytest.approx(330.0, abs=0.5) and result["fit"]["free"] == "all"
     assert result["bracket"] == [301.0, 360.0]
     assert result["fit"]["vbl_error"] == pytest.approx(330.0 / result["data_fit"]["vbl"] - 1, abs=2e-3)
     assert (tmp_path / "plots" / "ballistic.png").stat().st_size > 10000

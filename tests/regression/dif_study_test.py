@@ -27,8 +27,10 @@ def test_mc90_by_hand():
     # (the design note's check against lsdynamat's HAN92_KCC.k: 1.248, 1.342, 2.004)
     got = dif_study.mc90_compression([1.0, 30.0, 100.0], 48e6).tolist()
     assert got == pytest.approx([1.2482, 1.3419, 2.0045], abs=1e-4)
-    delta = 1 / (10 + 6 * 4.8)
-    assert dif_study.mc90_tension([1.0], 48e6)[0] == pytest.approx((1 / 3e-6) ** (1.016 * delta))
+    # tension: delta = 1 / (10 + 6 * 4.8) = 0.025773; at 1 1/s (1 / 3e-6)^(1.016 delta) = 1.3951;
+    # at 100 1/s beta (100 / 3e-6)^(1/3), log10 beta = 7.11 delta - 2.33 = -2.14675,
+    # beta = 0.0071326, (3.333e7)^(1/3) = 321.83: 2.2955
+    assert dif_study.mc90_tension([1.0, 100.0], 48e6).tolist() == pytest.approx([1.3951, 2.2955], abs=1e-4)
 
 
 def write_test(root, name, kind, rate, strength, status=0):

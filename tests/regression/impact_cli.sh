@@ -49,6 +49,9 @@ DEMCRETE_VTK_READER=xml /usr/bin/python3 "$root/tests/regression/vtk_check.py" "
   printf 'compacity = 0.58\nseed = 3\n[output]\nsnapshot_interval = 1000\n'
   for v in 60 400; do
     printf '[[test]]\nname = "v%s"\n[test.protocol]\ntype = "impact"\nvelocity = "%s m/s"\n' $v $v
+    # the free 100 g slab takes the slow shot's plug along at 23 m/s: stopped, for a slab
+    # that light, is under half the striking speed
+    [ $v = 60 ] && printf 'stopped_fraction = 0.5\n'
     printf 'duration = "0.6 ms"\nprojectile = { crh = 2, diameter = "10 mm", '
     printf 'shank_length = "20 mm", mass = "20 g" }\n'
   done
@@ -61,18 +64,19 @@ b = json.load(open(os.path.join(sys.argv[1], "ballistic.json")))
 names = [s["name"] for s in b["shots"]]
 assert names == ["v60", "v400"], names
 slow, fast = b["shots"]
-assert not slow["perforated"] and slow["residual_velocity"] == 0, slow
+assert slow["outcome"] == "stopped" and slow["residual_velocity"] == 0, slow
 assert fast["perforated"] and 0 < fast["residual_velocity"] < 400, fast
 # two shots fix a = 1 and p = 2: Vbl = sqrt(Vs^2 - Vr^2) of the one through
 f = b["fit"]
-assert (f["a"], f["p"], f["free"]) == (1.0, 2.0, False), f
+assert (f["a"], f["p"], f["free"]) == (1.0, 2.0, "none"), f
 assert abs(f["vbl"] - (400**2 - fast["residual_velocity"]**2) ** 0.5) < 0.01, f
 assert b["bracket"] == [60, 400], b["bracket"]
 assert abs(b["data_fit"]["vbl"] - 346) < 1, b["data_fit"]
 PY
 grep -q "<h2>Impact</h2>" "$work/shots/report.html" || fail "the report has no impact section"
-images=$(report_images "$work/shots/report.html")
-[ "$images" -ge 9 ] || fail "the campaign's report embeds $images images, under 9 (4 a shot, the fit)"
+images=$(report_images "$work/shots/report.html") || fail "$images"
+# 4 a shot, the fit and the sample's histograms
+[ "$images" -eq 10 ] || fail "the campaign's report embeds $images images, not 10"
 
 # bad shots: one line, exit 2
 refuse() {
