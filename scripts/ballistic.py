@@ -28,7 +28,8 @@ HANCHAK_48 = [(301, 0), (360, 67), (381, 136), (434, 214), (606, 449), (746, 605
               (1058, 947)]
 P_RANGE = (1.0, 4.0)  # the exponent's search range
 MAX_STEPS = 3  # the exit status of a run that ended at max_steps (results written)
-FIXED = {"all": "", "a": " (p held at 2: two shots through)", "none": " (a = 1, p = 2: one shot through)"}
+# what the fit held, by what was free (the table's and the report's words)
+HELD = {"all": "", "a": "p held at 2: two shots through", "none": "a = 1, p = 2: one shot through"}
 
 
 def recht_ipson(vs, vbl, a, p):
@@ -136,6 +137,7 @@ def analyse(root):
         free = "all" if len(through) >= 3 else "a" if len(through) == 2 else "none"
         f = fit(vs, vr) if free == "all" else fit(vs, vr, p=2.0) if free == "a" else fit(vs, vr, p=2.0, a=1.0)
         f["free"] = free
+        f["held"] = HELD[free]
         f["vbl_error"] = f["vbl"] / data_fit["vbl"] - 1.0
         result["fit"] = f
     return result
@@ -178,8 +180,9 @@ def table(result):
     lines.append(f"data's fit: Vbl {df['vbl']:.1f} m/s, p {df['p']:.3f}, a {df['a']:.3f}, "
                  f"rms {df['rms']:.1f} m/s")
     if f:
+        held = f" ({f['held']})" if f["held"] else ""
         lines.append(f"our fit: Vbl {f['vbl']:.1f} m/s ({100 * f['vbl_error']:+.1f} %), p {f['p']:.3f}, "
-                     f"a {f['a']:.3f}, rms {f['rms']:.1f} m/s{FIXED[f['free']]}")
+                     f"a {f['a']:.3f}, rms {f['rms']:.1f} m/s{held}")
     lo, hi = result["bracket"]
     lines.append(f"our limit lies above {lo if lo is not None else '-'} m/s (the fastest shot that "
                  f"stopped) and below {hi if hi is not None else '-'} m/s (the slowest through)"

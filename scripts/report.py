@@ -262,7 +262,7 @@ def impact_section(tests, root):
     if f:
         out.append(f"; ours {f['vbl']:.0f} m/s, {100 * f['vbl_error']:+.1f} % from it (p "
                    f"{f['p']:.2f}, a {f['a']:.2f}, rms {f['rms']:.1f} m/s"
-                   f"{ {'all': '', 'a': '; p held at 2: two shots through', 'none': '; a = 1, p = 2: one shot through'}[f['free']] })")
+                   f"{'; ' + f['held'] if f['held'] else ''})")
     lo, hi = result["bracket"]
     if lo is not None or hi is not None:
         out.append(f". Our shots put it above {'-' if lo is None else f'{lo:.0f}'} m/s (the fastest "

@@ -74,6 +74,8 @@ assert b["bracket"] == [60, 400], b["bracket"]
 assert abs(b["data_fit"]["vbl"] - 346) < 1, b["data_fit"]
 PY
 grep -q "<h2>Impact</h2>" "$work/shots/report.html" || fail "the report has no impact section"
+grep -q "a = 1, p = 2: one shot through" "$work/shots/report.html" ||
+  fail "the report does not say what its fit held"
 images=$(report_images "$work/shots/report.html") || fail "$images"
 # 4 a shot, the fit and the sample's histograms
 [ "$images" -eq 10 ] || fail "the campaign's report embeds $images images, not 10"
