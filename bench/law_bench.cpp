@@ -1,10 +1,14 @@
-// Cost of one law evaluation (kinematics in, forces and updated state out), by branch.
+// Cost of one law evaluation (kinematics in, forces and updated state out), by branch, and of
+// the cell grid's pair search.
 // Run: build/release/bench/law_bench   (numbers in docs/PERFORMANCE.md)
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
+#include "detect/cell_grid.hpp"
 #include "laws/material_laws.hpp"
 
 namespace demcrete {
@@ -69,10 +73,41 @@ void contactLaw(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(b.contacts.size()));
 }
 
+// the cell grid's pair search (detect/cell_grid.hpp) on n spheres in the random order a
+// packing draws them, about 8 partners each at a Verlet skin: the search the packer and the
+// contact detection run
+void pairSearch(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 rng(3);
+  const double side = std::cbrt(double(n)) * 2e-3;
+  std::uniform_real_distribution<double> x(0, side), y(0, 0.3 * side), r(0.6e-3, 1.2e-3);
+  std::vector<Vec3> position(n);
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    position[i] = {x(rng), y(rng), x(rng)};
+    radius[i] = r(rng);
+  }
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  std::size_t pairs = 0;
+  for (auto _ : state) {
+    const std::vector<IndexPair> found = pairsWithin(position, radius, 1.0, 0.3e-3);
+    pairs = found.size();
+    benchmark::DoNotOptimize(found.data());
+  }
+  state.counters["pairs"] = double(pairs);
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(n));
+}
+
 BENCHMARK_CAPTURE(linkLaw, compression_linear, 0.001);
 BENCHMARK_CAPTURE(linkLaw, compression_hardening, 0.02);
 BENCHMARK_CAPTURE(linkLaw, tension, -0.0003);
 BENCHMARK(contactLaw);
+BENCHMARK(pairSearch)
+    ->Args({100000, 1})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace demcrete

@@ -24,6 +24,7 @@ demcrete_test(sim_tests unit
   sim/granular_test.cpp
   sim/energy_test.cpp
   sim/free_body_test.cpp
+  sim/apart_contact_test.cpp
   unit/core/exact_sum_test.cpp
 )
 demcrete_test(sample_tests unit
@@ -31,6 +32,7 @@ demcrete_test(sample_tests unit
   unit/setup/pack_config_test.cpp
   unit/setup/packing_test.cpp
   unit/setup/shape_packing_test.cpp
+  unit/setup/refined_zone_test.cpp
   unit/setup/compacity_profile_test.cpp
   unit/setup/sample_file_test.cpp
   unit/setup/sample_measures_test.cpp

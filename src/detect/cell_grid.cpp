@@ -5,6 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include <omp.h>
+
+#include "core/parallel.hpp"
+
 namespace demcrete {
 
 std::vector<IndexPair> pairsWithin(const std::vector<Vec3>& position,
@@ -60,25 +64,64 @@ std::vector<IndexPair> pairsWithin(const std::vector<Vec3>& position,
       sorted[fill[static_cast<std::size_t>(cellOf[i])]++] = Index(i);
   }
 
-  // each sphere against the spheres of higher index in the 27 cells around it
-  std::vector<Index> partners;
-  for (std::size_t i = 0; i < n; ++i) {
-    const long c = cellOf[i];
-    const long cx = c / (ny * nz), cy = (c / nz) % ny, cz = c % nz;
-    partners.clear();
-    for (long x = std::max(0L, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
-      for (long y = std::max(0L, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
-        for (long z = std::max(0L, cz - 1); z <= std::min(nz - 1, cz + 1); ++z) {
-          const std::size_t cellIndex = static_cast<std::size_t>((x * ny + y) * nz + z);
-          for (Index k = start[cellIndex]; k < start[cellIndex + 1]; ++k) {
-            const Index j = sorted[k];
-            if (j <= i) continue;
-            const double reach = factor * (radius[i] + radius[j]) + margin;
-            if (squaredNorm(position[j] - position[i]) <= reach * reach) partners.push_back(j);
+  // The search goes cell by cell over the spheres' positions and radii copied in cell order,
+  // so that neighbouring spheres are searched one after the other from the same few runs of
+  // memory; in index order, as the spheres of a packing are drawn, every search began with
+  // cache misses. The cell order is cut into one run per thread; each sphere's partners
+  // (higher indices) are kept sorted in its thread's buffer, then all are written out in index
+  // order: the same pairs in the same order for any thread count.
+  struct Entry {
+    Vec3 position;
+    double radius;
+    Index index;
+  };
+  std::vector<Entry> inCells(n);
+  for (std::size_t k = 0; k < n; ++k)
+    inCells[k] = {position[sorted[k]], radius[sorted[k]], sorted[k]};
+  // sphere i's partners: found[owner[i]][first[i]], count[i] of them
+  std::vector<std::size_t> first(n);
+  std::vector<Index> count(n);
+  std::vector<int> owner(n);
+  const int runs = long(n) >= minParallelItems ? std::max(1, omp_get_max_threads()) : 1;
+  std::vector<std::vector<Index>> found(static_cast<std::size_t>(runs));
+#pragma omp parallel for schedule(static, 1) num_threads(runs) if (runs > 1)
+  for (int run = 0; run < runs; ++run) {
+    std::vector<Index>& mine = found[static_cast<std::size_t>(run)];
+    const std::size_t from = n * std::size_t(run) / std::size_t(runs);
+    const std::size_t to = n * std::size_t(run + 1) / std::size_t(runs);
+    for (std::size_t k = from; k < to; ++k) {
+      const Entry& me = inCells[k];
+      const long c = cellOf[me.index];
+      const long cx = c / (ny * nz), cy = (c / nz) % ny, cz = c % nz;
+      const std::size_t begin = mine.size();
+      for (long x = std::max(0L, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
+        for (long y = std::max(0L, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
+          for (long z = std::max(0L, cz - 1); z <= std::min(nz - 1, cz + 1); ++z) {
+            const std::size_t cellIndex = static_cast<std::size_t>((x * ny + y) * nz + z);
+            for (Index m = start[cellIndex]; m < start[cellIndex + 1]; ++m) {
+              const Entry& e = inCells[m];
+              if (e.index <= me.index) continue;
+              const double reach = factor * (me.radius + e.radius) + margin;
+              if (squaredNorm(e.position - me.position) <= reach * reach) mine.push_back(e.index);
+            }
           }
-        }
-    std::sort(partners.begin(), partners.end());
-    for (Index j : partners) pairs.push_back({Index(i), j});
+      std::sort(mine.begin() + std::ptrdiff_t(begin), mine.end());
+      first[me.index] = begin;
+      count[me.index] = Index(mine.size() - begin);
+      owner[me.index] = run;
+    }
+  }
+  // the grid's arrays go before the pairs come (the peak memory of a large search)
+  std::vector<long>().swap(cellOf);
+  std::vector<Index>().swap(sorted);
+  std::vector<Index>().swap(start);
+  std::vector<Entry>().swap(inCells);
+  std::size_t total = 0;
+  for (const std::vector<Index>& f : found) total += f.size();
+  pairs.reserve(total);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Index* partner = found[static_cast<std::size_t>(owner[i])].data() + first[i];
+    for (Index f = 0; f < count[i]; ++f) pairs.push_back({Index(i), partner[f]});
   }
   return pairs;
 }

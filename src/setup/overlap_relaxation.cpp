@@ -114,6 +114,7 @@ RelaxationResult relaxOverlaps(const Box& walls, const SampleShape& shape,
   std::vector<Vec3> velocity(n), force(n), listOrigin;
   std::vector<IndexPair> pairs;
   auto buildList = [&] {
+    std::vector<IndexPair>().swap(pairs);  // the old list goes before the search (peak memory)
     pairs = pairsWithin(position, radius, 1.0, settings.skin);
     listOrigin = position;
     ++result.listBuilds;

@@ -15,7 +15,7 @@ constexpr std::int64_t maxParticles = 100'000'000;  // indices are 32-bit; memor
 
 const char* const generationOnly[] = {"n_particles", "radius_ratio", "compacity",         "r_min",
                                       "r_max",       "seed",         "overlap_tolerance", "shape",
-                                      "diameter",    "height",       "thickness"};
+                                      "diameter",    "height",       "thickness",         "refine"};
 
 // the size keys of each shape
 struct ShapeKeys {
@@ -37,6 +37,55 @@ std::int64_t prismSizedCount(double volume, double compacity) {
   const double paperVolume = paperBox.x * paperBox.y * paperBox.z;
   return std::max<std::int64_t>(1, std::llround(double(paperParticleCount) * volume / paperVolume *
                                                 compacity / defaultCompacity));
+}
+
+// [pack.refine]: the zone of finer spheres (setup/packing.hpp, RefinedZone), read once the
+// sample's box is known
+RefinedZone readRefinedZone(const toml::table& table, const PackSettings& s) {
+  RefinedZone z;
+  TableReader r(table, "pack.refine");
+  if (s.shape.round())
+    throw ConfigError(fmt::format(
+        "pack.refine: not with pack.shape = \"{}\"; allowed: a refined zone in a box-shaped "
+        "sample",
+        shapeName(s.shape.kind)));
+  const std::string kind = r.choice("shape", "cylinder", {"cylinder", "box"});
+  z.radius_scale = r.requiredQuantity("radius_scale", Dimension::none,
+                                      Allowed{[](double v) { return v > 0 && v <= 1; },
+                                              "a number in (0, 1]: the zone's radii / the rest's"});
+  const Vec3 box = s.box;
+  auto corners = [&](const char* key) {
+    if (!r.has(key))
+      throw ConfigError(
+          fmt::format("pack.refine.{} is missing; allowed: a corner [x, y, z] (m)", key));
+    return r.vector(key, Dimension::length, {});
+  };
+  if (kind == "box") {
+    z.kind = RefinedZone::Kind::box;
+    z.box = {corners("lo"), corners("hi")};
+    if (!(z.volumeIn({{0, 0, 0}, box}) > 0))
+      throw ConfigError(fmt::format(
+          "pack.refine.hi = [{}, {}, {}]: with lo = [{}, {}, {}] no volume inside pack.box; "
+          "allowed: lo < hi on every axis, overlapping [0, box]",
+          z.box.hi.x, z.box.hi.y, z.box.hi.z, z.box.lo.x, z.box.lo.y, z.box.lo.z));
+    r.finish();
+    return z;
+  }
+  z.kind = RefinedZone::Kind::cylinder;
+  const std::string axis = r.choice("axis", "y", {"x", "y", "z"});
+  z.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+  z.centre = r.vector("centre", Dimension::length, 0.5 * box);
+  z.radius = r.requiredQuantity("radius", Dimension::length, positive());
+  const int b = (z.axis + 1) % 3, c = (z.axis + 2) % 3;
+  for (int k : {b, c})
+    if (component(z.centre, k) - z.radius < 0 ||
+        component(z.centre, k) + z.radius > component(box, k))
+      throw ConfigError(fmt::format(
+          "pack.refine.radius = {} m: around the axis through [{}, {}, {}] it leaves pack.box; "
+          "allowed: a cylinder inside the box",
+          z.radius, z.centre.x, z.centre.y, z.centre.z));
+  r.finish();
+  return z;
 }
 
 }  // namespace
@@ -151,6 +200,8 @@ PackConfig readPackTable(const toml::table* table) {
         "pack.box = {}: smaller than a sphere (R_max = {:.4g} m); allowed: every side > 2 R_max",
         c.boxGiven ? written("box") : fmt::format("[{}, {}, {}]", s.box.x, s.box.y, s.box.z),
         rMax));
+
+  if (const toml::table* zone = r.subtable("refine")) s.refine = readRefinedZone(*zone, s);
 
   // the rest
   s.seed = static_cast<std::uint64_t>(r.positiveInteger("seed", std::int64_t(s.seed)));

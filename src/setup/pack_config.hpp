@@ -4,7 +4,9 @@
 // "disc"; a box's box = [x, y, z] side lengths; a cylinder's diameter and height (axis y); a
 // disc's diameter and thickness (axis z); n_particles (a round shape's default: the prism's
 // sphere sizes), radius_ratio, compacity, r_min, r_max (instead of radius_ratio and
-// compacity), seed, mean_links, overlap_tolerance; unknown keys, a size key of another
+// compacity), seed, mean_links, overlap_tolerance, and [pack.refine], a zone of finer spheres
+// (shape = "cylinder" with axis, centre and radius, or "box" with lo and hi; radius_scale,
+// its radii / the rest's); unknown keys, a size key of another
 // shape and values no packing satisfies are ConfigErrors naming the key, the value and what
 // is allowed.
 #include <string>

@@ -16,6 +16,8 @@ namespace {
 
 constexpr double sphereVolumeFactor = 4.0 / 3.0 * std::numbers::pi;  // V = 4/3 pi R^3
 
+void checkZone(const PackSettings& s);
+
 void check(const PackSettings& s) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("packing: " + what); };
   if (s.n_particles <= 0) fail(fmt::format("n_particles = {}: must be > 0", s.n_particles));
@@ -40,6 +42,15 @@ void check(const PackSettings& s) {
     if (!(s.compacity > 0 && s.compacity <= maxCompacity))
       fail(fmt::format("compacity = {}: must be in (0, {}]", s.compacity, maxCompacity));
   }
+  if (s.refine.given()) {
+    checkZone(s);
+    const std::int64_t inZone = refinedCount(s);
+    if (inZone < 1 || inZone >= s.n_particles)
+      fail(
+          fmt::format("the refined zone would hold {} of the {} spheres: it needs at least one, "
+                      "and one outside it",
+                      inZone, s.n_particles));
+  }
 }
 
 // positions uniform in a cylinder, each sphere inside it at its final size: the cross
@@ -63,7 +74,76 @@ void drawInCylinder(const Box& box, const SampleShape& shape, const std::vector<
   }
 }
 
+// a cylinder zone's bounding box in the sample's
+Box zoneBounds(const RefinedZone& zone, const Box& sampleBox) {
+  if (zone.kind != RefinedZone::Kind::cylinder) return sampleBox;
+  Box b = sampleBox;
+  for (int axis = 0; axis < 3; ++axis)
+    if (axis != zone.axis) {
+      component(b.lo, axis) = component(zone.centre, axis) - zone.radius;
+      component(b.hi, axis) = component(zone.centre, axis) + zone.radius;
+    }
+  return b;
+}
+
+// the box clipped to the sample's
+Box clipped(const Box& zone, const Box& sampleBox) {
+  return {{std::max(zone.lo.x, sampleBox.lo.x), std::max(zone.lo.y, sampleBox.lo.y),
+           std::max(zone.lo.z, sampleBox.lo.z)},
+          {std::min(zone.hi.x, sampleBox.hi.x), std::min(zone.hi.y, sampleBox.hi.y),
+           std::min(zone.hi.z, sampleBox.hi.z)}};
+}
+
+void checkZone(const PackSettings& s) {
+  const RefinedZone& z = s.refine;
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("packing: the refined zone " + what);
+  };
+  if (s.shape.round()) fail("needs a box-shaped sample");
+  if (!(z.radius_scale > 0 && z.radius_scale <= 1))
+    fail(fmt::format("radius_scale = {}: must be in (0, 1]", z.radius_scale));
+  const Box box = packingBox(s);
+  if (z.kind == RefinedZone::Kind::cylinder) {
+    if (z.axis < 0 || z.axis > 2) fail(fmt::format("axis {}: must be 0, 1 or 2", z.axis));
+    const int b = (z.axis + 1) % 3, c = (z.axis + 2) % 3;
+    const double cb = component(z.centre, b), cc = component(z.centre, c);
+    if (!(z.radius > 0) || cb - z.radius < 0 || cc - z.radius < 0 ||
+        cb + z.radius > component(box.hi, b) || cc + z.radius > component(box.hi, c))
+      fail(fmt::format("cylinder (radius {} m) must be inside the box", z.radius));
+  } else if (!(z.volumeIn(box) > 0)) {
+    fail("box must overlap the sample's box");
+  }
+}
+
 }  // namespace
+
+bool RefinedZone::contains(const Vec3& p) const {
+  if (kind == Kind::box)
+    return p.x >= box.lo.x && p.x <= box.hi.x && p.y >= box.lo.y && p.y <= box.hi.y &&
+           p.z >= box.lo.z && p.z <= box.hi.z;
+  if (kind != Kind::cylinder) return false;
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+  const double db = component(p, b) - component(centre, b);
+  const double dc = component(p, c) - component(centre, c);
+  return db * db + dc * dc <= radius * radius;
+}
+
+double RefinedZone::volumeIn(const Box& sampleBox) const {
+  if (kind == Kind::cylinder)
+    return std::numbers::pi * radius * radius * component(sampleBox.size(), axis);
+  if (kind != Kind::box) return 0;
+  const Vec3 e = clipped(box, sampleBox).size();
+  return e.x > 0 && e.y > 0 && e.z > 0 ? e.x * e.y * e.z : 0;
+}
+
+std::int64_t refinedCount(const PackSettings& s) {
+  if (!s.refine.given()) return 0;
+  // counts per volume in the ratio 1 : 1 / scale^3 keep the compacity the same
+  const double total = packingBox(s).volume();
+  const double zone = s.refine.volumeIn(packingBox(s));
+  const double denser = zone / std::pow(s.refine.radius_scale, 3);
+  return std::llround(double(s.n_particles) * denser / (total - zone + denser));
+}
 
 Box packingBox(const PackSettings& s) {
   if (!s.shape.round()) return {{0, 0, 0}, s.box};
@@ -92,23 +172,46 @@ Sample generatePacking(const PackSettings& settings, PackingLog* log) {
   // compacity (or the given bounds, with their compacity)
   std::vector<double> relative(n);
   double rMin = settings.r_min;
+  double cubes = 0;
   if (settings.explicitRadii()) {
     for (double& u : relative) u = random.uniform(1.0, settings.r_max / settings.r_min);
   } else {
-    double cubes = 0;
     for (double& u : relative) {
       u = random.uniform(1.0, settings.radius_ratio);
       cubes += u * u * u;
     }
-    rMin = std::cbrt(settings.compacity * volume / (sphereVolumeFactor * cubes));
   }
+  // the refined zone's spheres are the last ones, their radii scaled
+  const RefinedZone& zone = settings.refine;
+  const std::size_t outside = n - static_cast<std::size_t>(refinedCount(settings));
+  const double smallest = zone.given() ? zone.radius_scale : 1.0;  // of the rest's R_min
+  if (zone.given()) {
+    cubes = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i >= outside) relative[i] *= zone.radius_scale;
+      cubes += relative[i] * relative[i] * relative[i];
+    }
+  }
+  if (!settings.explicitRadii())
+    rMin = std::cbrt(settings.compacity * volume / (sphereVolumeFactor * cubes));
   const double rMax = rMin * *std::max_element(relative.begin(), relative.end());
-  const double tolerance = settings.overlap_tolerance * rMin;
+  const double tolerance = settings.overlap_tolerance * rMin * smallest;
   const Vec3 size = box.size();
   if (std::min({size.x, size.y, size.z}) <= 2 * (rMax + tolerance))
     throw std::invalid_argument(
         fmt::format("packing: the {} {} x {} x {} m is smaller than a sphere of radius {:.4g} m",
                     shapeName(shape.kind), size.x, size.y, size.z, rMax));
+  if (zone.given()) {
+    double zoneMax = 0;  // the zone's largest sphere
+    for (std::size_t i = outside; i < n; ++i) zoneMax = std::max(zoneMax, rMin * relative[i]);
+    const Vec3 zoneSize = clipped(zone.box, box).size();
+    if (zone.kind == RefinedZone::Kind::cylinder
+            ? !(zone.radius > zoneMax)
+            : std::min({zoneSize.x, zoneSize.y, zoneSize.z}) <= 2 * zoneMax)
+      throw std::invalid_argument(fmt::format(
+          "packing: the refined zone is thinner than its largest sphere (radius {:.4g} m)",
+          zoneMax));
+  }
   double solid = 0;
   for (double u : relative) solid += sphereVolumeFactor * std::pow(rMin * u, 3);
   const double compacity = solid / volume;
@@ -124,11 +227,22 @@ Sample generatePacking(const PackSettings& settings, PackingLog* log) {
     for (std::size_t i = 0; i < n; ++i) finalRadius[i] = rMin * relative[i];
     drawInCylinder(box, shape, finalRadius, random, position);
   } else {
+    // outside the refined zone its spheres are redrawn until outside it; inside, until in
+    // it (from its bounding box)
+    const Box zoneBox =
+        zone.kind == RefinedZone::Kind::box ? clipped(zone.box, box) : zoneBounds(zone, box);
     for (std::size_t i = 0; i < n; ++i) {
       const double r = rMin * relative[i];
-      position[i].x = random.uniform(box.lo.x + r, box.hi.x - r);
-      position[i].y = random.uniform(box.lo.y + r, box.hi.y - r);
-      position[i].z = random.uniform(box.lo.z + r, box.hi.z - r);
+      const bool inZone = i >= outside;
+      const Box& from = inZone ? zoneBox : box;
+      do {
+        position[i].x =
+            random.uniform(std::max(from.lo.x, box.lo.x + r), std::min(from.hi.x, box.hi.x - r));
+        position[i].y =
+            random.uniform(std::max(from.lo.y, box.lo.y + r), std::min(from.hi.y, box.hi.y - r));
+        position[i].z =
+            random.uniform(std::max(from.lo.z, box.lo.z + r), std::min(from.hi.z, box.hi.z - r));
+      } while (zone.given() && zone.contains(position[i]) != inZone);
     }
   }
 
@@ -150,9 +264,9 @@ Sample generatePacking(const PackSettings& settings, PackingLog* log) {
     const double scale = lastStage ? rMin : rMin * std::cbrt(stageCompacity / compacity);
     for (std::size_t i = 0; i < n; ++i) radius[i] = scale * relative[i];
     RelaxationSettings relax;
-    relax.tolerance = lastStage ? tolerance : g.stageTolerance * scale;
-    relax.skin = g.skin * scale;
-    relax.maxStep = g.maxStep * scale;
+    relax.tolerance = lastStage ? tolerance : g.stageTolerance * scale * smallest;
+    relax.skin = g.skin * scale * smallest;
+    relax.maxStep = g.maxStep * scale * smallest;
     relax.maxIterations = g.maxIterationsPerStage;
     relax.stallWindow = g.stallWindow;
     relax.stallDecrease = g.stallDecrease;
@@ -160,7 +274,7 @@ Sample generatePacking(const PackSettings& settings, PackingLog* log) {
     done.iterations += last.iterations;
     done.listBuilds += last.listBuilds;
   }
-  done.maxOverlap = last.maxOverlap / rMin;
+  done.maxOverlap = last.maxOverlap / (rMin * smallest);
   if (log) *log = done;
   if (!last.converged)
     throw std::runtime_error(fmt::format(

@@ -45,6 +45,25 @@ struct GrowthSchedule {
   double stallDecrease = 0.1;        // this fraction over this many iterations
 };
 
+// a zone of finer spheres, where the sample must resolve more than elsewhere (the path of a
+// projectile): a cylinder through the whole box along an axis, or a box. Its radii are
+// `radius_scale` times the rest's, drawn the same way, and it holds as many more spheres per
+// volume as keeps the compacity the same (1 / radius_scale^3); the overlap relaxation then
+// mixes the two at its border. Only in a box-shaped sample. docs/SAMPLE.md, "A refined zone".
+struct RefinedZone {
+  enum class Kind { none, cylinder, box };
+  Kind kind = Kind::none;
+  int axis = 1;             // cylinder: its axis (0, 1, 2)
+  Vec3 centre;              // cylinder: a point of its axis [m]
+  double radius = 0;        // cylinder: its radius [m]
+  Box box;                  // box: its corners, clipped to the sample's box [m]
+  double radius_scale = 1;  // its spheres' radii / the rest's, in (0, 1]
+  bool given() const { return kind != Kind::none; }
+  bool contains(const Vec3& p) const;
+  // its volume inside the sample's box [m^3]
+  double volumeIn(const Box& sampleBox) const;
+};
+
 struct PackSettings {
   Vec3 box = paperBox;  // side lengths [m]; the box spans [0, box]
   // a cylinder or disc: its diameter and length (kind box: `box` above); its bounding box
@@ -57,6 +76,7 @@ struct PackSettings {
   std::uint64_t seed = 1;
   double overlap_tolerance = defaultOverlapTolerance;  // relative to R_min
   GrowthSchedule growth;
+  RefinedZone refine;  // none by default
   bool explicitRadii() const { return r_min > 0; }
 };
 
@@ -69,6 +89,10 @@ struct PackingLog {
 
 // the bounding box of the shape, from the origin
 Box packingBox(const PackSettings& settings);
+
+// how many of n spheres the refined zone holds (0 without one): its share of the count at
+// the same compacity
+std::int64_t refinedCount(const PackSettings& settings);
 
 // throws std::invalid_argument on settings no packing satisfies, std::runtime_error when
 // the relaxation does not converge

@@ -4,8 +4,10 @@
 // writes, so any thread count gives the same bits). Dispatch is static: one instantiation
 // per law type, no virtual call per pair.
 #include <algorithm>
+#include <type_traits>
 
 #include "core/parallel.hpp"
+#include "laws/contact_law.hpp"
 #include "laws/pair_kinematics.hpp"
 #include "model/interactions.hpp"
 #include "model/particles.hpp"
@@ -13,11 +15,52 @@
 
 namespace demcrete {
 
+// A contact candidate apart that carries no history: what ContactLaw and pairForces give
+// it, without its velocities, spins or law. The law would advance its empty history by the
+// step's increments, find it apart, and let that history go (released as exactly +0 or -0:
+// the history before the step is the trial less the same increments, +0; BlockSums skips
+// both zeros) to leave it empty; the forces are 0 n + 0 and the torques -arm (n x 0) -+ 0,
+// whose zeros keep their signs by computing them the same way. The same bits, for a few per
+// cent of the work (tests/sim/apart_contact_test.cpp). Most candidates of a Verlet list
+// with a wide skin are such pairs.
+template <class State>
+[[gnu::always_inline]] inline bool settleApartWithoutHistory(PairList<State>& list,
+                                                             const Particles& p, std::size_t k) {
+  if constexpr (!std::is_same_v<State, TangentialState>) {
+    return false;
+  } else {
+    const TangentialState& t = list.state[k];
+    const Index i = list.a[k], j = list.b[k];
+    const Vec3 branch = p.position[j] - p.position[i];
+    const double distance = norm(branch);  // as pairKinematics has it
+    const double radiusA = p.radius[i], radiusB = p.radius[j];
+    if (!(radiusA + radiusB - distance < 0) || t.normal != Vec3{} || t.shear != Vec3{} ||
+        t.bending != Vec3{} || t.twisting != 0)
+      return false;
+    PairKinematics kin;
+    kin.normal = (1.0 / distance) * branch;
+    kin.distance = distance;
+    kin.armA = armOfA(distance, radiusA, radiusB);
+    kin.armB = distance - kin.armA;
+    const PairForces f = pairForces(kin, LawResult{});
+    InteractionResults& out = list.results;
+    out.forceOnB[k] = f.forceOnB;
+    out.torqueOnA[k] = f.torqueOnA;
+    out.torqueOnB[k] = f.torqueOnB;
+    out.normalForce[k] = 0.0;
+    out.state[k] = LawResult{}.state;
+    list.state[k] = TangentialState{};
+    return true;
+  }
+}
+
 // pair k of the list; returns what it dissipated
 template <class Law, class State>
 [[gnu::always_inline]] inline Dissipation evaluatePair(PairList<State>& list, const Law& law,
                                                        const Particles& p, double dt,
                                                        std::size_t k) {
+  if constexpr (std::is_same_v<Law, ContactLaw>)
+    if (settleApartWithoutHistory(list, p, k)) return {};
   const Index i = list.a[k], j = list.b[k];
   const PairKinematics kin =
       pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], p.position[j],

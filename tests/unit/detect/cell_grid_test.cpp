@@ -1,10 +1,12 @@
 // pairsWithin against an all-pairs search: the same pairs, in (i, j) order, for clouds of
-// several shapes and densities, polydisperse radii, and several factors and margins.
+// several shapes and densities, polydisperse radii, and several factors and margins, on any
+// thread count.
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "core/random.hpp"
 #include "detect/cell_grid.hpp"
@@ -63,6 +65,20 @@ TEST(PairsWithin, SameAsAllPairs) {
         << "n " << k.n << " factor " << k.factor << " margin " << k.margin;
     EXPECT_GT(expected.size(), 0u);
   }
+}
+
+TEST(PairsWithin, TheSamePairsOnAnyThreadCount) {
+  // enough spheres for the search to split over the threads: each thread's run of the cell
+  // order must give the pairs of an all-pairs search, in (i, j) order
+  const Cloud c = randomCloud(11, 3000, {1, 0.5, 1}, 0.01, 0.02);
+  const std::vector<IndexPair> expected = allPairsWithin(c, 1.0, 0.004);
+  ASSERT_GT(expected.size(), 1000u);
+  const int threads = omp_get_max_threads();
+  for (int t : {1, 2, 3, 4}) {
+    omp_set_num_threads(t);
+    EXPECT_EQ(pairsWithin(c.position, c.radius, 1.0, 0.004), expected) << t << " threads";
+  }
+  omp_set_num_threads(threads);
 }
 
 TEST(PairsWithin, PairsAtExactlyTheReachAreIn) {
