@@ -5,7 +5,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include <exception>
+
+#if defined(_OPENMP)
 #include <omp.h>
+#else
+inline int omp_get_max_threads() { return 1; }
+#endif
 
 #include "core/parallel.hpp"
 
@@ -84,8 +90,8 @@ std::vector<IndexPair> pairsWithin(const std::vector<Vec3>& position,
   std::vector<int> owner(n);
   const int runs = long(n) >= minParallelItems ? std::max(1, omp_get_max_threads()) : 1;
   std::vector<std::vector<Index>> found(static_cast<std::size_t>(runs));
-#pragma omp parallel for schedule(static, 1) num_threads(runs) if (runs > 1)
-  for (int run = 0; run < runs; ++run) {
+  // one run of the cell order
+  auto search = [&](int run) {
     std::vector<Index>& mine = found[static_cast<std::size_t>(run)];
     const std::size_t from = n * std::size_t(run) / std::size_t(runs);
     const std::size_t to = n * std::size_t(run + 1) / std::size_t(runs);
@@ -110,7 +116,19 @@ std::vector<IndexPair> pairsWithin(const std::vector<Vec3>& position,
       count[me.index] = Index(mine.size() - begin);
       owner[me.index] = run;
     }
+  };
+  // an exception (std::bad_alloc) may not leave a parallel region: each run keeps its own
+  std::vector<std::exception_ptr> failed(static_cast<std::size_t>(runs));
+#pragma omp parallel for schedule(static, 1) num_threads(runs) if (runs > 1)
+  for (int run = 0; run < runs; ++run) {
+    try {
+      search(run);
+    } catch (...) {
+      failed[static_cast<std::size_t>(run)] = std::current_exception();
+    }
   }
+  for (const std::exception_ptr& f : failed)
+    if (f) std::rethrow_exception(f);
   // the grid's arrays go before the pairs come (the peak memory of a large search)
   std::vector<long>().swap(cellOf);
   std::vector<Index>().swap(sorted);

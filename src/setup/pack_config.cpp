@@ -201,7 +201,19 @@ PackConfig readPackTable(const toml::table* table) {
         c.boxGiven ? written("box") : fmt::format("[{}, {}, {}]", s.box.x, s.box.y, s.box.z),
         rMax));
 
-  if (const toml::table* zone = r.subtable("refine")) s.refine = readRefinedZone(*zone, s);
+  if (const toml::table* zone = r.subtable("refine")) {
+    if (radiiGiven)
+      throw ConfigError(
+          "pack.refine: not with pack.r_min and pack.r_max; allowed: a refined zone with "
+          "compacity and radius_ratio");
+    s.refine = readRefinedZone(*zone, s);
+    const std::int64_t inZone = refinedCount(s);
+    if (inZone < 1 || inZone >= s.n_particles)
+      throw ConfigError(fmt::format(
+          "pack.refine: the zone would hold {} of the pack.n_particles = {} spheres; allowed: a "
+          "zone that holds at least one, with one outside it",
+          inZone, s.n_particles));
+  }
 
   // the rest
   s.seed = static_cast<std::uint64_t>(r.positiveInteger("seed", std::int64_t(s.seed)));

@@ -47,8 +47,8 @@ void check(const PackSettings& s) {
     const std::int64_t inZone = refinedCount(s);
     if (inZone < 1 || inZone >= s.n_particles)
       fail(
-          fmt::format("the refined zone would hold {} of the {} spheres: it needs at least one, "
-                      "and one outside it",
+          fmt::format("pack.refine would hold {} of the pack.n_particles = {} spheres; "
+                      "allowed: a zone that holds at least one, with one outside it",
                       inZone, s.n_particles));
   }
 }
@@ -97,22 +97,59 @@ Box clipped(const Box& zone, const Box& sampleBox) {
 void checkZone(const PackSettings& s) {
   const RefinedZone& z = s.refine;
   auto fail = [](const std::string& what) {
-    throw std::invalid_argument("packing: the refined zone " + what);
+    throw std::invalid_argument("packing: pack.refine: " + what);
   };
-  if (s.shape.round()) fail("needs a box-shaped sample");
+  if (s.shape.round()) fail("not in a round sample; allowed: a box-shaped sample");
+  if (s.explicitRadii()) fail("not with r_min and r_max; allowed: compacity and radius_ratio");
   if (!(z.radius_scale > 0 && z.radius_scale <= 1))
-    fail(fmt::format("radius_scale = {}: must be in (0, 1]", z.radius_scale));
+    fail(fmt::format("radius_scale = {}; allowed: a number in (0, 1]", z.radius_scale));
   const Box box = packingBox(s);
   if (z.kind == RefinedZone::Kind::cylinder) {
-    if (z.axis < 0 || z.axis > 2) fail(fmt::format("axis {}: must be 0, 1 or 2", z.axis));
+    if (z.axis < 0 || z.axis > 2) fail(fmt::format("axis {}; allowed: 0, 1 or 2", z.axis));
     const int b = (z.axis + 1) % 3, c = (z.axis + 2) % 3;
     const double cb = component(z.centre, b), cc = component(z.centre, c);
     if (!(z.radius > 0) || cb - z.radius < 0 || cc - z.radius < 0 ||
         cb + z.radius > component(box.hi, b) || cc + z.radius > component(box.hi, c))
-      fail(fmt::format("cylinder (radius {} m) must be inside the box", z.radius));
+      fail(fmt::format("radius = {} m; allowed: a cylinder inside the box", z.radius));
   } else if (!(z.volumeIn(box) > 0)) {
-    fail("box must overlap the sample's box");
+    fail("lo and hi give no volume in the box; allowed: a box overlapping it");
   }
+}
+
+// draws of one sphere's centre before the refined zone's room counts as none (a sliver);
+// a draw lands in the zone's share of the volume, so a real zone takes a few
+constexpr std::int64_t maxZoneTries = 1'000'000;
+
+// the zone has room for its largest sphere, and leaves room outside it for the rest's
+// largest: the box less that sphere's radius from each wall is not all in the zone
+void checkZoneRoom(const RefinedZone& zone, const Box& box, const std::vector<double>& relative,
+                   std::size_t outside, double rMin) {
+  double zoneMax = 0, restMax = 0;  // the largest radii in and outside the zone
+  for (std::size_t i = 0; i < relative.size(); ++i) {
+    double& largest = i < outside ? restMax : zoneMax;
+    largest = std::max(largest, rMin * relative[i]);
+  }
+  const bool cylinder = zone.kind == RefinedZone::Kind::cylinder;
+  const Vec3 zoneSize = clipped(zone.box, box).size();
+  if (cylinder ? !(zone.radius > zoneMax)
+               : std::min({zoneSize.x, zoneSize.y, zoneSize.z}) <= 2 * zoneMax)
+    throw std::invalid_argument(fmt::format(
+        "packing: pack.refine: thinner than its largest sphere (radius {:.4g} m); allowed: a "
+        "{} over {:.4g} m",
+        zoneMax, cylinder ? "radius" : "side", cylinder ? zoneMax : 2 * zoneMax));
+  const Vec3 inset{restMax, restMax, restMax};
+  const Box room{box.lo + inset, box.hi - inset};
+  // the zone is convex: the room is in it when its corners are
+  bool allInside = true;
+  for (int corner = 0; corner < 8; ++corner)
+    allInside = allInside && zone.contains({corner & 1 ? room.hi.x : room.lo.x,
+                                            corner & 2 ? room.hi.y : room.lo.y,
+                                            corner & 4 ? room.hi.z : room.lo.z});
+  if (allInside)
+    throw std::invalid_argument(fmt::format(
+        "packing: pack.refine leaves no room outside it for the rest's spheres (radius up to "
+        "{:.4g} m); allowed: a zone that leaves part of the box that far from its walls",
+        restMax));
 }
 
 }  // namespace
@@ -201,17 +238,7 @@ Sample generatePacking(const PackSettings& settings, PackingLog* log) {
     throw std::invalid_argument(
         fmt::format("packing: the {} {} x {} x {} m is smaller than a sphere of radius {:.4g} m",
                     shapeName(shape.kind), size.x, size.y, size.z, rMax));
-  if (zone.given()) {
-    double zoneMax = 0;  // the zone's largest sphere
-    for (std::size_t i = outside; i < n; ++i) zoneMax = std::max(zoneMax, rMin * relative[i]);
-    const Vec3 zoneSize = clipped(zone.box, box).size();
-    if (zone.kind == RefinedZone::Kind::cylinder
-            ? !(zone.radius > zoneMax)
-            : std::min({zoneSize.x, zoneSize.y, zoneSize.z}) <= 2 * zoneMax)
-      throw std::invalid_argument(fmt::format(
-          "packing: the refined zone is thinner than its largest sphere (radius {:.4g} m)",
-          zoneMax));
-  }
+  if (zone.given()) checkZoneRoom(zone, box, relative, outside, rMin);
   double solid = 0;
   for (double u : relative) solid += sphereVolumeFactor * std::pow(rMin * u, 3);
   const double compacity = solid / volume;
@@ -235,7 +262,13 @@ Sample generatePacking(const PackSettings& settings, PackingLog* log) {
       const double r = rMin * relative[i];
       const bool inZone = i >= outside;
       const Box& from = inZone ? zoneBox : box;
+      std::int64_t tries = 0;
       do {
+        if (++tries > maxZoneTries)
+          throw std::invalid_argument(fmt::format(
+              "packing: pack.refine: no place {} the zone for a sphere of radius {:.4g} m in {} "
+              "draws; allowed: a zone that leaves room {} it",
+              inZone ? "inside" : "outside", r, maxZoneTries, inZone ? "inside" : "outside"));
         position[i].x =
             random.uniform(std::max(from.lo.x, box.lo.x + r), std::min(from.hi.x, box.hi.x - r));
         position[i].y =

@@ -56,7 +56,7 @@ struct RefinedZone {
   int axis = 1;             // cylinder: its axis (0, 1, 2)
   Vec3 centre;              // cylinder: a point of its axis [m]
   double radius = 0;        // cylinder: its radius [m]
-  Box box;                  // box: its corners, clipped to the sample's box [m]
+  Box box;                  // box: its corners [m] (clipped to the sample's box where used)
   double radius_scale = 1;  // its spheres' radii / the rest's, in (0, 1]
   bool given() const { return kind != Kind::none; }
   bool contains(const Vec3& p) const;
@@ -74,7 +74,8 @@ struct PackSettings {
   double compacity = defaultCompacity;       // when the radii are not given
   double r_min = 0, r_max = 0;               // explicit radius bounds [m]; 0: from compacity
   std::uint64_t seed = 1;
-  double overlap_tolerance = defaultOverlapTolerance;  // relative to R_min
+  // relative to R_min (with a refined zone, its R_min: radius_scale R_min)
+  double overlap_tolerance = defaultOverlapTolerance;
   GrowthSchedule growth;
   RefinedZone refine;  // none by default
   bool explicitRadii() const { return r_min > 0; }
@@ -84,7 +85,7 @@ struct PackSettings {
 struct PackingLog {
   std::int64_t iterations = 0;  // FIRE iterations over all stages
   std::int64_t listBuilds = 0;  // Verlet-list builds
-  double maxOverlap = 0;        // largest overlap at the end / R_min
+  double maxOverlap = 0;        // largest overlap at the end / R_min (the smallest spheres')
 };
 
 // the bounding box of the shape, from the origin

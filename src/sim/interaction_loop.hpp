@@ -17,12 +17,12 @@ namespace demcrete {
 
 // A contact candidate apart that carries no history: what ContactLaw and pairForces give
 // it, without its velocities, spins or law. The law would advance its empty history by the
-// step's increments, find it apart, and let that history go (released as exactly +0 or -0:
-// the history before the step is the trial less the same increments, +0; BlockSums skips
-// both zeros) to leave it empty; the forces are 0 n + 0 and the torques -arm (n x 0) -+ 0,
-// whose zeros keep their signs by computing them the same way. The same bits, for a few per
-// cent of the work (tests/sim/apart_contact_test.cpp). Most candidates of a Verlet list
-// with a wide skin are such pairs.
+// step's increments dF = -K dU (the trial), find it apart, and let that history go: the
+// history before the step, the trial less dF, is +0, so the energy let go is +0 or -0, and
+// BlockSums skips both; the history is left empty. The forces are 0 n + 0 and the torques
+// -arm (n x 0) -+ 0, whose zeros keep their signs by computing them the same way. The same
+// bits, for a few per cent of the work (tests/sim/apart_contact_test.cpp). Most candidates
+// of a Verlet list with a wide skin are such pairs.
 template <class State>
 [[gnu::always_inline]] inline bool settleApartWithoutHistory(PairList<State>& list,
                                                              const Particles& p, std::size_t k) {

@@ -1,7 +1,8 @@
 // The contact loop's shortcut for candidates apart with no history
 // (sim/interaction_loop.hpp, settleApartWithoutHistory) against the whole law: on pairs in
 // every direction (so that the zeros of the forces and torques take both signs), apart,
-// touching, just at contact and carrying a history, evaluatePair must give the bits of
+// touching, exactly at contact, with a history or one of -0 only, the shortcut must take
+// exactly the pairs apart with no history, and evaluatePair must give the bits of
 // pairKinematics, ContactLaw and pairForces, signed zeros included, the same state after, and
 // a dissipation BlockSums cannot tell apart.
 #include <bit>
@@ -62,10 +63,32 @@ TEST(ApartContact, TheShortcutGivesTheLawsBits) {
     }
     list.state.push_back(t);
   }
-  list.results.resize(pairs);
+  // pairs exactly at contact (overlap 0, touching for the law): a at the origin, b at
+  // 0.75 = 0.5 + 0.25 along an axis; and apart pairs whose history holds only -0
+  auto add = [&](Vec3 a, Vec3 b, double ra, double rb, TangentialState t) {
+    for (const auto& [position, radius] : {std::pair{a, ra}, std::pair{b, rb}}) {
+      p.position.push_back(position);
+      p.radius.push_back(radius);
+      p.velocity.push_back({1, -2, 3});
+      p.spin.push_back({-40, 50, 60});
+    }
+    list.a.push_back(Index(p.radius.size() - 2));
+    list.b.push_back(Index(p.radius.size() - 1));
+    list.state.push_back(t);
+  };
+  TangentialState negativeZeros;
+  negativeZeros.shear = {-0.0, -0.0, -0.0};
+  negativeZeros.normal = {-0.0, 0.0, -0.0};
+  negativeZeros.twisting = -0.0;
+  for (const Vec3 axis : {Vec3{1, 0, 0}, Vec3{0, -1, 0}, Vec3{0, 0, 1}}) {
+    add({0, 0, 0}, 0.75 * axis, 0.5, 0.25, {});
+    add({0, 0, 0}, 0.8 * axis, 0.5, 0.25, negativeZeros);
+  }
+  const std::size_t all = list.a.size();
+  list.results.resize(all);
   const std::vector<TangentialState> before = list.state;
 
-  for (std::size_t k = 0; k < pairs; ++k) {
+  for (std::size_t k = 0; k < all; ++k) {
     const Index i = list.a[k], j = list.b[k];
     const PairKinematics kin =
         pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], p.position[j],
@@ -73,9 +96,20 @@ TEST(ApartContact, TheShortcutGivesTheLawsBits) {
     TangentialState wantState = before[k];
     const LawResult want = law(kin, wantState);
     const PairForces wantForces = pairForces(kin, want);
-    const bool empty = before[k].normal == Vec3{} && before[k].shear == Vec3{};
     apart += kin.radiusA + kin.radiusB - kin.distance < 0;
-    shortcut += empty && kin.radiusA + kin.radiusB - kin.distance < 0;
+    // the shortcut's own answer on a copy: it must take exactly the apart pairs without a
+    // history, and evaluatePair must then give what the whole law gives
+    Contacts one;
+    one.a = {i};
+    one.b = {j};
+    one.state = {before[k]};
+    one.results.resize(1);
+    const bool took = settleApartWithoutHistory(one, p, 0);
+    const bool empty = before[k].normal == Vec3{} && before[k].shear == Vec3{} &&
+                       before[k].bending == Vec3{} && before[k].twisting == 0;
+    EXPECT_EQ(took, empty && kin.radiusA + kin.radiusB - kin.distance < 0) << k;
+    shortcut += took;
+    if (k >= pairs) EXPECT_EQ(took, k % 2 == 1) << "exact contact or -0 history, pair " << k;
 
     const Dissipation got = evaluatePair(list, law, p, dt, k);
     expectSameBits(list.results.forceOnB[k], wantForces.forceOnB, "force on b", k);
@@ -101,7 +135,7 @@ TEST(ApartContact, TheShortcutGivesTheLawsBits) {
   // every case was there: apart without history (the shortcut), apart with one, touching
   EXPECT_GT(shortcut, pairs / 2);
   EXPECT_GT(apart, shortcut);
-  EXPECT_LT(apart, pairs);
+  EXPECT_LT(apart, all);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -138,16 +139,57 @@ TEST(RefinedZone, SameSeedSameBitsAndABoxZone) {
   EXPECT_NE(s.position, slabSample().position);
 }
 
+// the message of generatePacking's refusal, or "" when it packs
+std::string refusal(const PackSettings& s) {
+  try {
+    generatePacking(s);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectRefused(const PackSettings& s, const std::vector<std::string>& parts) {
+  const std::string message = refusal(s);
+  ASSERT_FALSE(message.empty());
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  for (const std::string& part : parts)
+    EXPECT_NE(message.find(part), std::string::npos) << message << "\nmissing: " << part;
+}
+
 TEST(RefinedZone, BadZonesAreRefused) {
   PackSettings thin = slab();
   thin.refine.radius = 0.001;  // thinner than its spheres
-  EXPECT_THROW(generatePacking(thin), std::invalid_argument);
+  expectRefused(thin, {"pack.refine", "thinner than its largest sphere", "allowed: a radius"});
   PackSettings empty = slab();
   empty.n_particles = 1;
-  EXPECT_THROW(generatePacking(empty), std::invalid_argument);
+  expectRefused(empty, {"pack.refine", "pack.n_particles = 1", "allowed"});
   PackSettings scale = slab();
   scale.refine.radius_scale = 0;
-  EXPECT_THROW(generatePacking(scale), std::invalid_argument);
+  expectRefused(scale, {"pack.refine", "radius_scale = 0", "(0, 1]"});
+  PackSettings radii = slab();
+  radii.r_min = 1e-3;
+  radii.r_max = 2e-3;
+  expectRefused(radii, {"pack.refine", "r_min and r_max"});
+  // no place outside the zone for the rest's largest spheres: refused, not drawn forever.
+  // A layer from y = 1 mm up holds 1,490 of the 1,500; the other ten (R_min about 2.4 mm)
+  // would need their centres below 1 mm, at least their radius from the wall.
+  PackSettings layer = slab();
+  layer.refine = {};
+  layer.refine.kind = RefinedZone::Kind::box;
+  layer.refine.box = {{-1, 0.001, -1}, {1, 1, 1}};
+  layer.refine.radius_scale = 0.5;
+  expectRefused(layer, {"pack.refine leaves no room outside it", "allowed"});
+  // a cylinder whose corners of the room (the box less R_max) lie all inside it
+  PackSettings post;
+  post.n_particles = 200;
+  post.box = {0.02, 0.2, 0.02};
+  post.compacity = 0.6;
+  post.refine.kind = RefinedZone::Kind::cylinder;
+  post.refine.centre = {0.01, 0.1, 0.01};
+  post.refine.radius = 0.01;
+  post.refine.radius_scale = 0.5;
+  expectRefused(post, {"pack.refine leaves no room outside it"});
 }
 
 void expectError(const std::string& refine, const std::vector<std::string>& parts,
@@ -188,6 +230,11 @@ TEST(RefinedZone, ReadFromPackRefine) {
   expectError("radius = 0.012\nradius_scale = 0.5\nwidth = 3\n", {"pack.refine", "width"});
   expectError("radius = 0.012\nradius_scale = 0.5\n", {"pack.refine", "cylinder", "box-shaped"},
               "shape = \"cylinder\"\n");
+  expectError("radius = 0.012\nradius_scale = 0.5\n", {"pack.refine", "r_min and pack.r_max"},
+              "box = [0.06, 0.02, 0.06]\nn_particles = 500\nr_min = 0.001\nr_max = 0.002\n");
+  expectError("shape = \"box\"\nlo = [-1, -1, -1]\nhi = [1, 1, 1]\nradius_scale = 0.5\n",
+              {"pack.refine", "1500 of the pack.n_particles = 1500", "one outside it"},
+              "box = [0.06, 0.02, 0.06]\nn_particles = 1500\n");
 }
 
 }  // namespace
