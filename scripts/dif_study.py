@@ -2,8 +2,10 @@
 """The dynamic increase factor (DIF) from inertia alone (docs/DYNAMIC.md), from a campaign
 of uniaxial compression and tension tests at several strain rates
 (examples/impact/dif_campaign.toml): each test's strength over the slowest test's of the
-same kind, against the DIF curves of fib Model Code 2010 (section 5.1.11) and CEB-FIP MC90
-(compression; MC90 tension as CEB 1988 gives it). Writes DIR/dif.json and DIR/plots/dif.png
+same kind and material, against the DIF curves of fib Model Code 2010 (section 5.1.11) and
+CEB-FIP MC90 (compression; MC90 tension as CEB 1988 gives it). Tests whose material has the
+tensile rate law (tensile_rate_law = "mc2010") form series of their own, "compression_rate_law"
+and "tension_rate_law", beside inertia alone's "compression" and "tension". Writes DIR/dif.json and DIR/plots/dif.png
 and prints the table. The codes' curves are divided by their value at the slowest test's
 rate, as the tests are; MC90's depend on the concrete's strength, FC (48 MPa, Hanchak's).
 Usage: /usr/bin/python3 scripts/dif_study.py DIR [FC_MPA]  (DIR: a `demcrete campaign` folder)"""
@@ -45,21 +47,27 @@ def mc90_tension(rate, fc):
     return np.where(r * 3e-6 <= 30.0, r ** (1.016 * delta), 10 ** (7.11 * delta - 2.33) * r ** (1 / 3))
 
 
+SERIES = ("compression", "tension", "compression_rate_law", "tension_rate_law")
+
+
 def tests_of(root):
-    """{kind: [(rate, strength, name, peak_found)]} of the finished uniaxial tests, by rate"""
+    """{series: [(rate, strength, name, peak_found)]} of the finished uniaxial tests, by rate"""
     campaign = json.load(open(os.path.join(root, "campaign.json")))
-    out = {"compression": [], "tension": []}
+    out = {k: [] for k in SERIES}
     for t in campaign["tests"]:
         folder = os.path.join(root, t["folder"])
         if t["status"] != 0 or not os.path.exists(os.path.join(folder, "summary.json")):
             continue
         s = json.load(open(os.path.join(folder, "summary.json")))
         with open(os.path.join(folder, "config.resolved.toml"), "rb") as f:
-            protocol = tomllib.load(f)["protocol"]
+            config = tomllib.load(f)
+        protocol = config["protocol"]
         kind = {"uniaxial-compression": "compression", "uniaxial-tension": "tension"}.get(s["protocol"])
         key = "sigma_c" if kind == "compression" else "sigma_t"
         rate = protocol.get("strain_rate")  # the preset's (a loading path has none: left out)
         if kind and s.get(key) and rate is not None:
+            if config.get("material", {}).get("tensile_rate_law", "none") != "none":
+                kind += "_rate_law"
             out[kind].append((abs(float(rate)), s[key], t["name"], bool(s.get("peak_found", True))))
     return {k: sorted(v) for k, v in out.items()}
 
@@ -71,7 +79,7 @@ def analyse(root):
         if not rows:
             continue
         base = rows[0][1]
-        code = mc2010_compression if kind == "compression" else mc2010_tension
+        code = mc2010_compression if kind.startswith("compression") else mc2010_tension
         result[kind] = {"reference_rate": rows[0][0], "reference_strength": base, "tests": [
             {"name": n, "strain_rate": r, "strength": s, "dif": s / base, "peak_found": found,
              "mc2010": float(code(r)) / float(code(rows[0][0]))} for r, s, n, found in rows]}
@@ -89,15 +97,17 @@ def draw(ax, result, kind, fc):
                  f"CEB MC90 (f_c {fc / 1e6:.0f} MPa)", "k--")]
     for code, label, style in codes:
         ax.plot(rates, code(rates) / code([base])[0], style, lw=1, label=f"{label}, over {base:g} 1/s")
-    if kind in result:
-        t = result[kind]["tests"]
-        ax.plot([x["strain_rate"] for x in t], [x["dif"] for x in t], "-", color="tab:red")
-        for found, style, label in ((True, "o", "demcrete, inertia alone"),
-                                    (False, "o", "demcrete, no peak (the run's stop)")):
+    for series, colour, what in ((kind, "tab:red", "inertia alone"),
+                                 (kind + "_rate_law", "tab:blue", "with the MC2010 rate law")):
+        if series not in result:
+            continue
+        t = result[series]["tests"]
+        ax.plot([x["strain_rate"] for x in t], [x["dif"] for x in t], "-", color=colour)
+        for found, label in ((True, f"demcrete, {what}"), (False, f"demcrete, {what}, no peak")):
             pts = [x for x in t if x["peak_found"] == found]
             if pts:
-                ax.plot([x["strain_rate"] for x in pts], [x["dif"] for x in pts], style,
-                        color="tab:red", mfc="tab:red" if found else "white", label=label)
+                ax.plot([x["strain_rate"] for x in pts], [x["dif"] for x in pts], "o",
+                        color=colour, mfc=colour if found else "white", label=label)
     ax.set_xscale("log")
     ax.set_xlabel("strain rate [1/s]")
     ax.set_ylabel(f"DIF in {kind} [-]")

@@ -14,6 +14,7 @@ demcrete_test(law_tests law
   laws/shear_and_moment_test.cpp
   laws/objectivity_test.cpp
   laws/law_energy_test.cpp
+  laws/tensile_rate_test.cpp
 )
 demcrete_test(sim_tests unit
   sim/simulation_test.cpp

@@ -116,6 +116,11 @@ key or value raises ConfigError with the command line's message.)");
           "compaction_unloading",
           [](const PyMaterial& p) { return std::string(name(p.material.compaction_unloading)); })
       .def_property_readonly(
+          "tensile_rate_law",
+          [](const PyMaterial& p) { return std::string(name(p.material.tensile_rate_law)); })
+      .def_property_readonly("tensile_rate_reference",
+                             [](const PyMaterial& p) { return p.material.tensile_rate_reference; })
+      .def_property_readonly(
           "interaction_range_given", &PyMaterial::interactionRangeGiven,
           "whether the config gave gamma (else a Simulation solves it for its mean link count)")
       .def(

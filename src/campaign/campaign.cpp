@@ -131,14 +131,31 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
   const toml::table* simulation = top.subtable("simulation");
   const toml::table* output = top.subtable("output");
   const toml::table* specimen = top.subtable("specimen");
-  const toml::array* tests = top.array("test");
+  // the [[test]] tables of another campaign file first (tests_from), then this file's
+  toml::array testTables;
+  if (top.has("tests_from")) {
+    const fs::path from = configDir / top.text("tests_from", "");
+    if (!fs::exists(from))
+      throw ConfigError(fmt::format("tests_from = \"{}\": no such file; allowed: a campaign file",
+                                    from.string()));
+    const toml::table other = parseConfigFile(from.string());
+    const toml::array* borrowed = other["test"].as_array();
+    if (!borrowed || borrowed->empty())
+      throw ConfigError(fmt::format(
+          "tests_from = \"{}\": no [[test]] tables in it; allowed: a campaign file with some",
+          from.string()));
+    testTables = *borrowed;
+  }
+  if (const toml::array* own = top.array("test"))
+    for (const toml::node& t : *own) testTables.push_back(t);
+  const toml::array* tests = &testTables;
   LauncherSettings launcher = readLauncherTable(top.subtable("launcher"), options.launcher);
   launcher.slurm.jobName = "demcrete-campaign";
   top.finish();
-  if (!tests || tests->empty())
+  if (tests->empty())
     throw ConfigError(
         "test is missing; allowed: one or more [[test]] tables, each with name and "
-        "[test.protocol]");
+        "[test.protocol], or tests_from");
 
   // Slurm there and taking these settings before anything is written or submitted
   checkLauncher(launcher);

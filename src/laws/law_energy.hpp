@@ -42,12 +42,12 @@ inline double envelopeWork(const CompactionEnvelope& e, double eps) {
   return 0.5 * e.epsMax * e.epsMax + e.epsMax * x + exponential + 0.5 * e.zeta3 * x * x;
 }
 
-// the tension curve of a link of stiffness kn and surface area: its peak and rupture
-// openings [m]
+// the tension curve of a link of stiffness kn and surface area, with the history s (a rate
+// law's peak: LinkNormal::peakOpening): its peak and rupture openings [m]
 struct TensionCurve {
   double uPeak, uRupture;
-  TensionCurve(const LinkNormal& law, double kn, double area)
-      : uPeak(law.tensileStrength * area / kn), uRupture(uPeak * (1.0 + law.softening)) {}
+  TensionCurve(const LinkNormal& law, double kn, double area, const LinkNormalState& s)
+      : uPeak(law.peakOpening(kn, area, s)), uRupture(uPeak * (1.0 + law.softening)) {}
   // the curve's area from 0 to u (<= uRupture) [J]
   double work(double kn, double u) const {
     if (u <= uPeak) return 0.5 * kn * u * u;
@@ -88,7 +88,7 @@ inline double linkNormalStored(const LinkNormal& law, const PairConstants& c,
     }
     return 0.5 * fn * fn / (c.kn * s.unloadRatio);
   }
-  const TensionCurve t(law, c.kn, c.area);
+  const TensionCurve t(law, c.kn, c.area, s);
   if (s.maxOpening <= t.uPeak) return 0.5 * fn * fn / c.kn;
   // on the secant back to D_ref; at u_rupture itself it holds nothing
   const double secant = t.softenedForce(law, c.kn, s.maxOpening) / s.maxOpening;
@@ -109,7 +109,7 @@ inline double compactionDissipated(const LinkNormal& law, const PairConstants& c
 // what the link's softening has dissipated so far, short of a rupture [J]
 inline double softeningDissipated(const LinkNormal& law, const PairConstants& c,
                                   const LinkNormalState& s) {
-  const TensionCurve t(law, c.kn, c.area);
+  const TensionCurve t(law, c.kn, c.area, s);
   if (s.maxOpening <= t.uPeak) return 0.0;
   const double f = t.softenedForce(law, c.kn, s.maxOpening);
   return t.work(c.kn, s.maxOpening) - 0.5 * f * s.maxOpening;

@@ -39,11 +39,11 @@ struct LinkLaw {
     advanceTangential(k, c, s.tangential);
     if (s.broken) return brokenResult(k, c, s, false);
 
-    const LinkNormal::Result fn = normalLaw(k.distance, c.kn, c.area, s.normal);
+    const LinkNormal::Result fn = normalLaw(k.distance, c.kn, c.area, s.normal, k.openingSpeed);
     // a rupture releases the rest of the fracture energy (laws/law_energy.hpp)
     if (fn.ruptured)
       return brokenResult(k, c, s, true,
-                          TensionCurve(normalLaw, c.kn, c.area).fracture(c.kn) -
+                          TensionCurve(normalLaw, c.kn, c.area, s.normal).fracture(c.kn) -
                               softeningDissipated(normalLaw, c, s.normal));
     Dissipation d;
     const Vec3 trialShear = s.tangential.shear;
@@ -71,7 +71,7 @@ struct LinkLaw {
   InteractionState intactState(double fn, double distance, const PairConstants& c,
                                const LinkNormalState& s) const {
     if (fn < 0) {
-      const double uPeak = normalLaw.tensileStrength * c.area / c.kn;
+      const double uPeak = normalLaw.peakOpening(c.kn, c.area, s);
       return s.maxOpening > uPeak ? InteractionState::softening : InteractionState::tension;
     }
     return distance < normalLaw.linearEnd(s) ? InteractionState::compressionHardening

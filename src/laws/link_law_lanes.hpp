@@ -2,11 +2,11 @@
 // The link law (laws/link_law.hpp) on W links at once, for any lane width W (the
 // Lanes<W> of core/lanes.hpp), for the common case: the
 // link is intact, it has a frame from the previous step, unloading is `plastic`, and it
-// neither ruptures nor breaks in shear during the step. Every expression repeats its scalar
-// counterpart in pairKinematics, pairConstants, advanceTangential, LinkNormal, capShear,
-// capMoment and pairForces operation for operation, so each lane has the scalar law's bits
-// (tests/sim/link_loop_test.cpp compares them). A link on the compaction envelope runs the
-// scalar LinkNormal in its lane (one exp). A lane that leaves the common case (broken,
+// neither ruptures nor breaks in shear during the step (nor, under a rate law, opens). Every
+// expression repeats its scalar counterpart in pairKinematics, pairConstants, advanceTangential,
+// LinkNormal, capShear, capMoment and pairForces operation for operation, so each lane has the
+// scalar law's bits (tests/sim/link_loop_test.cpp compares them). A link on the compaction envelope
+// runs the scalar LinkNormal in its lane (one exp). A lane that leaves the common case (broken,
 // first step, rupture or shear break) is left to the scalar law by the caller. Compiled per
 // instruction set, like core/lanes.hpp.
 #include <numbers>
@@ -123,6 +123,8 @@ template <class V>
   const V uPeak = normal.tensileStrength * area / kn;
   const V uRupture = uPeak * (1.0 + normal.softening);
   MaskOf<V> broke = valid & opening & greaterThan(u, uRupture);
+  // under a rate law, a link in tension is the scalar law's (its strength, a power of its rate)
+  if (normal.rate.on) broke = broke | (valid & opening);
   const MaskOf<V> opened = opening & greaterThan(u, s.maxOpening);
   const V maxOpening = select(opened, u, s.maxOpening);
   const MaskOf<V> beforePeak = lessEqual(maxOpening, uPeak);
@@ -140,7 +142,7 @@ template <class V>
   if (out.enveloped) {
     for (unsigned bits = bitsOf(valid & onEnvelope); bits != 0; bits &= bits - 1) {
       const int l = __builtin_ctz(bits);
-      LinkNormalState one{s.dEq[l], s.dMin[l], s.dRef[l], s.unloadRatio[l], s.maxOpening[l]};
+      LinkNormalState one{s.dEq[l], s.dMin[l], s.dRef[l], s.unloadRatio[l], s.maxOpening[l], 0.0};
       fn[l] = normal(d[l], kn[l], area[l], one).force;
       s.dRef[l] = one.dRef;
       s.unloadRatio[l] = one.unloadRatio;

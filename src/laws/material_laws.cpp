@@ -24,6 +24,7 @@ LinkLaw linkLawOf(const Material& m) {
   law.normalLaw.tensileStrength = m.tensile_strength;
   law.normalLaw.softening = m.softening;
   law.normalLaw.unloading = m.compaction_unloading;
+  law.normalLaw.rate = {m.tensile_rate_law == TensileRateLaw::mc2010, m.tensile_rate_reference};
   law.cohesion = m.cohesion;
   law.tanPhi = tanDegrees(m.friction_angle_link);
   law.lambda = m.lambda;

@@ -12,9 +12,10 @@ struct PairKinematics {
   double distance = 0;              // D_ab [m]
   double radiusA = 0, radiusB = 0;  // [m]
   double armA = 0, armB = 0;        // centre-to-contact-point distances along n [m]
-  Vec3 shearIncrement;     // tangential displacement of b relative to a at the contact point [m]
-  Vec3 rotationIncrement;  // rotation of b relative to a over the step [rad]
-  double twistAngle = 0;   // common spin of the pair about n over the step [rad]
+  Vec3 shearIncrement;      // tangential displacement of b relative to a at the contact point [m]
+  Vec3 rotationIncrement;   // rotation of b relative to a over the step [rad]
+  double twistAngle = 0;    // common spin of the pair about n over the step [rad]
+  double openingSpeed = 0;  // d D_ab / dt over the step, from the velocities [m/s]
 };
 
 // Contact point [choice, SPEC section 3]: midway on the overlap when the spheres touch,
@@ -41,6 +42,7 @@ inline PairKinematics pairKinematics(const Vec3& posA, const Vec3& velA, const V
   // (vB + wB x (-armB n)) - (vA + wA x (armA n)) = vB - vA - (armA wA + armB wB) x n
   const Vec3 relative = velB - velA - cross(k.armA * spinA + k.armB * spinB, k.normal);
   k.shearIncrement = tangentialPart(relative, k.normal) * dt;
+  k.openingSpeed = dot(relative, k.normal);
   k.rotationIncrement = (spinB - spinA) * dt;
   k.twistAngle = 0.5 * dot(spinA + spinB, k.normal) * dt;
   return k;

@@ -1,9 +1,9 @@
 #pragma once
 // LinkStates: the LinkState of every link, stored in blocks of linkBlockSize links where
-// each of the 15 words of a state (LinkWord) is a run of linkBlockSize doubles, one per
+// each of the 16 words of a state (LinkWord) is a run of linkBlockSize doubles, one per
 // link (an array of structures of arrays), and `broken` is one bit per link. A SIMD
 // kernel then loads a word of 4 or 8 consecutive links with one aligned instruction and no
-// transpose, and a link costs 120 bytes and one bit instead of sizeof(LinkState) = 128.
+// transpose, and a link costs 128 bytes and one bit instead of sizeof(LinkState) = 136.
 // The layout is lossless: get(k) returns the bits set(k) stored. Data only.
 #include <algorithm>
 #include <cstddef>
@@ -23,6 +23,7 @@ enum LinkWord : int {
   wordDRef,
   wordUnloadRatio,
   wordMaxOpening,
+  wordPeakOpening,
   wordShearX,
   wordShearY,
   wordShearZ,
@@ -64,7 +65,8 @@ class LinkStates {
     const std::size_t l = k % linkBlockSize;
     auto w = [&](LinkWord i) { return b.word[i][l]; };
     LinkState s;
-    s.normal = {w(wordDEq), w(wordDMin), w(wordDRef), w(wordUnloadRatio), w(wordMaxOpening)};
+    s.normal = {w(wordDEq),         w(wordDMin),       w(wordDRef),
+                w(wordUnloadRatio), w(wordMaxOpening), w(wordPeakOpening)};
     s.tangential.shear = {w(wordShearX), w(wordShearY), w(wordShearZ)};
     s.tangential.bending = {w(wordBendingX), w(wordBendingY), w(wordBendingZ)};
     s.tangential.twisting = w(wordTwisting);
@@ -82,6 +84,7 @@ class LinkStates {
     w(wordDRef, s.normal.dRef);
     w(wordUnloadRatio, s.normal.unloadRatio);
     w(wordMaxOpening, s.normal.maxOpening);
+    w(wordPeakOpening, s.normal.peakOpening);
     w(wordShearX, s.tangential.shear.x);
     w(wordShearY, s.tangential.shear.y);
     w(wordShearZ, s.tangential.shear.z);

@@ -9,6 +9,9 @@ namespace demcrete {
 
 enum class LinkShearFailure { slide, breakLink };  // config: "slide" | "break"
 enum class CompactionUnloading { plastic, elastic };
+// the rate law of a link's tensile strength (laws/tensile_rate.hpp): none (the paper's law)
+// or fib MC2010's tension DIF
+enum class TensileRateLaw { none, mc2010 };
 
 struct Material {
   double young = 25e9;                              // E [Pa]
@@ -30,6 +33,8 @@ struct Material {
   double platen_friction = 0.1;     // mu_platen [-] (choice)
   LinkShearFailure link_shear_failure = LinkShearFailure::slide;
   CompactionUnloading compaction_unloading = CompactionUnloading::plastic;
+  TensileRateLaw tensile_rate_law = TensileRateLaw::none;
+  double tensile_rate_reference = 1e-6;  // the rate law's r_ref: T's own, MC2010's static [1/s]
 
   // cohesive links; false: a granular material, the contact law alone (docs/CONFIG.md)
   bool links = true;
@@ -37,6 +42,9 @@ struct Material {
 
 constexpr std::string_view name(LinkShearFailure f) {
   return f == LinkShearFailure::slide ? "slide" : "break";
+}
+constexpr std::string_view name(TensileRateLaw r) {
+  return r == TensileRateLaw::none ? "none" : "mc2010";
 }
 constexpr std::string_view name(CompactionUnloading c) {
   return c == CompactionUnloading::plastic ? "plastic" : "elastic";

@@ -19,11 +19,13 @@ struct PairSpec {
 // one segment of the path: totals over the segment, applied in equal increments
 struct PathSegment {
   std::int64_t steps = 1;
-  double normal = 0;  // change of centre distance [m], positive = apart
-  double shear = 0;   // tangential displacement of sphere 2 along t [m]
-  double roll = 0;    // relative bending rotation about b [rad]
-  double twist = 0;   // relative twisting rotation about n [rad]
-  Vec3 rotate;        // rigid rotation of the whole pair (axis * angle) [rad]
+  double normal = 0;    // change of centre distance [m], positive = apart
+  double shear = 0;     // tangential displacement of sphere 2 along t [m]
+  double roll = 0;      // relative bending rotation about b [rad]
+  double twist = 0;     // relative twisting rotation about n [rad]
+  Vec3 rotate;          // rigid rotation of the whole pair (axis * angle) [rad]
+  double duration = 0;  // the segment's time (0: none, the motion takes no time): the
+                        // opening speed normal / duration a rate law reads [s]
 };
 
 struct PairSample {

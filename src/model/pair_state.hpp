@@ -11,6 +11,8 @@ struct LinkNormalState {
   double dRef = 0;         // D_ref: zero-force distance of the unloading line [m]
   double unloadRatio = 1;  // K_u / Kn [-]
   double maxOpening = 0;   // largest D - D_ref reached in tension [m]
+  double peakOpening = 0;  // under a rate law, the opening of the tension peak, fixed when
+                           // the link passed it (0: not yet, or no rate law) [m]
   // dRef and unloadRatio are functions of dMin, cached so that an unloaded link costs
   // no exp per step.
 };

@@ -34,8 +34,8 @@ namespace demcrete {
 // any moving target); 5: the energy balance's ledger (section "energy"); 6: free bodies (a
 // body's angular momentum, detection's body poses at the body contacts' own build, the
 // impact's stop-test memory: the stage's time, slowness and exit, the run's penetration and
-// exit time)
-inline constexpr std::uint32_t checkpointVersion = 6;
+// exit time); 7: a link's peak opening under a rate law (laws/tensile_rate.hpp)
+inline constexpr std::uint32_t checkpointVersion = 7;
 inline constexpr std::string_view checkpointMagic = "DMCRTCKP";
 
 // what a checkpoint belongs to: 64-bit FNV-1a hashes

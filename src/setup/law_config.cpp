@@ -44,6 +44,7 @@ LawConfig readLawConfig(const std::string& file) {
     s.roll = r.quantity("roll", Dimension::rotation, 0.0, anyFinite());
     s.twist = r.quantity("twist", Dimension::rotation, 0.0, anyFinite());
     s.rotate = r.vector("rotate", Dimension::rotation, {});
+    s.duration = r.quantity("duration", Dimension::time, 0.0, nonNegative());
     r.finish();
     c.path.push_back(s);
   }

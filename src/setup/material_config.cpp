@@ -12,7 +12,7 @@ namespace demcrete {
 namespace {
 
 // the keys that only links read (SPEC 4.1, 4.3's link cap, section 3's gamma)
-constexpr std::array<std::string_view, 12> linkKeys = {"eps_max",
+constexpr std::array<std::string_view, 14> linkKeys = {"eps_max",
                                                        "tensile_strength",
                                                        "cohesion",
                                                        "softening",
@@ -23,7 +23,9 @@ constexpr std::array<std::string_view, 12> linkKeys = {"eps_max",
                                                        "lambda",
                                                        "interaction_range",
                                                        "link_shear_failure",
-                                                       "compaction_unloading"};
+                                                       "compaction_unloading",
+                                                       "tensile_rate_law",
+                                                       "tensile_rate_reference"};
 
 // a granular material has no links: a link key would be a value that changes nothing
 void refuseLinkKeys(const toml::table& table) {
@@ -84,6 +86,12 @@ Material readMaterial(const toml::table* table) {
                {"plastic", "elastic"}) == "plastic"
           ? CompactionUnloading::plastic
           : CompactionUnloading::elastic;
+  m.tensile_rate_law = r.choice("tensile_rate_law", std::string(name(m.tensile_rate_law)),
+                                {"none", "mc2010"}) == "none"
+                           ? TensileRateLaw::none
+                           : TensileRateLaw::mc2010;
+  m.tensile_rate_reference =
+      r.quantity("tensile_rate_reference", Dimension::rate, m.tensile_rate_reference, positive());
   r.finish();
   return m;
 }
@@ -131,8 +139,9 @@ toml::table materialTable(const Material& m) {
         {"damping", m.damping},
         {"platen_friction", m.platen_friction},
     };
-  // with links, `links = true` is left out: the tables of today, bit for bit
-  return toml::table{
+  // with links, `links = true` is left out, and so is the rate law when there is none: the
+  // tables of today, bit for bit
+  toml::table t{
       {"young", m.young},
       {"alpha", m.alpha},
       {"beta", m.beta},
@@ -155,6 +164,11 @@ toml::table materialTable(const Material& m) {
       {"link_shear_failure", std::string(name(m.link_shear_failure))},
       {"compaction_unloading", std::string(name(m.compaction_unloading))},
   };
+  if (m.tensile_rate_law != TensileRateLaw::none) {
+    t.insert("tensile_rate_law", std::string(name(m.tensile_rate_law)));
+    t.insert("tensile_rate_reference", m.tensile_rate_reference);
+  }
+  return t;
 }
 
 }  // namespace demcrete

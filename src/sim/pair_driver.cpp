@@ -38,7 +38,7 @@ std::vector<PairSample> drivePair(const Material& material, const PairSpec& pair
                    dot(r.moment, b), n, r.shearForce});
   };
   auto kinematics = [&](const Vec3& shearIncrement, const Vec3& rotationIncrement,
-                        double twistAngle) {
+                        double twistAngle, double openingSpeed = 0) {
     PairKinematics k;
     k.normal = n;
     k.distance = distance;
@@ -49,6 +49,7 @@ std::vector<PairSample> drivePair(const Material& material, const PairSpec& pair
     k.shearIncrement = shearIncrement;
     k.rotationIncrement = rotationIncrement;
     k.twistAngle = twistAngle;
+    k.openingSpeed = openingSpeed;
     return k;
   };
   auto evaluate = [&](const PairKinematics& k) {
@@ -62,6 +63,7 @@ std::vector<PairSample> drivePair(const Material& material, const PairSpec& pair
   for (const PathSegment& seg : path) {
     const double steps = static_cast<double>(seg.steps);
     const Vec3 turn = (1.0 / steps) * seg.rotate;
+    const double speed = seg.duration > 0 ? seg.normal / seg.duration : 0.0;
     for (std::int64_t i = 0; i < seg.steps; ++i) {
       // the frame turns rigidly, then the relative motion of the step happens in it
       n = turned(n, turn);
@@ -71,8 +73,9 @@ std::vector<PairSample> drivePair(const Material& material, const PairSpec& pair
       us += seg.shear / steps;
       theta += seg.roll / steps;
 
-      const LawResult r = evaluate(kinematics(
-          (seg.shear / steps) * t, (seg.roll / steps) * b + (seg.twist / steps) * n, dot(turn, n)));
+      const LawResult r = evaluate(kinematics((seg.shear / steps) * t,
+                                              (seg.roll / steps) * b + (seg.twist / steps) * n,
+                                              dot(turn, n), speed));
       record(++step, r);
     }
   }

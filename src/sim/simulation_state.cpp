@@ -60,6 +60,7 @@ void write(ByteWriter& w, const LinkState& s) {
   w.f64(s.normal.dRef);
   w.f64(s.normal.unloadRatio);
   w.f64(s.normal.maxOpening);
+  w.f64(s.normal.peakOpening);
   write(w, s.tangential);
   w.flag(s.broken);
 }
@@ -70,6 +71,7 @@ void read(ByteReader& r, LinkState& s) {
   s.normal.dRef = r.f64();
   s.normal.unloadRatio = r.f64();
   s.normal.maxOpening = r.f64();
+  s.normal.peakOpening = r.f64();
   read(r, s.tangential);
   s.broken = r.flag();
 }

@@ -107,7 +107,7 @@ TEST(CheckpointFile, AForeignFileOrAnotherVersionIsRefused) {
   other[8] = 3;  // version 3 (before the servo's measured response), its header checksum fit
   const std::uint32_t crc = crc32(std::string_view(other).substr(0, 16));
   std::memcpy(other.data() + 16, &crc, 4);
-  EXPECT_NE(refusal(other).find("format version 3; this demcrete reads version 6"),
+  EXPECT_NE(refusal(other).find("format version 3; this demcrete reads version 7"),
             std::string::npos)
       << refusal(other);
 }

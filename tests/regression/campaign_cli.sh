@@ -164,6 +164,20 @@ printf '[[test]]\nname = "again"\nprotocol_from = "oedometric.toml"\n[test.proto
 "$bin" campaign "$work/bad3.toml" --out "$work/bad3" 2> "$work/stderr" && fail "two protocols ran"
 grep -q 'test\[4\].protocol_from = .*oedometric.toml": given beside \[test.protocol\]' \
   "$work/stderr" || fail "protocol_from error: $(cat "$work/stderr")"
+# tests_from: another campaign's [[test]] tables under this one's material; the tension
+# test with the tensile rate law runs, and its material says so (its folder's config)
+{ printf 'tests_from = "c.toml"\n'; tiny_pack
+  printf '[material]\nfile = "calibrated.toml"\ntensile_rate_law = "mc2010"\n'
+  printf '[output]\nsnapshots = false\n'; } > "$work/from.toml"
+"$bin" campaign "$work/from.toml" --out "$work/from" --only tension > /dev/null 2> "$work/stderr" ||
+  fail "tests_from campaign: $(tail -3 "$work/stderr")"
+grep -q "tensile_rate_law = 'mc2010'" "$work/from/tension/config.resolved.toml" ||
+  fail "tests_from: the tension test has no rate law"
+[ ! -e "$work/from/hydrostatic/summary.json" ] || fail "tests_from: --only ran another test"
+sed 's/^tests_from = .*/tests_from = "none.toml"/' "$work/from.toml" > "$work/bad4.toml"
+"$bin" campaign "$work/bad4.toml" --out "$work/bad4" 2> "$work/stderr" && fail "tests_from none ran"
+grep -q 'tests_from = ".*none.toml": no such file' "$work/stderr" ||
+  fail "tests_from error: $(cat "$work/stderr")"
 printf 'strain,stress\n0,0\n' > "$work/hydro_ref.csv"
 "$bin" campaign "$work/c.toml" --out "$work/bad2" 2> "$work/stderr" && fail "bad reference ran"
 grep -q 'test\[1\].reference = .*hydro_ref.csv": header "strain,stress"; allowed: .*ev,p' \

@@ -33,12 +33,14 @@ def test_mc90_by_hand():
     assert dif_study.mc90_tension([1.0, 100.0], 48e6).tolist() == pytest.approx([1.3951, 2.2955], abs=1e-4)
 
 
-def write_test(root, name, kind, rate, strength, status=0):
+def write_test(root, name, kind, rate, strength, status=0, rate_law=None):
     folder = root / name
     folder.mkdir()
     key = "sigma_c" if kind == "uniaxial-compression" else "sigma_t"
     (folder / "summary.json").write_text(json.dumps({"protocol": kind, key: strength}))
-    (folder / "config.resolved.toml").write_text(f"[protocol]\ntype = '{kind}'\nstrain_rate = {rate}\n")
+    material = f"[material]\ntensile_rate_law = '{rate_law}'\n" if rate_law else "[material]\nyoung = 1e9\n"
+    (folder / "config.resolved.toml").write_text(
+        material + f"[protocol]\ntype = '{kind}'\nstrain_rate = {rate}\n")
     return {"name": name, "folder": name, "status": status}
 
 
@@ -47,7 +49,10 @@ def test_campaign_folder(tmp_path):
              write_test(tmp_path, "c01", "uniaxial-compression", 0.1, 48e6),
              write_test(tmp_path, "t01", "uniaxial-tension", 0.1, 3.5e6),
              write_test(tmp_path, "t100", "uniaxial-tension", 100.0, 7.0e6),
-             write_test(tmp_path, "t1000", "uniaxial-tension", 1000.0, 9.0e6, status=1)]  # failed
+             write_test(tmp_path, "t1000", "uniaxial-tension", 1000.0, 9.0e6, status=1),  # failed
+             # the rate law's: a series of its own, over its own slowest test
+             write_test(tmp_path, "r01", "uniaxial-tension", 0.1, 4.0e6, rate_law="mc2010"),
+             write_test(tmp_path, "r10", "uniaxial-tension", 10.0, 5.0e6, rate_law="mc2010")]
     (tmp_path / "campaign.json").write_text(json.dumps({"tests": tests}))
     out = subprocess.run([sys.executable, str(HERE / "dif_study.py"), str(tmp_path)], check=True,
                          capture_output=True, text=True).stdout
@@ -58,5 +63,8 @@ def test_campaign_folder(tmp_path):
     # the code's DIF over the same reference rate
     assert r["tension"]["tests"][1]["mc2010"] == pytest.approx(
         float(dif_study.mc2010_tension([100.0])[0] / dif_study.mc2010_tension([0.1])[0]))
+    assert [t["name"] for t in r["tension_rate_law"]["tests"]] == ["r01", "r10"]
+    assert r["tension_rate_law"]["tests"][1]["dif"] == pytest.approx(1.25)
+    assert "compression_rate_law" not in r
     assert (tmp_path / "plots" / "dif.png").stat().st_size > 10000
     assert "DIF 2.000" in out

@@ -89,8 +89,8 @@ LinkSet linkSet(const LinkLaw& law, std::size_t n, std::uint64_t seed, bool comm
         load(dEq * (1 - 4 * epsMax));
         distance = dEq * (1 - 3 * epsMax);
         break;
-      case 3:  // tension before the peak
-        distance = dEq + 0.5 * uPeak * (1 + u());
+      case 3:  // tension before the peak (under a rate law, up to twice the static one)
+        distance = dEq + 0.5 * uPeak * (1 + u()) * (law.normalLaw.rate.on ? 2.0 : 1.0);
         break;
       case 4:  // softening
         load(dEq + 2 * uPeak);
@@ -196,6 +196,7 @@ void expectSameBits(const Reference& ref, const Links& links, const Particles& p
     EXPECT_EQ(bits(s.normal.dRef), bits(l.normal.dRef)) << "dRef of link " << k;
     EXPECT_EQ(bits(s.normal.unloadRatio), bits(l.normal.unloadRatio)) << "K_u of link " << k;
     EXPECT_EQ(bits(s.normal.maxOpening), bits(l.normal.maxOpening)) << "opening of link " << k;
+    EXPECT_EQ(bits(s.normal.peakOpening), bits(l.normal.peakOpening)) << "peak of link " << k;
     expectSameBits(s.tangential.shear, l.tangential.shear, "shear of link", k);
     expectSameBits(s.tangential.bending, l.tangential.bending, "bending of link", k);
     EXPECT_EQ(bits(s.tangential.twisting), bits(l.tangential.twisting)) << "twist of " << k;
@@ -314,6 +315,31 @@ TEST_P(LinkLoop, GivesTheScalarLawsBitsWhenLinksBreakInShear) {
   if (laneWidth(GetParam()) > 1) {
     EXPECT_GT(counts.laneLinks, 0u);
   }
+}
+
+// under a rate law the links in tension run the scalar law (laws/link_law_lanes.hpp), the
+// others in lanes; the spheres' speeds (0.1 m/s over 2 mm) open links at about 100 1/s, so
+// that some reach a peak above the static one
+TEST_P(LinkLoop, GivesTheScalarLawsBitsUnderATensileRateLaw) {
+  Material m;
+  m.tensile_rate_law = TensileRateLaw::mc2010;
+  const LinkLaw law = linkLawOf(m);
+  const LinkSet set = linkSet(law, 4001, 7, false);
+  const LinkLoopCounts counts = compare(law, set, 3, GetParam());
+  if (laneWidth(GetParam()) > 1) {
+    EXPECT_GT(counts.laneLinks, 3u * 4001 / 3);
+  }
+  Reference ref{set.links, {}, {}};
+  ref.step(law, set.particles, 1e-7);
+  // links that pull beyond the static strength and are still before their peak
+  int stronger = 0;
+  for (std::size_t k = 0; k < ref.links.size(); ++k) {
+    const PairConstants c = pairConstants(law.stiffness, set.particles.radius[ref.links.a[k]],
+                                          set.particles.radius[ref.links.b[k]]);
+    stronger += ref.links.results.state[k] == InteractionState::tension &&
+                -ref.links.results.normalForce[k] > 1.01 * m.tensile_strength * c.area;
+  }
+  EXPECT_GT(stronger, 50);
 }
 
 TEST_P(LinkLoop, ElasticUnloadingRunsTheScalarLaw) {

@@ -1,5 +1,6 @@
 // Every config in examples/ reads without an error, by its kind: a law driver config
-// ([pair]), a campaign ([[test]]: each test's protocol, inline or from protocol_from), a
+// ([pair]), a campaign ([[test]], its own or tests_from's: each test's protocol, inline or
+// from protocol_from), a
 // calibration ([targets]), a run config ([protocol]), a pack config ([pack] alone), a
 // material file ([material] alone) or a targets file ([elastic]). An example broken by a
 // change of the config format fails here, before anyone runs it.
@@ -30,8 +31,14 @@ std::string readExample(const fs::path& file) {
     readLawConfig(file.string());
     return "law";
   }
-  if (const toml::array* tests = t["test"].as_array()) {
-    for (const toml::node& node : *tests) {
+  // a campaign's tests: another campaign file's (tests_from), then its own
+  toml::array tests;
+  if (const auto* from = t["tests_from"].as_string())
+    tests = *parseConfigFile((file.parent_path() / from->get()).string())["test"].as_array();
+  if (const toml::array* own = t["test"].as_array())
+    for (const toml::node& node : *own) tests.push_back(node);
+  if (!tests.empty()) {
+    for (const toml::node& node : tests) {
       const toml::table& test = *node.as_table();
       if (const auto* from = test.get("protocol_from"))
         readRunConfig(file.parent_path() / from->value_or(std::string()));
@@ -83,9 +90,9 @@ TEST(Examples, EveryConfigReads) {
   }
   for (const auto& [kind, n] : kinds) std::printf("%d %s configs\n", n, kind.c_str());
   EXPECT_GE(kinds["run"], 18);
-  EXPECT_EQ(kinds["campaign"], 6);
+  EXPECT_EQ(kinds["campaign"], 7);
   EXPECT_GE(kinds["calibration"], 2);
-  EXPECT_EQ(kinds["law"], 2);
+  EXPECT_EQ(kinds["law"], 3);
 }
 
 }  // namespace
