@@ -74,6 +74,13 @@ ProjectileReading readProjectile(const Simulation& sim, const ImpactWatch& w) {
   return r;
 }
 
+std::size_t spheresOverlapping(const Body& b, const Sample& sample) {
+  std::size_t overlapping = 0;
+  for (std::size_t i = 0; i < sample.size(); ++i)
+    if (surfaceOf(b, sample.position[i]).distance < sample.radius[i]) ++overlapping;
+  return overlapping;
+}
+
 Body impactProjectile(const ImpactConfig& c, const Sample& sample) {
   if (sample.shape.kind != ShapeKind::box)
     throw ConfigError(fmt::format(
@@ -84,9 +91,7 @@ Body impactProjectile(const ImpactConfig& c, const Sample& sample) {
   const double rMin = *std::min_element(sample.radius.begin(), sample.radius.end());
   const double standoff = c.standoff.value_or(rMin);
   aimProjectile(b, shot, standoff, c.velocity);
-  std::size_t overlapping = 0;
-  for (std::size_t i = 0; i < sample.size(); ++i)
-    if (surfaceOf(b, sample.position[i]).distance < sample.radius[i]) ++overlapping;
+  const std::size_t overlapping = spheresOverlapping(b, sample);
   if (overlapping > 0)
     throw ConfigError(fmt::format(
         "protocol.standoff = {} m: the projectile overlaps {} spheres of the target at the "

@@ -35,6 +35,10 @@ ProjectileReading readProjectile(const Simulation& sim, const ImpactWatch& watch
 // model/projectile.hpp)
 double lowestAlong(const Body& projectile, const Vec3& n);
 
+// the spheres of the sample that the projectile overlaps: their centres inside it or less
+// than their radius from its surface
+std::size_t spheresOverlapping(const Body& projectile, const Sample& sample);
+
 // the projectile of the shot at the sample, aimed (setup/impact_config.hpp); ConfigErrors: a
 // sample that is not a box, a projectile that overlaps spheres at the start, a duration
 // that ends before it reaches the face

@@ -42,6 +42,7 @@ ImpactConfig readImpact(TableReader& r) {
   c.face = r.choice("face", c.face, faces);
   if (r.has("impact_point")) c.impact_point = r.vector("impact_point", Dimension::length, {});
   c.angle = r.quantity("angle", Dimension::angle, c.angle, halfOpen(0, 90));
+  c.yaw = r.quantity("yaw", Dimension::angle, c.yaw, halfOpen(0, 90));
   if (r.has("standoff")) c.standoff = r.quantity("standoff", Dimension::length, 0, nonNegative());
   c.duration = r.requiredQuantity("duration", Dimension::time, positive());
   c.damping = r.quantity("damping", Dimension::none, c.damping, halfOpen(0, 1));
@@ -75,6 +76,12 @@ ImpactConfig readImpact(TableReader& r) {
   if (p.has("transverse_inertia"))
     c.transverse_inertia = p.quantity("transverse_inertia", Dimension::inertia, 0, positive());
   p.finish();
+  // a yawed projectile's velocity is off its axis: it cannot move along its axis only
+  if (c.yaw > 0 && c.freedom == "axial")
+    throw ConfigError(fmt::format(
+        "protocol.yaw = {} deg: a yawed projectile flies off its axis, which "
+        "protocol.projectile.freedom = \"axial\" forbids; allowed: yaw = 0, or freedom = \"all\"",
+        c.yaw));
   return c;
 }
 
@@ -84,6 +91,7 @@ void insertImpact(toml::table& t, const ImpactConfig& c) {
   if (c.impact_point)
     t.insert("impact_point", toml::array{c.impact_point->x, c.impact_point->y, c.impact_point->z});
   t.insert("angle", c.angle);
+  t.insert("yaw", c.yaw);
   if (c.standoff) t.insert("standoff", *c.standoff);
   t.insert("duration", c.duration);
   t.insert("damping", c.damping);
@@ -148,6 +156,10 @@ Shot shotAt(const ImpactConfig& c, const Box& box) {
   const Vec3 inward = double(-side) * axisVector(axis);
   const double tilt = c.angle * std::numbers::pi / 180.0;
   s.direction = std::cos(tilt) * inward + std::sin(tilt) * axisVector(tiltAxis(axis));
+  // the axis turned on by the yaw, in the same plane (no yaw: the direction itself)
+  const double turned = (c.angle + c.yaw) * std::numbers::pi / 180.0;
+  s.axis = c.yaw > 0 ? std::cos(turned) * inward + std::sin(turned) * axisVector(tiltAxis(axis))
+                     : s.direction;
   const Vec3 centre = 0.5 * (box.lo + box.hi);
   s.point = c.impact_point.value_or(centre);
   if (!c.impact_point) component(s.point, axis) = component(side > 0 ? box.hi : box.lo, axis);
@@ -167,14 +179,27 @@ Shot shotAt(const ImpactConfig& c, const Box& box) {
   return s;
 }
 
+double projectileReach(const Body& b, const Vec3& n) {
+  // a point position + (d - u) axis + rho e (d the tip's distance, e across the axis) gives
+  // d n_a + (-u n_a + rho n_r) at best, with n_a = axis . n and n_r the length of n across it
+  const double along = dot(b.normal, n), across = norm(n - along * b.normal);
+  return b.nose.tipDistance * along + projectileSupport(b.nose, b.radius, b.length, -along, across);
+}
+
 void aimProjectile(Body& b, const Shot& shot, double standoff, double velocity) {
-  b.normal = shot.direction;
-  // its frame turned from +y onto the shot line
-  const Vec3 up{0, 1, 0}, turn = cross(up, shot.direction);
-  const double sine = norm(turn), angle = std::atan2(sine, dot(up, shot.direction));
+  b.normal = shot.axis;
+  // its frame turned from +y onto its axis
+  const Vec3 up{0, 1, 0}, turn = cross(up, shot.axis);
+  const double sine = norm(turn), angle = std::atan2(sine, dot(up, shot.axis));
   b.orientation = rotationQuaternion(sine > 0 ? turn * (angle / sine)
                                               : (angle > 0 ? Vec3{angle, 0, 0} : Vec3{}));
-  b.position = shot.point - (standoff + b.nose.tipDistance) * shot.direction;
+  // yawed: its lowest point toward the face `lead` ahead of its centre along the line
+  double lead = b.nose.tipDistance;
+  if (!(shot.axis == shot.direction)) {
+    const Vec3 inward = double(-boxPlaneSide(shot.face)) * axisVector(boxPlaneAxis(shot.face));
+    lead = projectileReach(b, inward) / dot(shot.direction, inward);
+  }
+  b.position = shot.point - (standoff + lead) * shot.direction;
   b.velocity = velocity * shot.direction;
   b.angularVelocity = b.angularMomentum = {};
 }

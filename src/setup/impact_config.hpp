@@ -19,6 +19,9 @@
 //               along its axis only | "all": six degrees of freedom), friction (0, with the
 //               spheres), axial_inertia and transverse_inertia (about its centre of mass:
 //               a uniform solid's)
+//   [protocol]  yaw (0 deg, [0, 90): the projectile's axis tilted from the shot line by
+//               that angle, toward the same axis as `angle`; its velocity stays along the
+//               line; freedom = "all" only)
 // Errors are ConfigErrors naming the key, the value and what is allowed.
 #include <cstdint>
 #include <optional>
@@ -62,6 +65,7 @@ struct ImpactConfig {
   std::string face = "y_hi";
   std::optional<Vec3> impact_point;  // [m]
   double angle = 0;                  // [deg]
+  double yaw = 0;                    // [deg]
   std::optional<double> standoff;    // [m]
   double duration = 0;               // [s]
   double damping = 0;                // Cundall's coefficient [-]
@@ -92,15 +96,22 @@ Body projectileBody(const ImpactConfig& c);
 
 // the shot at a box specimen: the struck face (its plane body's index among the six:
 // boxPlaneNames), the unit direction of flight and the point struck
+// and the projectile's axis (the direction turned by the yaw toward the same axis)
 struct Shot {
   int face = 3;
-  Vec3 direction, point;
+  Vec3 direction, point, axis;
 };
 // ConfigErrors: an impact point off the face, an angle of 90 deg or more
 Shot shotAt(const ImpactConfig& c, const Box& box);
 
-// the projectile on the shot line, its tip `standoff` short of the face, its axis and its
-// velocity along the line
+// the largest of dot(x - position, n) over the projectile's points x (its support along
+// the unit n)
+double projectileReach(const Body& projectile, const Vec3& n);
+
+// the projectile on the shot line, its axis along shot.axis and its velocity along the
+// line, `standoff` along the line from the face: from its tip with no yaw (its axis on
+// the line), else the travel along the line before its lowest point toward the face
+// reaches the face's plane
 void aimProjectile(Body& projectile, const Shot& shot, double standoff, double velocity);
 
 }  // namespace demcrete

@@ -38,7 +38,7 @@ Simulation strike(const std::string& nose, const std::string& freedom, double of
   c.freedom = freedom;
   Body b = projectileBody(c);
   Shot shot;
-  shot.direction = {0, -1, 0};
+  shot.direction = shot.axis = {0, -1, 0};
   // the tip `gap` above the point struck (aimProjectile); a hemisphere of radius a struck off
   // its axis: its centre a + r + gap from the sphere's
   const double a = 2 * r;
