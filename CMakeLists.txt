@@ -77,6 +77,7 @@ add_library(demcrete_lib
   src/setup/packing.cpp
   src/setup/sample_file.cpp
   src/setup/stl_file.cpp
+  src/setup/mesh_solid.cpp
   src/setup/membrane_mesh.cpp
   src/boundary/membrane_pressure.cpp
   src/detect/membrane_detection.cpp

@@ -41,6 +41,7 @@ demcrete_test(mesh_tests unit
   unit/detect/mesh_contact_test.cpp
   unit/detect/mesh_grid_test.cpp
   unit/setup/stl_file_test.cpp
+  unit/setup/mesh_solid_test.cpp
   unit/record/mesh_polydata_test.cpp
 )
 demcrete_test(membrane_tests unit
