@@ -87,7 +87,7 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp
                 protocol/energy_balance_test.cpp protocol/quasistatic_test.cpp protocol/cylinder_test.cpp
                 protocol/checkpoint_test.cpp protocol/membrane_run_test.cpp protocol/impact_test.cpp
-                protocol/impact_yaw_test.cpp)
+                protocol/impact_yaw_test.cpp protocol/stl_projectile_test.cpp)
 endif()
 
 # the command-line scripts: each gets the binary and the source folder

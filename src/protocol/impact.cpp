@@ -7,8 +7,10 @@
 
 #include <fmt/format.h>
 
+#include "detect/mesh_contact.hpp"
 #include "protocol/runner.hpp"
 #include "setup/config_reader.hpp"
+#include "setup/mesh_solid.hpp"
 
 namespace demcrete {
 
@@ -54,7 +56,8 @@ ImpactWatch impactWatch(const Simulation& sim, const Protocol& protocol) {
   return w;
 }
 
-double lowestAlong(const Body& b, const Vec3& n) {
+double lowestAlong(const Body& b, const Vec3& n, const TriangleMesh* mesh) {
+  if (mesh) return dot(b.position, n) - projectileReach(b, -n, mesh);
   // a point tip - u axis + rho e (e across the axis) gives dot(tip, n) - (u n_a + rho n_r)
   // at best, with n_a = axis . n and n_r the length of n across the axis
   const Vec3 tip = b.position + b.nose.tipDistance * b.normal;
@@ -70,12 +73,31 @@ ProjectileReading readProjectile(const Simulation& sim, const ImpactWatch& w) {
   const Body& rear = sim.bodies[w.rear];
   r.speed = norm(b.velocity);
   r.depth = dot(face.position - (b.position + b.nose.tipDistance * b.normal), face.normal);
-  r.beyondRear = lowestAlong(b, rear.normal) > dot(rear.position, rear.normal);
+  const TriangleMesh* mesh = b.shape == BodyShape::mesh ? &sim.meshes()[b.mesh].local() : nullptr;
+  r.beyondRear = lowestAlong(b, rear.normal, mesh) > dot(rear.position, rear.normal);
   return r;
 }
 
-std::size_t spheresOverlapping(const Body& b, const Sample& sample) {
+std::size_t spheresOverlapping(const Body& b, const Sample& sample, const TriangleMesh* mesh) {
   std::size_t overlapping = 0;
+  if (mesh) {
+    // each centre in the body's frame; those beyond the farthest vertex plus their radius
+    // are clear
+    const auto rows = rotationRows(b.orientation);
+    double bound = 0;
+    for (const Vec3& v : mesh->vertex) bound = std::max(bound, norm(v));
+    for (std::size_t i = 0; i < sample.size(); ++i) {
+      const Vec3 d = sample.position[i] - b.position;
+      const Vec3 x = d.x * rows[0] + d.y * rows[1] + d.z * rows[2];
+      const double r = sample.radius[i];
+      if (norm(x) >= bound + r) continue;
+      bool touched = windingNumber(*mesh, x) > 0.5;
+      for (Index t = 0; t < mesh->triangle.size() && !touched; ++t)
+        touched = distanceToTriangle(x, *mesh, t) < r;
+      if (touched) ++overlapping;
+    }
+    return overlapping;
+  }
   for (std::size_t i = 0; i < sample.size(); ++i)
     if (surfaceOf(b, sample.position[i]).distance < sample.radius[i]) ++overlapping;
   return overlapping;
@@ -87,11 +109,13 @@ Body impactProjectile(const ImpactConfig& c, const Sample& sample) {
         "protocol.type = \"impact\": the sample is a {}; allowed: a box sample (a slab)",
         shapeName(sample.shape.kind)));
   Body b = projectileBody(c);
+  const TriangleMesh triangles = projectileMesh(c);
+  const TriangleMesh* mesh = triangles.triangle.empty() ? nullptr : &triangles;
   const Shot shot = shotAt(c, sample.box);
   const double rMin = *std::min_element(sample.radius.begin(), sample.radius.end());
   const double standoff = c.standoff.value_or(rMin);
-  aimProjectile(b, shot, standoff, c.velocity);
-  const std::size_t overlapping = spheresOverlapping(b, sample);
+  aimProjectile(b, shot, standoff, c.velocity, mesh);
+  const std::size_t overlapping = spheresOverlapping(b, sample, mesh);
   if (overlapping > 0)
     throw ConfigError(fmt::format(
         "protocol.standoff = {} m: the projectile overlaps {} spheres of the target at the "
@@ -178,6 +202,32 @@ Craters cratersOf(const Simulation& sim, const std::vector<Vec3>& start, const B
   return cratersOf(sim.particles, start, atStart, now, box, shot);
 }
 
+namespace {
+
+// the summary's "projectile": its shape, mass and inertia
+nlohmann::ordered_json projectileJson(const ImpactConfig& c, const Body& projectile) {
+  nlohmann::ordered_json j;
+  if (c.nose == "stl")
+    j = {{"nose", c.nose},
+         {"file", c.file},
+         {"scale", c.scale},
+         {"axis", {c.axis.x, c.axis.y, c.axis.z}},
+         {"tip_distance", projectile.nose.tipDistance}};
+  else
+    j = {{"nose", c.nose},
+         {"crh", c.crh},
+         {"diameter", c.diameter},
+         {"shank_length", c.shank_length},
+         {"nose_length", projectile.nose.length}};
+  j["mass"] = projectile.mass;
+  j["axial_inertia"] = projectile.axialInertia;
+  j["transverse_inertia"] = projectile.transverseInertia;
+  j["freedom"] = c.freedom;
+  return j;
+}
+
+}  // namespace
+
 nlohmann::ordered_json impactJson(const ImpactConfig& c, const Sample& sample, const RunLog& log,
                                   const ImpactWatch& watch, const Body& projectile, double dt,
                                   const std::vector<BrokenLink>& broken, const Craters& craters) {
@@ -229,16 +279,7 @@ nlohmann::ordered_json impactJson(const ImpactConfig& c, const Sample& sample, c
            {{"diameter", craters.exit.diameter},
             {"volume", craters.exit.volume},
             {"spheres", craters.exit.spheres}}},
-          {"projectile",
-           {{"nose", c.nose},
-            {"crh", c.crh},
-            {"diameter", c.diameter},
-            {"shank_length", c.shank_length},
-            {"nose_length", projectile.nose.length},
-            {"mass", projectile.mass},
-            {"axial_inertia", projectile.axialInertia},
-            {"transverse_inertia", projectile.transverseInertia},
-            {"freedom", c.freedom}}}};
+          {"projectile", projectileJson(c, projectile)}};
 }
 
 }  // namespace demcrete

@@ -32,12 +32,14 @@ struct ProjectileReading {
 ProjectileReading readProjectile(const Simulation& sim, const ImpactWatch& watch);
 
 // the lowest of dot(x, n) over the projectile's points x, for a unit n (its support point:
-// model/projectile.hpp)
-double lowestAlong(const Body& projectile, const Vec3& n);
+// model/projectile.hpp; an STL projectile's lowest vertex, its triangles `mesh` in its frame)
+double lowestAlong(const Body& projectile, const Vec3& n, const TriangleMesh* mesh = nullptr);
 
 // the spheres of the sample that the projectile overlaps: their centres inside it or less
-// than their radius from its surface
-std::size_t spheresOverlapping(const Body& projectile, const Sample& sample);
+// than their radius from its surface (an STL projectile: from its triangles `mesh`, in its
+// frame, by detect/mesh_contact's distance, inside by the winding number)
+std::size_t spheresOverlapping(const Body& projectile, const Sample& sample,
+                               const TriangleMesh* mesh = nullptr);
 
 // the projectile of the shot at the sample, aimed (setup/impact_config.hpp); ConfigErrors: a
 // sample that is not a box, a projectile that overlaps spheres at the start, a duration

@@ -169,7 +169,13 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   sim.servo = c.servo;
   for (const TriangleMesh& mesh : c.bodies.meshes) sim.addMesh(mesh);
   std::vector<Body> bodies = runBodies(sample, c.bodies.bodies, 0.0, material.platen_friction, 1);
-  if (impact) bodies.push_back(impactProjectile(c.protocol.impact, sample));
+  if (impact) {
+    Body projectile = impactProjectile(c.protocol.impact, sample);
+    // an STL projectile's triangles, after the [[body]] meshes
+    if (projectile.shape == BodyShape::mesh)
+      projectile.mesh = sim.addMesh(projectileMesh(c.protocol.impact));
+    bodies.push_back(std::move(projectile));
+  }
   if (c.confinement.membrane) {
     SpecimenMembrane m =
         specimenMembrane(sample, bodies, c.confinement, testPressure(c.protocol), 1);

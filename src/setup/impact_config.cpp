@@ -8,12 +8,14 @@
 #include <fmt/format.h>
 
 #include "setup/config_reader.hpp"
+#include "setup/mesh_solid.hpp"
+#include "setup/stl_file.hpp"
 
 namespace demcrete {
 
 namespace {
 
-const std::vector<std::string> noses = {"ogive", "hemispherical", "flat"};
+const std::vector<std::string> noses = {"ogive", "hemispherical", "flat", "stl"};
 const std::vector<std::string> freedoms = {"axial", "all"};
 const std::vector<std::string> faces = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
 
@@ -32,9 +34,40 @@ double simpson(F f, double lo, double hi, int intervals) {
 // the nose's quadrature: fine enough that the volume is exact to 1e-9 of itself
 constexpr int noseIntervals = 2048;
 
+// the rotation that turns the unit vector `from` onto the unit vector `to`
+Quaternion turnOnto(const Vec3& from, const Vec3& to) {
+  const Vec3 turn = cross(from, to);
+  const double sine = norm(turn), angle = std::atan2(sine, dot(from, to));
+  return rotationQuaternion(sine > 0 ? turn * (angle / sine)
+                                     : (angle > 0 ? anyPerpendicular(from) * angle : Vec3{}));
+}
+
+// the STL projectile's keys of [protocol.projectile]: its mesh, read, scaled and checked
+void readProjectileMesh(TableReader& p, const std::filesystem::path& configDir, ImpactConfig& c) {
+  const std::string file = p.text("file", "");
+  if (file.empty())
+    throw ConfigError(fmt::format(
+        "{} is missing; allowed: an STL file (ASCII or binary, a closed surface) with nose = "
+        "\"stl\"",
+        p.name("file")));
+  c.scale = p.quantity("scale", Dimension::none, c.scale, positive());
+  const Vec3 axis = p.vector("axis", Dimension::none, c.axis);
+  if (!(norm(axis) > 0))
+    throw ConfigError(fmt::format("{} = [{}, {}, {}]: allowed: a nonzero direction", p.name("axis"),
+                                  axis.x, axis.y, axis.z));
+  c.axis = axis * (1.0 / norm(axis));
+  c.file = std::filesystem::absolute(configDir / file).lexically_normal().string();
+  c.mesh.mesh = readStl(c.file, p.name("file"), c.scale);
+  requireClosed(c.mesh.mesh, p.name("file"), c.file);
+  const double volume = meshSolid(c.mesh.mesh).volume;
+  if (!(std::abs(volume) > 0))
+    throw ConfigError(fmt::format("{} = \"{}\": its surface encloses no volume; allowed: a solid",
+                                  p.name("file"), c.file));
+}
+
 }  // namespace
 
-ImpactConfig readImpact(TableReader& r) {
+ImpactConfig readImpact(TableReader& r, const std::filesystem::path& configDir) {
   ImpactConfig c;
   c.velocity = r.requiredQuantity(
       "velocity", Dimension::speed,
@@ -56,18 +89,22 @@ ImpactConfig readImpact(TableReader& r) {
   if (!table)
     throw ConfigError(
         "protocol.projectile is missing; allowed: a [protocol.projectile] table with nose, "
-        "diameter, shank_length, crh (an ogive's) and mass");
+        "diameter, shank_length, crh (an ogive's) and mass, or nose = \"stl\", file and mass");
   TableReader p(*table, "protocol.projectile");
   c.nose = p.choice("nose", c.nose, noses);
-  c.diameter = p.requiredQuantity("diameter", Dimension::length, positive());
-  c.shank_length = p.requiredQuantity("shank_length", Dimension::length, positive());
+  if (c.nose == "stl") {
+    readProjectileMesh(p, configDir, c);
+  } else {
+    c.diameter = p.requiredQuantity("diameter", Dimension::length, positive());
+    c.shank_length = p.requiredQuantity("shank_length", Dimension::length, positive());
+  }
   if (c.nose == "ogive")
     c.crh = p.requiredQuantity(
         "crh", Dimension::none,
         {[](double v) { return v >= 0.5; },
          "a calibre-radius-head >= 0.5 (0.5 is a hemisphere; nose = \"flat\" for none)"});
-  else
-    c.crh = c.nose == "hemispherical" ? 0.5 : 0.0;
+  else if (c.nose == "hemispherical")
+    c.crh = 0.5;
   c.mass = p.requiredQuantity("mass", Dimension::mass, positive());
   c.freedom = p.choice("freedom", c.freedom, freedoms);
   c.friction = p.quantity("friction", Dimension::none, c.friction, nonNegative());
@@ -99,8 +136,16 @@ void insertImpact(toml::table& t, const ImpactConfig& c) {
   t.insert("stopped_fraction", c.stopped_fraction);
   t.insert("stopped_time", c.stopped_time);
   t.insert("max_travel", c.max_travel);
-  toml::table p{{"nose", c.nose}, {"diameter", c.diameter}, {"shank_length", c.shank_length},
-                {"mass", c.mass}, {"freedom", c.freedom},   {"friction", c.friction}};
+  toml::table p{
+      {"nose", c.nose}, {"mass", c.mass}, {"freedom", c.freedom}, {"friction", c.friction}};
+  if (c.nose == "stl") {
+    p.insert("file", c.file);
+    p.insert("scale", c.scale);
+    p.insert("axis", toml::array{c.axis.x, c.axis.y, c.axis.z});
+  } else {
+    p.insert("diameter", c.diameter);
+    p.insert("shank_length", c.shank_length);
+  }
   if (c.nose == "ogive") p.insert("crh", c.crh);
   if (c.axial_inertia) p.insert("axial_inertia", *c.axial_inertia);
   if (c.transverse_inertia) p.insert("transverse_inertia", *c.transverse_inertia);
@@ -129,7 +174,49 @@ ProjectileMass projectileMass(const ProjectileNose& nose, double a, double shank
   return m;
 }
 
+TriangleMesh projectileMesh(const ImpactConfig& c) {
+  if (c.nose != "stl") return {};
+  TriangleMesh m = c.mesh.mesh;
+  const MeshSolid s = meshSolid(m);
+  if (s.volume < 0)  // wound inward: turned outward
+    for (auto& t : m.triangle) std::swap(t[1], t[2]);
+  // the frame: the centre of mass at the origin, the axis along +y
+  const auto rows = rotationRows(turnOnto(c.axis, {0, 1, 0}));
+  for (Vec3& v : m.vertex) {
+    const Vec3 d = v - s.centroid;
+    v = {dot(rows[0], d), dot(rows[1], d), dot(rows[2], d)};
+  }
+  return m;
+}
+
+namespace {
+
+Body meshProjectileBody(const ImpactConfig& c) {
+  Body b;
+  b.name = "projectile";
+  b.shape = BodyShape::mesh;
+  b.goal = BodyGoal::none;
+  const TriangleMesh m = projectileMesh(c);
+  const MeshSolid s = meshSolid(m);
+  double tip = m.vertex.front().y;
+  for (const Vec3& v : m.vertex) tip = std::max(tip, v.y);
+  b.nose.tipDistance = tip;
+  b.normal = {0, 1, 0};
+  b.friction = c.friction;
+  b.freedom = c.freedom == "all" ? BodyFreedom::all : BodyFreedom::axial;
+  b.mass = c.mass;
+  // per unit mass: the moments per unit density over the volume
+  const double across =
+      0.5 * (inertiaAbout(s.moment, {1, 0, 0}) + inertiaAbout(s.moment, {0, 0, 1}));
+  b.axialInertia = c.axial_inertia.value_or(c.mass * inertiaAbout(s.moment, {0, 1, 0}) / s.volume);
+  b.transverseInertia = c.transverse_inertia.value_or(c.mass * across / s.volume);
+  return b;
+}
+
+}  // namespace
+
 Body projectileBody(const ImpactConfig& c) {
+  if (c.nose == "stl") return meshProjectileBody(c);
   Body b;
   b.name = "projectile";
   b.shape = BodyShape::projectile;
@@ -179,14 +266,22 @@ Shot shotAt(const ImpactConfig& c, const Box& box) {
   return s;
 }
 
-double projectileReach(const Body& b, const Vec3& n) {
+double projectileReach(const Body& b, const Vec3& n, const TriangleMesh* mesh) {
+  if (mesh) {  // the farthest vertex: dot(R v, n) = dot(v, R^T n)
+    const auto rows = rotationRows(b.orientation);
+    const Vec3 local = n.x * rows[0] + n.y * rows[1] + n.z * rows[2];
+    double best = dot(mesh->vertex.front(), local);
+    for (const Vec3& v : mesh->vertex) best = std::max(best, dot(v, local));
+    return best;
+  }
   // a point position + (d - u) axis + rho e (d the tip's distance, e across the axis) gives
   // d n_a + (-u n_a + rho n_r) at best, with n_a = axis . n and n_r the length of n across it
   const double along = dot(b.normal, n), across = norm(n - along * b.normal);
   return b.nose.tipDistance * along + projectileSupport(b.nose, b.radius, b.length, -along, across);
 }
 
-void aimProjectile(Body& b, const Shot& shot, double standoff, double velocity) {
+void aimProjectile(Body& b, const Shot& shot, double standoff, double velocity,
+                   const TriangleMesh* mesh) {
   b.normal = shot.axis;
   // its frame turned from +y onto its axis
   const Vec3 up{0, 1, 0}, turn = cross(up, shot.axis);
@@ -197,7 +292,7 @@ void aimProjectile(Body& b, const Shot& shot, double standoff, double velocity) 
   double lead = b.nose.tipDistance;
   if (!(shot.axis == shot.direction)) {
     const Vec3 inward = double(-boxPlaneSide(shot.face)) * axisVector(boxPlaneAxis(shot.face));
-    lead = projectileReach(b, inward) / dot(shot.direction, inward);
+    lead = projectileReach(b, inward, mesh) / dot(shot.direction, inward);
   }
   b.position = shot.point - (standoff + lead) * shot.direction;
   b.velocity = velocity * shot.direction;

@@ -18,12 +18,16 @@
 //               shank_length, crh (ogive: >= 0.5), mass (all required), freedom ("axial":
 //               along its axis only | "all": six degrees of freedom), friction (0, with the
 //               spheres), axial_inertia and transverse_inertia (about its centre of mass:
-//               a uniform solid's)
+//               a uniform solid's); nose = "stl": a closed triangle mesh from `file`
+//               (relative to the config's folder, as [[body]] meshes), `scale` (the file's
+//               unit in metres: 1), `axis` (toward the nose in the file's frame: [0, 1, 0])
+//               and mass (required), instead of diameter, shank_length and crh
 //   [protocol]  yaw (0 deg, [0, 90): the projectile's axis tilted from the shot line by
 //               that angle, toward the same axis as `angle`; its velocity stays along the
 //               line; freedom = "all" only)
 // Errors are ConfigErrors naming the key, the value and what is allowed.
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -32,6 +36,7 @@
 #include "core/vec3.hpp"
 #include "model/body.hpp"
 #include "model/sample.hpp"
+#include "model/triangle_mesh.hpp"
 
 namespace demcrete {
 
@@ -54,9 +59,21 @@ inline constexpr double impactSkinFraction = 1.0;
 // skin must leave the blow-up guard room for it (setup/run_config.cpp)
 inline constexpr double impactDebrisTravel = 2.0;
 
+// an STL projectile's triangles as read and scaled, compared by value
+struct ProjectileMesh {
+  TriangleMesh mesh;
+  bool operator==(const ProjectileMesh& o) const {
+    return mesh.vertex == o.mesh.vertex && mesh.triangle == o.mesh.triangle;
+  }
+};
+
 struct ImpactConfig {
   std::string nose = "ogive";
   double diameter = 0, shank_length = 0, crh = 0;  // [m], [m], [-]
+  std::string file;                                // nose = "stl": as resolved
+  double scale = 1;                                // [m per file unit]
+  Vec3 axis{0, 1, 0};                              // unit, in the file's frame [-]
+  ProjectileMesh mesh;                             // [m], in the file's frame
   double mass = 0;                                 // [kg]
   std::string freedom = "axial";
   double friction = 0;
@@ -76,8 +93,9 @@ struct ImpactConfig {
   bool operator==(const ImpactConfig&) const = default;
 };
 
-// the impact keys of the [protocol] table `r` reads, and its [protocol.projectile]
-ImpactConfig readImpact(TableReader& r);
+// the impact keys of the [protocol] table `r` reads, and its [protocol.projectile] (an STL
+// file relative to `configDir`)
+ImpactConfig readImpact(TableReader& r, const std::filesystem::path& configDir = {});
 // the same keys into the resolved [protocol] table
 void insertImpact(toml::table& protocol, const ImpactConfig& c);
 
@@ -91,8 +109,17 @@ struct ProjectileMass {
 ProjectileMass projectileMass(const ProjectileNose& nose, double radius, double shank);
 
 // the projectile as a free body named "projectile": its shape, mass and inertia, its axis
-// along +y at the origin, at rest
+// along +y at the origin, at rest. An STL projectile is a mesh body (its `mesh` index still
+// to be set: Simulation::addMesh) in projectileMesh's frame: the solid's centre of mass at
+// the origin, `axis` along +y (setup/mesh_solid.hpp: a uniform solid). Its `normal` is the
+// axis, nose.tipDistance its farthest vertex along it, axialInertia the moment about it and
+// transverseInertia the mean of the moments about two perpendicular axes across it (the
+// same mean for any two): the free body's motion takes a body symmetric about its axis
+// (boundary/body_motion.hpp)
 Body projectileBody(const ImpactConfig& c);
+// an STL projectile's triangles in its body's frame, wound outward (none for the analytic
+// noses)
+TriangleMesh projectileMesh(const ImpactConfig& c);
 
 // the shot at a box specimen: the struck face (its plane body's index among the six:
 // boxPlaneNames), the unit direction of flight and the point struck
@@ -105,13 +132,14 @@ struct Shot {
 Shot shotAt(const ImpactConfig& c, const Box& box);
 
 // the largest of dot(x - position, n) over the projectile's points x (its support along
-// the unit n)
-double projectileReach(const Body& projectile, const Vec3& n);
+// the unit n); `mesh`: an STL projectile's triangles in its frame (projectileMesh)
+double projectileReach(const Body& projectile, const Vec3& n, const TriangleMesh* mesh = nullptr);
 
 // the projectile on the shot line, its axis along shot.axis and its velocity along the
 // line, `standoff` along the line from the face: from its tip with no yaw (its axis on
 // the line), else the travel along the line before its lowest point toward the face
-// reaches the face's plane
-void aimProjectile(Body& projectile, const Shot& shot, double standoff, double velocity);
+// reaches the face's plane; `mesh`: an STL projectile's triangles in its frame
+void aimProjectile(Body& projectile, const Shot& shot, double standoff, double velocity,
+                   const TriangleMesh* mesh = nullptr);
 
 }  // namespace demcrete

@@ -35,7 +35,7 @@ bool uniaxial(const ProtocolConfig& c) {
 
 }  // namespace
 
-ProtocolConfig readProtocolTable(const toml::table* table) {
+ProtocolConfig readProtocolTable(const toml::table* table, const std::filesystem::path& configDir) {
   if (!table)
     throw ConfigError(
         "protocol is missing; allowed: a [protocol] table with type = one of "
@@ -75,7 +75,7 @@ ProtocolConfig readProtocolTable(const toml::table* table) {
     r.finish();
     return c;
   }
-  if (c.type == "impact") c.impact = readImpact(r);
+  if (c.type == "impact") c.impact = readImpact(r, configDir);
   if (c.type != "hydrostatic" && c.type != "impact") {
     const double rate = uniaxial(c) ? uniaxialStrainRate : triaxialStrainRate;
     c.strain_rate = r.quantity("strain_rate", Dimension::rate, rate, positive());

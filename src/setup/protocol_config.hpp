@@ -25,6 +25,7 @@
 // writes it) must list exactly its expansion. Unknown keys, keys of another test and bad
 // values are ConfigErrors.
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,8 @@ struct ProtocolConfig {
   std::vector<Stage> stages;                     // as read (a path) or expanded (a preset)
 };
 
-ProtocolConfig readProtocolTable(const toml::table* table);
+ProtocolConfig readProtocolTable(const toml::table* table,
+                                 const std::filesystem::path& configDir = {});
 
 // the table as resolved (only the keys its type uses), for config.resolved.toml
 toml::table protocolTable(const ProtocolConfig& c);

@@ -65,7 +65,7 @@ RunConfig readRunTable(const toml::table& root, const std::filesystem::path& con
   const toml::table material = expandMaterialTable(top.subtable("material"), configDir);
   c.material = readMaterial(&material);
   c.interactionRangeGiven = material.contains("interaction_range");
-  c.protocol = readProtocolTable(top.subtable("protocol"));
+  c.protocol = readProtocolTable(top.subtable("protocol"), configDir);
   c.confinement = readSpecimenTable(top.subtable("specimen"));
   // a packed sample's shape is known now (a sample file is checked when it is read)
   if (c.pack) checkConfinementShape(c.confinement, c.pack->settings.shape);
