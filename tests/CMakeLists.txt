@@ -42,6 +42,7 @@ demcrete_test(mesh_tests unit
   unit/detect/mesh_contact_test.cpp
   unit/detect/mesh_grid_test.cpp
   unit/setup/stl_file_test.cpp
+  unit/setup/mesh_solid_test.cpp
   unit/record/mesh_polydata_test.cpp
 )
 demcrete_test(membrane_tests unit
@@ -86,7 +87,8 @@ add_subdirectory(fuzz)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   demcrete_test(protocol_tests protocol protocol/lab_tests_test.cpp protocol/paths_test.cpp
                 protocol/energy_balance_test.cpp protocol/quasistatic_test.cpp protocol/cylinder_test.cpp
-                protocol/checkpoint_test.cpp protocol/membrane_run_test.cpp protocol/impact_test.cpp)
+                protocol/checkpoint_test.cpp protocol/membrane_run_test.cpp protocol/impact_test.cpp
+                protocol/impact_yaw_test.cpp protocol/stl_projectile_test.cpp)
 endif()
 
 # the command-line scripts: each gets the binary and the source folder
