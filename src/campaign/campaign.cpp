@@ -139,6 +139,11 @@ CampaignOutcome runCampaignTable(const toml::table& root, const fs::path& config
       throw ConfigError(fmt::format("tests_from = \"{}\": no such file; allowed: a campaign file",
                                     from.string()));
     const toml::table other = parseConfigFile(from.string());
+    if (other.contains("tests_from"))
+      throw ConfigError(fmt::format(
+          "tests_from = \"{}\": that file takes its tests from another one too; allowed: a "
+          "campaign file with [[test]] tables of its own",
+          from.string()));
     const toml::array* borrowed = other["test"].as_array();
     if (!borrowed || borrowed->empty())
       throw ConfigError(fmt::format(

@@ -119,7 +119,7 @@ Body impactProjectile(const ImpactConfig& c, const Sample& sample) {
   if (overlapping > 0)
     throw ConfigError(fmt::format(
         "protocol.standoff = {} m: the projectile overlaps {} spheres of the target at the "
-        "start; allowed: a standoff (or impact_point, angle) that leaves it clear of them",
+        "start; allowed: a standoff (or impact_point, angle, yaw) that leaves it clear of them",
         standoff, overlapping));
   // the shot line reaches the face after standoff / velocity
   if (c.duration <= standoff / c.velocity)

@@ -19,6 +19,10 @@ const std::vector<std::string> noses = {"ogive", "hemispherical", "flat", "stl"}
 const std::vector<std::string> freedoms = {"axial", "all"};
 const std::vector<std::string> faces = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
 
+// the largest product of inertia with an STL projectile's axis, over the trace, that still
+// counts it a principal axis [-] (a body of revolution faceted by a CAD exporter has ~1e-15)
+constexpr double principalAxisTolerance = 1e-6;
+
 // the shot tilts toward this axis from a face normal to `axis`
 int tiltAxis(int axis) { return axis == 0 ? 1 : 0; }
 
@@ -55,7 +59,7 @@ void readProjectileMesh(TableReader& p, const std::filesystem::path& configDir, 
   if (!(norm(axis) > 0))
     throw ConfigError(fmt::format("{} = [{}, {}, {}]: allowed: a nonzero direction", p.name("axis"),
                                   axis.x, axis.y, axis.z));
-  c.axis = axis * (1.0 / norm(axis));
+  c.axis = axis;  // as given, so that the resolved config reads back to the same bits
   c.file = std::filesystem::absolute(configDir / file).lexically_normal().string();
   c.mesh.mesh = readStl(c.file, p.name("file"), c.scale);
   requireClosed(c.mesh.mesh, p.name("file"), c.file);
@@ -76,6 +80,11 @@ ImpactConfig readImpact(TableReader& r, const std::filesystem::path& configDir) 
   if (r.has("impact_point")) c.impact_point = r.vector("impact_point", Dimension::length, {});
   c.angle = r.quantity("angle", Dimension::angle, c.angle, halfOpen(0, 90));
   c.yaw = r.quantity("yaw", Dimension::angle, c.yaw, halfOpen(0, 90));
+  if (c.angle + c.yaw >= 90)
+    throw ConfigError(fmt::format(
+        "protocol.angle + protocol.yaw = {} + {} deg: the projectile's axis would not point into "
+        "the face; allowed: a sum under 90 deg",
+        c.angle, c.yaw));
   if (r.has("standoff")) c.standoff = r.quantity("standoff", Dimension::length, 0, nonNegative());
   c.duration = r.requiredQuantity("duration", Dimension::time, positive());
   c.damping = r.quantity("damping", Dimension::none, c.damping, halfOpen(0, 1));
@@ -113,6 +122,19 @@ ImpactConfig readImpact(TableReader& r, const std::filesystem::path& configDir) 
   if (p.has("transverse_inertia"))
     c.transverse_inertia = p.quantity("transverse_inertia", Dimension::inertia, 0, positive());
   p.finish();
+  // the body turns as one symmetric about its axis: with six degrees of freedom the axis
+  // must be a principal one of the mesh (products of inertia with it nil to 1e-6 of the trace)
+  if (c.nose == "stl" && c.freedom == "all") {
+    const SecondMoments m = meshSolid(projectileMesh(c)).moment;
+    const double trace = m.xx + m.yy + m.zz;
+    if (std::abs(m.xy) > principalAxisTolerance * trace ||
+        std::abs(m.yz) > principalAxisTolerance * trace)
+      throw ConfigError(fmt::format(
+          "protocol.projectile.axis = [{}, {}, {}]: not a principal axis of the mesh's inertia "
+          "(products {:.3g} and {:.3g} of its trace); allowed: a principal axis with freedom = "
+          "\"all\" (the body turns as one symmetric about its axis)",
+          c.axis.x, c.axis.y, c.axis.z, m.xy / trace, m.yz / trace));
+  }
   // a yawed projectile's velocity is off its axis: it cannot move along its axis only
   if (c.yaw > 0 && c.freedom == "axial")
     throw ConfigError(fmt::format(
@@ -181,7 +203,7 @@ TriangleMesh projectileMesh(const ImpactConfig& c) {
   if (s.volume < 0)  // wound inward: turned outward
     for (auto& t : m.triangle) std::swap(t[1], t[2]);
   // the frame: the centre of mass at the origin, the axis along +y
-  const auto rows = rotationRows(turnOnto(c.axis, {0, 1, 0}));
+  const auto rows = rotationRows(turnOnto(c.axis * (1.0 / norm(c.axis)), {0, 1, 0}));
   for (Vec3& v : m.vertex) {
     const Vec3 d = v - s.centroid;
     v = {dot(rows[0], d), dot(rows[1], d), dot(rows[2], d)};

@@ -90,6 +90,11 @@ Material readMaterial(const toml::table* table) {
                                 {"none", "mc2010"}) == "none"
                            ? TensileRateLaw::none
                            : TensileRateLaw::mc2010;
+  if (m.tensile_rate_law == TensileRateLaw::none && table->contains("tensile_rate_reference"))
+    throw ConfigError(fmt::format(
+        "material.tensile_rate_reference = {}: not with material.tensile_rate_law = \"none\" "
+        "(it would change nothing); allowed: tensile_rate_law = \"mc2010\" beside it",
+        describe(*table->get("tensile_rate_reference"))));
   m.tensile_rate_reference =
       r.quantity("tensile_rate_reference", Dimension::rate, m.tensile_rate_reference, positive());
   r.finish();

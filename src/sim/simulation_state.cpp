@@ -17,7 +17,7 @@ namespace {
 
 constexpr std::size_t vec3Bytes = 24;
 constexpr std::size_t tangentialBytes = 3 * vec3Bytes + 8;
-constexpr std::size_t linkStateBytes = 5 * 8 + tangentialBytes + 1;
+constexpr std::size_t linkStateBytes = 6 * 8 + tangentialBytes + 1;
 constexpr std::size_t resultBytes = 3 * vec3Bytes + 8 + 1;
 constexpr std::size_t sphereBytes = 5 * vec3Bytes + 4 * 8 + 4 + 1 + 4;
 constexpr std::size_t quaternionBytes = 4 * 8;

@@ -173,6 +173,11 @@ TEST_F(ImpactYawRun, AYawAlongTheAxisOnlyOrOutOfRangeIsRefusedNamingTheKey) {
   EXPECT_NE(axial.find("protocol.yaw = 5 deg"), std::string::npos) << axial;
   EXPECT_NE(axial.find("freedom = \"all\""), std::string::npos) << axial;
   EXPECT_EQ(axial.find('\n'), std::string::npos);
+  // the axis past the face's plane: angle + yaw of 90 deg or more
+  const std::string past =
+      refusal(slab + shot("duration = \"0.1 ms\"\nangle = 60\nyaw = 30", "all"));
+  EXPECT_NE(past.find("protocol.angle + protocol.yaw = 60 + 30 deg"), std::string::npos) << past;
+  EXPECT_EQ(past.find('\n'), std::string::npos);
   for (const char* yaw : {"90", "-1"}) {
     const std::string e =
         refusal(slab + shot(std::string("duration = \"0.1 ms\"\nyaw = ") + yaw, "all"));

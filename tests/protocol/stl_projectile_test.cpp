@@ -6,7 +6,9 @@
 // threads; bad input is refused with one line naming the key.
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
@@ -131,7 +133,7 @@ TEST_F(StlProjectile, AMeshedBoxHasABoxsMassPropertiesByHand) {
   for (Vec3& v : box.vertex) v = Vec3{10 * v.x + 5, 10 * v.y - 7, 30 * v.z + 2};
   const ImpactConfig c =
       read(slab + stlTable(box, "box.stl", "scale = 0.001\naxis = [0, 0, 2]\nmass = \"0.2 kg\""));
-  EXPECT_EQ(c.axis, (Vec3{0, 0, 1}));
+  EXPECT_EQ(c.axis, (Vec3{0, 0, 2}));  // as given: its direction is what counts
   const Body b = projectileBody(c);
   EXPECT_EQ(b.shape, BodyShape::mesh);
   EXPECT_EQ(b.normal, (Vec3{0, 1, 0}));
@@ -202,6 +204,44 @@ TEST_F(StlProjectile, AShortShotSlowsItAndClosesTheBalanceAsTheAnalyticShot) {
   EXPECT_EQ(t.summary["impact"]["projectile"]["nose"], "stl");
   // the same bits on two threads
   EXPECT_EQ(run(stl, "two", 2).summary["state_hash"], t.summary["state_hash"]);
+}
+
+// config.resolved.toml reads back to the same projectile, bit for bit: its axis is written
+// as given (a normalised [1, 1, 0] normalised again moved its last bit and the state_hash)
+TEST_F(StlProjectile, TheResolvedConfigReadsBackToTheSameProjectile) {
+  const ImpactConfig c = read(slab + stlTable(ogiveMesh(0.0127, 3, 0.1016, 32, 8), "o.stl",
+                                              "mass = \"0.5 kg\"\naxis = [1, 1, 0]"));
+  toml::table root = toml::parse(slab);
+  toml::table protocol = *root["protocol"].as_table();
+  insertImpact(protocol, c);
+  root.insert_or_assign("protocol", protocol);
+  const ImpactConfig again = readRunTable(root, dir).protocol.impact;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(again.axis.x), std::bit_cast<std::uint64_t>(c.axis.x));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(again.axis.y), std::bit_cast<std::uint64_t>(c.axis.y));
+  const TriangleMesh a = projectileMesh(c), b = projectileMesh(again);
+  ASSERT_EQ(a.vertex.size(), b.vertex.size());
+  for (std::size_t i = 0; i < a.vertex.size(); ++i) EXPECT_TRUE(a.vertex[i] == b.vertex[i]) << i;
+  const Body pa = projectileBody(c), pb = projectileBody(again);
+  EXPECT_EQ(pa.axialInertia, pb.axialInertia);
+  EXPECT_EQ(pa.transverseInertia, pb.transverseInertia);
+  EXPECT_EQ(pa.nose.tipDistance, pb.nose.tipDistance);
+}
+
+// with six degrees of freedom the axis must be a principal one: a box 1 x 2 x 3 turned off
+// its axes is refused, the same box along an edge is not
+TEST_F(StlProjectile, AnAxisThatIsNotPrincipalIsRefusedWithAllSixFreedoms) {
+  TriangleMesh box = unitCube();
+  for (Vec3& v : box.vertex) v = {v.x, 2 * v.y, 3 * v.z};
+  const std::string tilted = "mass = \"1 kg\"\nfreedom = \"all\"\naxis = [0, 1, 1]";
+  const std::string e = refusal(slab + stlTable(box, "b1.stl", tilted));
+  EXPECT_NE(e.find("protocol.projectile.axis = [0, 1, 1]: not a principal axis"), std::string::npos)
+      << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  EXPECT_EQ(refusal(slab + stlTable(box, "b2.stl", "mass = \"1 kg\"\nfreedom = \"all\"")),
+            "(accepted)");
+  // along its axis only, the products of inertia never act
+  EXPECT_EQ(refusal(slab + stlTable(box, "b3.stl", "mass = \"1 kg\"\naxis = [0, 1, 1]")),
+            "(accepted)");
 }
 
 TEST_F(StlProjectile, BadInputIsRefusedNamingTheKey) {

@@ -9,6 +9,7 @@
 #include "config_errors.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/law_config.hpp"
+#include "setup/material_config.hpp"
 #include "setup/units.hpp"
 
 namespace demcrete {
@@ -85,6 +86,29 @@ TEST(LawConfig, RadiiStiffnessesStrengths) {
   expectError("[material]\neps_max = 0\n" + goodPair + goodPath, {"material.eps_max", "0", "> 0"});
   expectError("[material]\neps_max = -0.002\n" + goodPair + goodPath, {"material.eps_max", "> 0"});
   expectError("[material]\nlambda = 0.5\n" + goodPair + goodPath, {"material.lambda", ">= 1"});
+}
+
+// the tensile rate law: its two keys, a reference rate with no law refused, and a
+// material table that reads back with the law (and without it, as before: no rate keys)
+TEST(LawConfig, TensileRateLaw) {
+  expectError("[material]\ntensile_rate_law = \"cpm\"\n" + goodPair + goodPath,
+              {"material.tensile_rate_law", "cpm", "\"none\", \"mc2010\""});
+  expectError("[material]\ntensile_rate_law = \"mc2010\"\ntensile_rate_reference = 0\n" + goodPair +
+                  goodPath,
+              {"material.tensile_rate_reference", "> 0"});
+  expectError("[material]\ntensile_rate_reference = \"1 1/s\"\n" + goodPair + goodPath,
+              {"material.tensile_rate_reference = \"1 1/s\"", "tensile_rate_law = \"none\""});
+  toml::table t = toml::parse(
+      "[material]\ntensile_rate_law = \"mc2010\"\ntensile_rate_reference = \"0.25 1/s\"\n");
+  const Material m = readMaterial(t["material"].as_table());
+  EXPECT_EQ(m.tensile_rate_law, TensileRateLaw::mc2010);
+  EXPECT_EQ(m.tensile_rate_reference, 0.25);
+  const toml::table back = materialTable(m);
+  const Material again = readMaterial(&back);
+  EXPECT_EQ(again.tensile_rate_law, TensileRateLaw::mc2010);
+  EXPECT_EQ(again.tensile_rate_reference, 0.25);
+  EXPECT_FALSE(materialTable(Material{}).contains("tensile_rate_law"));
+  EXPECT_FALSE(materialTable(Material{}).contains("tensile_rate_reference"));
 }
 
 TEST(LawConfig, FrictionAngleOutsideZeroToNinety) {
