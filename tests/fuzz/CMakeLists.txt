@@ -11,7 +11,7 @@ if(DEMCRETE_FUZZ)
   set(fuzz_sources
     setup/config_reader setup/units setup/material_config setup/run_config setup/pack_config
     setup/protocol_config setup/protocol_presets setup/impact_config setup/stage_table setup/sample_file
-    setup/packing setup/overlap_relaxation setup/stl_file
+    setup/packing setup/overlap_relaxation setup/stl_file setup/mesh_solid
     record/atomic_file record/binary_sections record/durable_file record/vtk_polydata
     calibrate/target_curves
     core/simd_path
