@@ -44,6 +44,7 @@ demcrete_test(mesh_tests unit
   unit/setup/stl_file_test.cpp
   unit/setup/mesh_solid_test.cpp
   unit/record/mesh_polydata_test.cpp
+  unit/record/streamed_files_test.cpp
 )
 demcrete_test(membrane_tests unit
   unit/setup/membrane_mesh_test.cpp

@@ -256,7 +256,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
                : fmt::format("the last checkpoint is {} (step {}): resume from it with --resume",
                              test.checkpoint.string(), test.checkpointStep);
   };
-  auto writeCheckpoint = [&] {
+  auto checkpointNow = [&] {
     curve.sync();
     CheckpointOutputs now{curve.length(),        curve.hash(),  {}, {}, elapsed(),
                           saved.initialTimeStep, cracks.links()};
@@ -265,11 +265,11 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
       now.interactions = snapshots->interactionEntries();
     }
     const auto begin = Clock::now();
-    const std::string bytes = checkpointBytes(identity, sim, runner, now);
+    std::uint64_t bytes = 0;
     try {
       // the snapshots it lists are on disk before it is
       if (snapshots) snapshots->sync();
-      replaceKeepingPrevious(checkpointFile(dir), bytes);
+      bytes = writeCheckpoint(checkpointFile(dir), identity, sim, runner, now);
     } catch (const std::runtime_error& e) {
       // a failure between the two renames leaves the last one as DIR/checkpoint.previous
       const std::filesystem::path previous = previousOf(checkpointFile(dir));
@@ -282,7 +282,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     test.checkpoint = checkpointFile(dir);
     test.checkpointStep = sim.steps();
     say(fmt::format("checkpoint at step {}: {} ({:.1f} MB in {:.2f} s)", sim.steps(),
-                    test.checkpoint.string(), double(bytes.size()) / 1e6,
+                    test.checkpoint.string(), double(bytes) / 1e6,
                     std::chrono::duration<double>(Clock::now() - begin).count()));
   };
 
@@ -298,7 +298,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
       const bool stop =
           stopRequest.requested() || (options.stopAtStep > 0 && sim.steps() == options.stopAtStep);
       if (stop || (c.checkpointInterval > 0 && Clock::now() >= due)) {
-        writeCheckpoint();
+        checkpointNow();
         due = Clock::now() + std::chrono::duration<double>(c.checkpointInterval);
       }
       if (stop) {

@@ -93,9 +93,12 @@ std::uint64_t buildHash() {
 
 fs::path checkpointFile(const fs::path& dir) { return dir / "checkpoint"; }
 
-std::string checkpointBytes(const RunIdentity& identity, const Simulation& sim,
-                            const ProtocolRunner& runner, const CheckpointOutputs& outputs) {
-  SectionWriter sections;
+namespace {
+
+// the checkpoint's sections in their order
+void writeCheckpointSections(SectionWriter& sections, const RunIdentity& identity,
+                             const Simulation& sim, const ProtocolRunner& runner,
+                             const CheckpointOutputs& outputs) {
   ByteWriter& id = sections.add("identity");
   id.u64(identity.config);
   id.u64(identity.sample);
@@ -117,11 +120,40 @@ std::string checkpointBytes(const RunIdentity& identity, const Simulation& sim,
     out.u32(l.b);
     out.vec3(l.midpoint);
   });
+}
+
+}  // namespace
+
+std::string checkpointBytes(const RunIdentity& identity, const Simulation& sim,
+                            const ProtocolRunner& runner, const CheckpointOutputs& outputs) {
+  SectionWriter sections;
+  writeCheckpointSections(sections, identity, sim, runner, outputs);
   return sections.file(checkpointMagic, checkpointVersion);
 }
 
+std::uint64_t writeCheckpoint(const fs::path& file, const RunIdentity& identity,
+                              const Simulation& sim, const ProtocolRunner& runner,
+                              const CheckpointOutputs& outputs) {
+  const WriteSections write = [&](SectionWriter& sections) {
+    writeCheckpointSections(sections, identity, sim, runner, outputs);
+  };
+  const SectionLayout layout = measureSections(write);
+  replaceKeepingPrevious(file, layout.fileBytes, [&](ByteSink& out) {
+    writeSectionFile(out, checkpointMagic, checkpointVersion, layout, write);
+  });
+  return layout.fileBytes;
+}
+
 CheckpointReader::CheckpointReader(std::string_view bytes, bool checksums)
-    : sections_(bytes, checkpointMagic, checkpointVersion, sectionNames(), checksums) {
+    : CheckpointReader(
+          SectionReader(bytes, checkpointMagic, checkpointVersion, sectionNames(), checksums)) {}
+
+CheckpointReader CheckpointReader::fromFile(const fs::path& file) {
+  return CheckpointReader(
+      SectionReader::fromFile(file, checkpointMagic, checkpointVersion, sectionNames()));
+}
+
+CheckpointReader::CheckpointReader(SectionReader sections) : sections_(std::move(sections)) {
   ByteReader id = sections_.next("identity");
   identity_.config = id.u64();
   identity_.sample = id.u64();
@@ -173,8 +205,7 @@ Resumed resumeCheckpoint(const fs::path& dir, const RunIdentity& identity, Simul
       continue;
     }
     try {
-      const std::string bytes = readWholeFile(file);
-      CheckpointReader reader(bytes);
+      CheckpointReader reader = CheckpointReader::fromFile(file);
       // another config, sample or build: refused, whatever the previous one holds
       if (const std::string why = mismatch(reader.identity(), identity); !why.empty())
         throw CheckpointError(fmt::format(
@@ -211,8 +242,7 @@ CheckpointInfo inspectCheckpoint(const fs::path& dir, const RunIdentity& identit
     if (!fs::exists(file, error)) continue;
     info.found = true;
     try {
-      const std::string bytes = readWholeFile(file);
-      const CheckpointReader reader(bytes);
+      const CheckpointReader reader = CheckpointReader::fromFile(file);
       info.problem = mismatch(reader.identity(), identity);
       info.step = reader.step();
       // whole: the run would resume from it, or refuse it; with curve.csv gone or changed

@@ -70,14 +70,23 @@ class CheckpointError : public std::runtime_error {
 
 std::filesystem::path checkpointFile(const std::filesystem::path& dir);  // DIR/checkpoint
 
+// the checkpoint's bytes in memory (the tests, the fuzzer)
 std::string checkpointBytes(const RunIdentity& identity, const Simulation& sim,
                             const ProtocolRunner& runner, const CheckpointOutputs& outputs);
+// the checkpoint streamed to FILE (replaced durably, record/durable_file.hpp), never whole in
+// memory: its sections are written twice, once to measure them and once to the file
+// (record/binary_sections.hpp); returns its size in bytes
+std::uint64_t writeCheckpoint(const std::filesystem::path& file, const RunIdentity& identity,
+                              const Simulation& sim, const ProtocolRunner& runner,
+                              const CheckpointOutputs& outputs);
 
-// a checkpoint's bytes: the header and every section's checksum are checked when it is made
-// (FormatError naming the section), before identity() is read or restore() used
+// a checkpoint, in memory or read from its file a window at a time: the header and every
+// section's checksum are checked when it is made (FormatError naming the section), before
+// identity() is read or restore() used; a file that cannot be read, std::runtime_error
 class CheckpointReader {
  public:
   explicit CheckpointReader(std::string_view bytes, bool checksums = true);
+  static CheckpointReader fromFile(const std::filesystem::path& file);
   const RunIdentity& identity() const { return identity_; }
   std::int64_t step() const { return step_; }
   // curve.csv's length and hash at the checkpoint (the start of section 11 "outputs")
@@ -86,6 +95,7 @@ class CheckpointReader {
   void restore(Simulation& sim, ProtocolRunner& runner, CheckpointOutputs& outputs);
 
  private:
+  explicit CheckpointReader(SectionReader sections);
   SectionReader sections_;
   RunIdentity identity_;
   std::int64_t step_ = 0;

@@ -19,26 +19,28 @@ namespace {
 
 double coordinate(const Vec3& v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
 
-// the interactions of one list whose two spheres are both shown, as lines
-template <class List>
-void addLines(const List& list, bool isLink, const std::vector<std::int64_t>& shown,
-              const Particles& p, std::vector<std::int64_t>& from, std::vector<std::int64_t>& to,
-              std::vector<double>& fn, std::vector<double>& fs, std::vector<std::int32_t>& state,
-              std::vector<std::int32_t>& link) {
+// an interaction as its line shows it: its spheres' indices in the file and its values
+struct Line {
+  std::int64_t a = 0, b = 0;
+  double normalForce = 0, shearForce = 0;
+  InteractionState state = InteractionState::none;
+  bool link = false;
+};
+
+// each interaction of one list whose two spheres are both shown, in order, to `each`
+template <class List, class Each>
+void forEachLine(const List& list, bool isLink, const std::vector<std::int64_t>& shown,
+                 const Particles& p, const Each& each) {
   for (std::size_t k = 0; k < list.size(); ++k) {
     const InteractionState s = list.results.state[k];
     if (!isLink && s == InteractionState::none) continue;  // a contact candidate apart
     const std::int64_t a = shown[list.a[k]], b = shown[list.b[k]];
     if (a < 0 || b < 0) continue;
+    // the shear force: the force on b less its part along the centres' line
     const Vec3 d = p.position[list.b[k]] - p.position[list.a[k]];
     const Vec3 n = (1.0 / norm(d)) * d;
     const Vec3 f = forceOnB(list, k);
-    from.push_back(a);
-    to.push_back(b);
-    fn.push_back(list.results.normalForce[k]);
-    fs.push_back(norm(f - dot(f, n) * n));
-    state.push_back(std::int32_t(s));
-    link.push_back(isLink ? 1 : 0);
+    each(Line{a, b, list.results.normalForce[k], norm(f - dot(f, n) * n), s, isLink});
   }
 }
 
@@ -98,42 +100,63 @@ Snapshots::Snapshots(std::filesystem::path dir, SliceSettings slice)
 void Snapshots::take(const Simulation& sim, const MacroReference& ref) {
   const Particles& p = sim.particles;
   const std::vector<std::uint32_t> broken = sim.brokenLinksPerSphere();
-  // the spheres shown, and their index in the files
+  // the spheres shown, and their index in the files; each array streamed to its file from
+  // the simulation (record/vtk_polydata.hpp), nothing copied
   std::vector<std::int64_t> shown(p.size(), -1);
-  std::vector<Vec3> points, displacement, velocity;
-  std::vector<double> radius;
-  std::vector<std::int32_t> brokenLinks, sampleIndex;
+  std::vector<Index> order;  // the spheres shown, in the files' order
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (slice_.axis >= 0 &&
         std::abs(coordinate(p.position[i], slice_.axis) - slice_.position) > 0.5 * slice_.thickness)
       continue;
-    shown[i] = std::int64_t(points.size());
-    points.push_back(p.position[i]);
-    radius.push_back(p.radius[i]);
-    displacement.push_back(p.position[i] - ref.position0[i]);
-    velocity.push_back(p.velocity[i]);
-    brokenLinks.push_back(std::int32_t(broken[i]));
-    sampleIndex.push_back(std::int32_t(p.sampleIndex[i]));
+    shown[i] = std::int64_t(order.size());
+    order.push_back(Index(i));
   }
-  VtkPolyData spheres(points);
+  auto perSphere = [&](auto value) {
+    return [&, value](VtkValueWriter& w) {
+      for (const Index i : order) value(w, i);
+    };
+  };
+  const VtkValues positions = perSphere([&](VtkValueWriter& w, Index i) { w.vec3(p.position[i]); });
+  VtkPolyData spheres(order.size(), positions);
   spheres.verticesForAllPoints();
-  spheres.pointArray("radius", radius);
-  spheres.pointArray("displacement", displacement);
-  spheres.pointArray("velocity", velocity);
-  spheres.pointArray("broken_links", brokenLinks);
-  spheres.pointArray("sample_index", sampleIndex);
+  spheres.pointArray("radius", VtkType::float64, 1,
+                     perSphere([&](VtkValueWriter& w, Index i) { w.f64(p.radius[i]); }));
+  spheres.pointArray(
+      "displacement", VtkType::float64, 3,
+      perSphere([&](VtkValueWriter& w, Index i) { w.vec3(p.position[i] - ref.position0[i]); }));
+  spheres.pointArray("velocity", VtkType::float64, 3,
+                     perSphere([&](VtkValueWriter& w, Index i) { w.vec3(p.velocity[i]); }));
+  spheres.pointArray("broken_links", VtkType::int32, 1, perSphere([&](VtkValueWriter& w, Index i) {
+                       w.i32(std::int32_t(broken[i]));
+                     }));
+  spheres.pointArray("sample_index", VtkType::int32, 1, perSphere([&](VtkValueWriter& w, Index i) {
+                       w.i32(std::int32_t(p.sampleIndex[i]));
+                     }));
 
-  std::vector<std::int64_t> from, to;
-  std::vector<double> fn, fs;
-  std::vector<std::int32_t> state, link;
-  addLines(sim.links, true, shown, p, from, to, fn, fs, state, link);
-  addLines(sim.contacts, false, shown, p, from, to, fn, fs, state, link);
-  VtkPolyData interactions(points);
-  interactions.lines(from, to);
-  interactions.cellArray("normal_force", fn);
-  interactions.cellArray("shear_force", fs);
-  interactions.cellArray("state", state);
-  interactions.cellArray("link", link);
+  // the links, then the contacts that touch, as lines between the spheres shown
+  auto forEach = [&](const auto& each) {
+    forEachLine(sim.links, true, shown, p, each);
+    forEachLine(sim.contacts, false, shown, p, each);
+  };
+  auto perLine = [&](auto value) {
+    return [&, value](VtkValueWriter& w) { forEach([&](const Line& l) { value(w, l); }); };
+  };
+  std::size_t lines = 0;
+  forEach([&](const Line&) { ++lines; });
+  VtkPolyData interactions(order.size(), positions);
+  interactions.lines(lines, perLine([](VtkValueWriter& w, const Line& l) {
+                       w.i64(l.a);
+                       w.i64(l.b);
+                     }));
+  interactions.cellArray("normal_force", VtkType::float64, 1,
+                         perLine([](VtkValueWriter& w, const Line& l) { w.f64(l.normalForce); }));
+  interactions.cellArray("shear_force", VtkType::float64, 1,
+                         perLine([](VtkValueWriter& w, const Line& l) { w.f64(l.shearForce); }));
+  interactions.cellArray("state", VtkType::int32, 1, perLine([](VtkValueWriter& w, const Line& l) {
+                           w.i32(std::int32_t(l.state));
+                         }));
+  interactions.cellArray("link", VtkType::int32, 1,
+                         perLine([](VtkValueWriter& w, const Line& l) { w.i32(l.link ? 1 : 0); }));
 
   std::filesystem::create_directories(dir_ / "snapshots");
   const std::string step = fmt::format("{:09d}", sim.steps());

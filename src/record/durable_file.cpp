@@ -74,7 +74,59 @@ fs::path previousOf(const fs::path& target) {
   return p;
 }
 
+namespace {
+
+// the bytes into the open temporary, a buffer at a time; the fault point `write` falls when
+// exactly half of `size` is in the file
+class TemporarySink final : public ByteSink {
+ public:
+  static constexpr std::size_t bufferBytes = std::size_t(1) << 20;
+  TemporarySink(int fd, const fs::path& file, std::uint64_t size)
+      : fd_(fd), file_(file), size_(size) {}
+  void write(std::string_view bytes) override {
+    while (!bytes.empty()) {
+      std::size_t n = bytes.size();
+      if (!halfway_ && accepted_ + n >= size_ / 2) n = std::size_t(size_ / 2 - accepted_);
+      buffer_.append(bytes.substr(0, n));
+      accepted_ += n;
+      bytes.remove_prefix(n);
+      if (!halfway_ && accepted_ == size_ / 2) half();
+      if (buffer_.size() >= bufferBytes) flush();
+    }
+  }
+  void finish() {
+    if (!halfway_) half();
+    flush();
+    if (accepted_ != size_)
+      throw std::logic_error(
+          fmt::format("{}: {} bytes written, {} announced", file_.string(), accepted_, size_));
+  }
+
+ private:
+  void flush() {
+    writeAll(fd_, buffer_, file_);
+    buffer_.clear();
+  }
+  void half() {
+    flush();
+    halfway_ = true;
+    faultPoint("write");
+  }
+  int fd_;
+  const fs::path& file_;
+  std::uint64_t size_, accepted_ = 0;
+  bool halfway_ = false;
+  std::string buffer_;
+};
+
+}  // namespace
+
 void replaceKeepingPrevious(const fs::path& target, std::string_view bytes) {
+  replaceKeepingPrevious(target, bytes.size(), [&](ByteSink& out) { out.write(bytes); });
+}
+
+void replaceKeepingPrevious(const fs::path& target, std::uint64_t size,
+                            const std::function<void(ByteSink&)>& write) {
   fs::path temporary = target;
   temporary += fmt::format(".tmp{}", long(::getpid()));
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -82,9 +134,9 @@ void replaceKeepingPrevious(const fs::path& target, std::string_view bytes) {
   faultPoint("open");
   // the bytes, synced, in the temporary; on any failure it goes and the target stays
   try {
-    writeAll(fd, bytes.substr(0, bytes.size() / 2), temporary);
-    faultPoint("write");
-    writeAll(fd, bytes.substr(bytes.size() / 2), temporary);
+    TemporarySink sink(fd, temporary, size);
+    write(sink);
+    sink.finish();
     faultPoint("fsync");
     if (::fsync(fd) != 0) fail(temporary, fmt::format("fsync failed: {}", reason()));
     const int rc = ::close(fd);

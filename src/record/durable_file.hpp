@@ -3,8 +3,8 @@
 // a whole file behind (a checkpoint), and a file that grows by appends that each reach the
 // kernel at once, so that a killed process keeps everything it appended (curve.csv).
 //
-// replaceKeepingPrevious(target, bytes): the bytes go to a temporary file beside the target
-// (TARGET.tmpPID), which is fsynced; then the target is renamed to TARGET.previous, the
+// replaceKeepingPrevious(target, bytes or a writer): the bytes go to a temporary file beside the
+// target (TARGET.tmpPID), which is fsynced; then the target is renamed to TARGET.previous, the
 // temporary to the target, and the folder is fsynced. Any failure (a full disk, a file size
 // limit, an unwritable folder) removes the temporary and throws, the target and its previous
 // one as they were. Killed in between, the target is whole, or, between the two renames,
@@ -18,8 +18,11 @@
 // with an I/O error instead (the target moved to .previous, the error says so).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
+
+#include "record/byte_sink.hpp"
 
 namespace demcrete {
 
@@ -27,6 +30,10 @@ std::filesystem::path previousOf(const std::filesystem::path& target);
 
 // throws std::runtime_error naming the file and the system's reason
 void replaceKeepingPrevious(const std::filesystem::path& target, std::string_view bytes);
+// the same with the bytes streamed: `write` writes exactly `size` bytes to the sink it is
+// given (a logic error otherwise), which passes them on to the file a megabyte at a time
+void replaceKeepingPrevious(const std::filesystem::path& target, std::uint64_t size,
+                            const std::function<void(ByteSink&)>& write);
 
 // fsync of a file already written (its bytes survive a power cut) and of a folder (its
 // entries do); std::runtime_error naming it

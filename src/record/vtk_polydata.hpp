@@ -4,24 +4,64 @@
 // vertices (one per point), lines (pairs of point indices) or triangles (triples), and named
 // point and cell arrays. Written atomically (record/atomic_file.hpp). The format: docs.vtk.org "VTK
 // XML file formats".
+//
+// An array is its count and a function that writes its values in order as the file is
+// written (VtkValues), so that a snapshot of 10^6 spheres and their links is streamed from
+// the simulation to the file and never held in memory; the ones given as vectors are kept
+// until then. write() checks that each function wrote its count (std::logic_error).
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "record/byte_sink.hpp"
 
 namespace demcrete {
+
+// an array's values, written one by one (a piece of 64 KiB at a time to the file)
+class VtkValueWriter {
+ public:
+  explicit VtkValueWriter(ByteSink& out) : out_(out) {}
+  ~VtkValueWriter() = default;
+  VtkValueWriter(const VtkValueWriter&) = delete;
+  VtkValueWriter& operator=(const VtkValueWriter&) = delete;
+  void f64(double v) { put(&v, sizeof v); }
+  void i32(std::int32_t v) { put(&v, sizeof v); }
+  void i64(std::int64_t v) { put(&v, sizeof v); }
+  void vec3(const Vec3& v) {
+    f64(v.x);
+    f64(v.y);
+    f64(v.z);
+  }
+  void flush();
+  std::uint64_t bytes() const { return written_ + buffer_.size(); }
+
+ private:
+  void put(const void* v, std::size_t n);
+  ByteSink& out_;
+  std::string buffer_;
+  std::uint64_t written_ = 0;
+};
+
+enum class VtkType { float64, int32, int64 };
+using VtkValues = std::function<void(VtkValueWriter&)>;
 
 class VtkPolyData {
  public:
   explicit VtkPolyData(std::vector<Vec3> points);
+  // `count` points, their positions written by `positions` (vec3 each)
+  VtkPolyData(std::size_t count, VtkValues positions);
 
   // one vertex cell per point (spheres)
   void verticesForAllPoints();
   // one line cell per pair of point indices (interactions)
   void lines(std::vector<std::int64_t> from, std::vector<std::int64_t> to);
+  // `count` lines, their two ends written by `ends` (i64 from, i64 to, for each line)
+  void lines(std::size_t count, VtkValues ends);
   // one polygon cell per triple of point indices (a mesh's triangles)
   void triangles(const std::vector<std::array<std::int64_t, 3>>& corners);
 
@@ -31,26 +71,32 @@ class VtkPolyData {
   void cellArray(std::string name, std::vector<double> values);
   void cellArray(std::string name, std::vector<Vec3> values);
   void cellArray(std::string name, std::vector<std::int32_t> values);
+  // one value of `components` of `type` per point (cell), written by `values`
+  void pointArray(std::string name, VtkType type, int components, VtkValues values);
+  void cellArray(std::string name, VtkType type, int components, VtkValues values);
 
-  std::size_t points() const { return points_.size(); }
+  std::size_t points() const { return pointCount_; }
   std::size_t cells() const { return cellCount_; }
   void write(const std::filesystem::path& file) const;
 
  private:
   struct Array {
-    std::string name, type;  // "Float64" | "Int32" | "Int64"
+    std::string name;
+    VtkType type = VtkType::float64;
     int components = 1;
-    std::vector<char> bytes;
+    std::uint64_t count = 0;  // values of `components` each
+    VtkValues values;
+    std::uint64_t bytes() const;
   };
-  static Array make(std::string name, const std::vector<double>& v);
-  static Array make(std::string name, const std::vector<Vec3>& v);
-  static Array make(std::string name, const std::vector<std::int32_t>& v);
-  static Array make(std::string name, const std::vector<std::int64_t>& v);
+  template <class T>
+  static Array kept(std::string name, std::vector<T> values);
 
-  std::vector<Vec3> points_;
+  std::size_t pointCount_ = 0;
+  Array points_;
   enum class CellKind { vertices, lines, polygons };
   CellKind cellKind_ = CellKind::lines;
-  std::vector<std::int64_t> connectivity_, offsets_;
+  Array connectivity_{"connectivity", VtkType::int64, 1, 0, {}};
+  Array offsets_{"offsets", VtkType::int64, 1, 0, {}};
   std::size_t cellCount_ = 0;
   std::vector<Array> pointArrays_, cellArrays_;
 };

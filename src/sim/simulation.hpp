@@ -106,7 +106,9 @@ class Simulation {
   static const std::vector<std::string>& stateSections();
   void writeState(SectionWriter& out) const;
   // onto a simulation built from the same sample, material and settings; a section that does
-  // not fit it (another sphere count, an index out of range) is a FormatError naming it
+  // not fit it (another sphere count, an index out of range) is a FormatError naming it.
+  // It overwrites as it reads (a resume holds one state, not two): after a FormatError the
+  // simulation is fit only for another readState.
   void readState(SectionReader& in);
 
  private:

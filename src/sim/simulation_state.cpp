@@ -125,6 +125,9 @@ IndexPair readPair(ByteReader& r, std::size_t k, const IndexPair* before, std::s
 // derived from them at the next step
 void readLinks(ByteReader& r, Links& links, std::size_t spheres) {
   const std::size_t n = r.count(8 + linkStateBytes + 8 + 1);
+  // the links they replace go first, so that a resume never holds two sets (a restore that
+  // fails leaves the simulation to another restore or to nothing, as with the spheres)
+  links = Links{};
   Links next;
   next.a.resize(n);
   next.b.resize(n);
@@ -155,6 +158,7 @@ void readPairs(ByteReader& r, List& list, std::size_t aLimit, std::size_t bLimit
                std::size_t stateBytes, std::vector<std::uint64_t>* feature,
                const FeatureCheck& validFeature) {
   const std::size_t n = r.count(8 + (feature ? 8 : 0) + stateBytes + resultBytes);
+  list = List{};
   List next;
   std::vector<std::uint64_t> features(feature ? n : 0);
   next.a.resize(n);

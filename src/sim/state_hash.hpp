@@ -4,11 +4,13 @@
 //   stateHash(sim): the whole state of the time loop, every byte of its checkpoint sections
 //     (Simulation::writeState: spheres, links, contacts, body contacts with their law states
 //     and results, bodies, controls, servo, time step, counters, detection); what `demcrete
-//     run` and `demcrete bench` print as `state_hash`.
+//     run` and `demcrete bench` print as `state_hash`; streamed, in pieces of
+//     ByteWriter::flushBytes, so that it costs no memory beside the state.
 //   stateHash(particles): the positions and spins only (what state_hash was before
 //     checkpoints; docs/PERFORMANCE.md quotes values of both).
 #include <cstdint>
 #include <cstring>
+#include <string_view>
 
 #include "core/hash.hpp"
 #include "model/particles.hpp"
@@ -34,15 +36,25 @@ inline std::uint64_t stateHash(const Particles& p) {
   return h;
 }
 
+// each section's name, then its payload, hashed as they are written: never the whole state
+// in memory a second time
+class SectionHash final : public SectionSink {
+ public:
+  void begin(std::string_view name) override { hash_.write(name); }
+  void payload(std::string_view bytes) override { hash_.write(bytes); }
+  void end() override {}
+  std::uint64_t hash() const { return hash_.hash(); }
+
+ private:
+  HashSink hash_;
+};
+
 inline std::uint64_t stateHash(const Simulation& sim) {
-  SectionWriter sections;
+  SectionHash hash;
+  SectionWriter sections(hash);
   sim.writeState(sections);
-  std::uint64_t h = fnvOffset;
-  for (const auto& [name, payload] : sections.sections()) {
-    h = fnv1a(name, h);
-    h = fnv1a(payload.bytes(), h);
-  }
-  return h;
+  sections.finish();
+  return hash.hash();
 }
 
 }  // namespace demcrete

@@ -35,13 +35,25 @@ const std::string& checkpointAt150() {
   return bytes;
 }
 
+// the refusal of the reader in memory, which the reader of a file must give too
 std::string refusal(const std::string& bytes) {
+  std::string memory, file;
   try {
     CheckpointReader reader(bytes);
-    return "";
   } catch (const FormatError& e) {
-    return e.what();
+    memory = e.what();
   }
+  const fs::path path =
+      fs::temp_directory_path() / ("demcrete-refusal-" + std::to_string(::getpid()));
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    CheckpointReader::fromFile(path);
+  } catch (const FormatError& e) {
+    file = e.what();
+  }
+  fs::remove(path);
+  EXPECT_EQ(file, memory);
+  return memory;
 }
 
 TEST(CheckpointFile, WriteReadWriteGivesTheSameBytes) {
@@ -53,6 +65,18 @@ TEST(CheckpointFile, WriteReadWriteGivesTheSameBytes) {
     EXPECT_TRUE(b.checkpoint() == first) << "step " << step;
     EXPECT_EQ(b.hash(), a.hash()) << "step " << step;
   }
+  // streamed to a file, the same bytes; resumed from it, the same state
+  const fs::path file =
+      fs::temp_directory_path() / ("demcrete-streamed-" + std::to_string(::getpid()));
+  LabInMemory a(tensionTest(), Material{}, tinyPack());
+  stoppedAt(a, 150);
+  EXPECT_EQ(a.checkpointTo(file), checkpointAt150().size());
+  EXPECT_TRUE(readWholeFile(file) == checkpointAt150());
+  LabInMemory b(tensionTest(), Material{}, tinyPack());
+  b.resumeFrom(file);
+  EXPECT_EQ(b.hash(), a.hash());
+  EXPECT_TRUE(b.checkpoint() == checkpointAt150());
+  fs::remove(file);
   const std::vector<Span> spans = sectionsOf(checkpointAt150());
   ASSERT_EQ(spans.size(), 13u);
   EXPECT_EQ(spans.front().name, "identity");

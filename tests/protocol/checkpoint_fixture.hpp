@@ -65,6 +65,14 @@ class LabInMemory {
     CheckpointReader reader(bytes);
     reader.restore(sim_, *runner_, outputs_);
   }
+  // the same streamed to a file and read back from it, as demcrete run does
+  std::uint64_t checkpointTo(const std::filesystem::path& file) const {
+    return writeCheckpoint(file, identity_, sim_, *runner_, outputs_);
+  }
+  void resumeFrom(const std::filesystem::path& file) {
+    CheckpointReader reader = CheckpointReader::fromFile(file);
+    reader.restore(sim_, *runner_, outputs_);
+  }
 
   // what its checkpoints say of the outputs (curve.csv: no bytes)
   CheckpointOutputs& outputs() { return outputs_; }
