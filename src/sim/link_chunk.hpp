@@ -43,6 +43,21 @@ struct LinkChunk {
                                           // link order (sim/energy_ledger.hpp)
 };
 
+// The states of the links this many ahead of the one evaluated are asked for before their
+// turn: a block of states is 16 cache lines, and once the states outgrow the caches (10^5
+// spheres and more) the hardware's prefetcher leaves most of them to miss, each a stall the
+// law's long chains cannot hide (docs/PERFORMANCE.md, "A rank's own speed").
+inline constexpr std::size_t linkPrefetchDistance = 32;
+
+// the lines of the block that holds link k's state, if k is in the chunk (always inlined: GCC
+// 12 finds a function of prefetches alone free of side effects and drops its calls)
+[[gnu::always_inline]] inline void prefetchLinkStates(const LinkChunk& c, std::size_t k) {
+  if (k >= c.end) return;
+  const char* block = reinterpret_cast<const char*>(&c.links.state.blocks()[k / linkBlockSize]);
+  for (std::size_t line = 0; line < sizeof(LinkStateBlock); line += 64)
+    __builtin_prefetch(block + line, 1, 3);
+}
+
 // what the gather did for one entry: force -= forceOnB (side a) or += (side b), torque +=
 inline void addLinkForce(LinkChunk& c, Index i, bool sideB, const Vec3& force, const Vec3& torque) {
   if (c.owner[i] != c.index) {

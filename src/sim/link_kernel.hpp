@@ -12,7 +12,8 @@
 // groups before the next: a group's work is one long chain of square roots and divisions,
 // and two independent chains side by side let the processor overlap them (4-6 % faster
 // than one group at a time, medians; docs/PERFORMANCE.md). The forces still go in link
-// order.
+// order. Each batch asks for the states of the batch linkPrefetchDistance links ahead
+// (sim/link_chunk.hpp): at 10^5 and 10^6 spheres their misses were most of the cost.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -222,10 +223,17 @@ inline constexpr int groupsPerBatch = 2;
 
 template <int W>
 void evaluateChunk(LinkChunk& c) {
+  // a batch is whole blocks of states (a chunk begins at a multiple of linkEnergyBlock)
+  constexpr std::size_t batch = groupsPerBatch * W;
+  static_assert(batch % linkBlockSize == 0 && linkEnergyBlock % batch == 0);
   const std::size_t groupsEnd = c.begin + (c.end - c.begin) / W * W;
   GroupWork<W> work[groupsPerBatch];
-  for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += groupsPerBatch * W) {
+  for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += batch) {
     const int groups = int(std::min<std::size_t>(groupsPerBatch, (groupsEnd - k0) / W));
+    // the states of the batch linkPrefetchDistance links ahead
+    for (std::size_t k = k0 + linkPrefetchDistance; k < k0 + linkPrefetchDistance + batch;
+         k += linkBlockSize)
+      prefetchLinkStates(c, k);
     for (int g = 0; g < groups; ++g) groupKinematics<W>(c, k0 + std::size_t(g * W), work[g]);
     for (int g = 0; g < groups; ++g) groupLaw<W>(c, k0 + std::size_t(g * W), work[g]);
     for (int g = 0; g < groups; ++g) {

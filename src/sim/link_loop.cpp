@@ -16,7 +16,10 @@ inline int omp_get_thread_num() { return 0; }
 namespace demcrete {
 
 void evaluateLinkChunkScalar(LinkChunk& c) {
-  for (std::size_t k = c.begin; k < c.end; ++k) evaluateLinkScalar(c, k);
+  for (std::size_t k = c.begin; k < c.end; ++k) {
+    if (k % linkBlockSize == 0) prefetchLinkStates(c, k + linkPrefetchDistance);
+    evaluateLinkScalar(c, k);
+  }
   c.counts.scalarLinks += c.end - c.begin;
 }
 
