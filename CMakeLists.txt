@@ -126,6 +126,7 @@ add_library(demcrete_lib
   src/launch/launcher.cpp
   src/launch/python_scripts.cpp
   src/launch/slurm_jobs.cpp
+  src/launch/slurm_tasks.cpp
   src/setup/launcher_config.cpp
   src/protocol/lab_test.cpp
   src/protocol/bench.cpp

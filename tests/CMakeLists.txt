@@ -65,6 +65,7 @@ demcrete_test(unit_tests unit
   unit/setup/path_config_test.cpp
   unit/setup/launcher_config_test.cpp
   unit/launch/slurm_jobs_test.cpp
+  unit/launch/slurm_tasks_test.cpp
   unit/launch/child_runs_test.cpp
   unit/launch/installed_files_test.cpp
   unit/protocol/interior_strain_test.cpp

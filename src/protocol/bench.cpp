@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "detect/link_detection.hpp"
+#include "launch/slurm_tasks.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
@@ -91,6 +92,7 @@ void addTopPlate(Simulation& sim, std::int64_t triangles) {
 }  // namespace
 
 nlohmann::json runBench(const BenchSettings& o) {
+  if (const std::string why = slurmTaskMismatch(1); !why.empty()) throw ConfigError(why);
   checkSettings(o);
   if (o.threads > 0) omp_set_num_threads(o.threads);
 

@@ -13,6 +13,7 @@
 #include "core/hash.hpp"
 #include "detect/link_detection.hpp"
 #include "launch/python_scripts.hpp"
+#include "launch/slurm_tasks.hpp"
 #include "protocol/crack_record.hpp"
 #include "protocol/quasistatic.hpp"
 #include "protocol/run_outputs.hpp"
@@ -101,6 +102,7 @@ RunIdentity labTestIdentity(const RunConfig& c, const Sample& sample, std::uint6
 }
 
 LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
+  if (const std::string why = slurmTaskMismatch(1); !why.empty()) throw ConfigError(why);
   if (options.threads < 0)
     throw ConfigError(fmt::format("run --threads = {}: allowed: an integer > 0", options.threads));
   if (options.threads > 0) omp_set_num_threads(options.threads);

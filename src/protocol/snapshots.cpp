@@ -27,15 +27,21 @@ struct Line {
   bool link = false;
 };
 
-// each interaction of one list whose two spheres are both shown, in order, to `each`
+// whether interaction k of a list is drawn: a link or a touching contact, both spheres shown
+template <class List>
+bool drawn(const List& list, bool isLink, const std::vector<std::int64_t>& shown, std::size_t k) {
+  if (!isLink && list.results.state[k] == InteractionState::none) return false;  // apart
+  return shown[list.a[k]] >= 0 && shown[list.b[k]] >= 0;
+}
+
+// each interaction of one list that is drawn, in order, to `each`
 template <class List, class Each>
 void forEachLine(const List& list, bool isLink, const std::vector<std::int64_t>& shown,
                  const Particles& p, const Each& each) {
   for (std::size_t k = 0; k < list.size(); ++k) {
+    if (!drawn(list, isLink, shown, k)) continue;
     const InteractionState s = list.results.state[k];
-    if (!isLink && s == InteractionState::none) continue;  // a contact candidate apart
     const std::int64_t a = shown[list.a[k]], b = shown[list.b[k]];
-    if (a < 0 || b < 0) continue;
     // the shear force: the force on b less its part along the centres' line
     const Vec3 d = p.position[list.b[k]] - p.position[list.a[k]];
     const Vec3 n = (1.0 / norm(d)) * d;
@@ -142,7 +148,9 @@ void Snapshots::take(const Simulation& sim, const MacroReference& ref) {
     return [&, value](VtkValueWriter& w) { forEach([&](const Line& l) { value(w, l); }); };
   };
   std::size_t lines = 0;
-  forEach([&](const Line&) { ++lines; });
+  for (std::size_t k = 0; k < sim.links.size(); ++k) lines += drawn(sim.links, true, shown, k);
+  for (std::size_t k = 0; k < sim.contacts.size(); ++k)
+    lines += drawn(sim.contacts, false, shown, k);
   VtkPolyData interactions(order.size(), positions);
   interactions.lines(lines, perLine([](VtkValueWriter& w, const Line& l) {
                        w.i64(l.a);

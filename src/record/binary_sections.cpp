@@ -81,8 +81,10 @@ class FramedSections final : public SectionSink {
     ++k_;
   }
   void finish() {
-    if (k_ != layout_.names.size() || total_ != layout_.fileBytes)
+    if (k_ != layout_.names.size())
       differs(fmt::format("{} sections, measured {}", k_, layout_.names.size()));
+    if (total_ != layout_.fileBytes)
+      differs(fmt::format("{} bytes in the file, measured {}", total_, layout_.fileBytes));
   }
 
  private:
@@ -385,9 +387,9 @@ void SectionReader::check(std::string_view magic, std::uint32_t version, bool ch
     const std::size_t nameLength = std::uint8_t(file.read(offset, 1, scratch)[0]);
     if (nameLength > maxNameLength || left < 1 + nameLength + 8)
       fail(fmt::format("truncated or damaged: {} bytes left for its name and length", left));
-    const std::string head(file.read(offset, 1 + nameLength + 8, scratch));
-    const std::string_view name = std::string_view(head).substr(1, nameLength);
-    const auto length = at<std::uint64_t>(head, 1 + nameLength);
+    const std::string frame(file.read(offset, 1 + nameLength + 8, scratch));
+    const std::string_view name = std::string_view(frame).substr(1, nameLength);
+    const auto length = at<std::uint64_t>(frame, 1 + nameLength);
     offset += 1 + nameLength + 8;
     if (length > size - offset || size - offset - length < 4)
       fail(fmt::format("truncated: {} bytes of payload and checksum, {} left in the file",

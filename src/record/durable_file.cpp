@@ -76,8 +76,9 @@ fs::path previousOf(const fs::path& target) {
 
 namespace {
 
-// the bytes into the open temporary, a buffer at a time; the fault point `write` falls when
-// exactly half of `size` is in the file
+// the bytes into the open temporary, small pieces gathered into a buffer of a megabyte, large
+// ones written as they come; the fault point `write` falls when exactly half of `size` is in
+// the file
 class TemporarySink final : public ByteSink {
  public:
   static constexpr std::size_t bufferBytes = std::size_t(1) << 20;
@@ -87,7 +88,13 @@ class TemporarySink final : public ByteSink {
     while (!bytes.empty()) {
       std::size_t n = bytes.size();
       if (!halfway_ && accepted_ + n >= size_ / 2) n = std::size_t(size_ / 2 - accepted_);
-      buffer_.append(bytes.substr(0, n));
+      // a large piece goes straight to the file, a small one to the buffer
+      if (n >= bufferBytes) {
+        flush();
+        writeAll(fd_, bytes.substr(0, n), file_);
+      } else {
+        buffer_.append(bytes.substr(0, n));
+      }
       accepted_ += n;
       bytes.remove_prefix(n);
       if (!halfway_ && accepted_ == size_ / 2) half();

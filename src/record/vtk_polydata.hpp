@@ -71,7 +71,8 @@ class VtkPolyData {
   void cellArray(std::string name, std::vector<double> values);
   void cellArray(std::string name, std::vector<Vec3> values);
   void cellArray(std::string name, std::vector<std::int32_t> values);
-  // one value of `components` of `type` per point (cell), written by `values`
+  // one value of `components` of `type` per point (cell), written by `values`; a cell array
+  // takes the cell count the cells were given, so it comes after them
   void pointArray(std::string name, VtkType type, int components, VtkValues values);
   void cellArray(std::string name, VtkType type, int components, VtkValues values);
 

@@ -114,4 +114,13 @@ expect_refused "$work/a/summary.json" 'missing.sample' -- "$bin" run "$work/nosa
 sed 's/^strain_rate = .*/strain_rate = "2 MPa"/' "$work/tension.toml" > "$work/badunit.toml"
 expect_refused "$work/a/summary.json" 'protocol.strain_rate = "2 MPa"' '1/s' -- \
   "$bin" run "$work/badunit.toml" --out "$work/a"
+# one of the tasks of an srun step, in a build that runs one rank: refused before anything
+# runs (a plain srun -n 2 would otherwise run the test twice into one folder); one task of one
+# runs
+expect_refused "$work/a/summary.json" 'SLURM_STEP_NUM_TASKS=2' 'task 1 of 2' 'srun -n 1' -- \
+  env SLURM_STEP_NUM_TASKS=2 SLURM_PROCID=1 "$bin" run "$work/tension.toml" --out "$work/a"
+expect_refused "$work/a/summary.json" 'SLURM_STEP_NUM_TASKS=3' -- \
+  env SLURM_STEP_NUM_TASKS=3 "$bin" bench --particles 300 --steps 2
+SLURM_STEP_NUM_TASKS=1 SLURM_PROCID=0 "$bin" bench --steps 2 > /dev/null 2>&1 ||
+  fail "one task of an srun step of one was refused"
 echo "run: ok"
