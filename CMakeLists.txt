@@ -7,6 +7,16 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DEMCRETE_OPENMP "Build with OpenMP" ON)
+# ccache, where installed, in front of the compiler: a build that compiled the same sources
+# with the same flags before (any folder, under scripts/test.sh's CCACHE_BASEDIR) takes its
+# objects from the cache; DEMCRETE_CCACHE=OFF: none
+option(DEMCRETE_CCACHE "Compile through ccache where it is installed" ON)
+if(DEMCRETE_CCACHE)
+  find_program(DEMCRETE_CCACHE_PROGRAM ccache)
+  if(DEMCRETE_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${DEMCRETE_CCACHE_PROGRAM}")
+  endif()
+endif()
 option(DEMCRETE_TESTS "Build the tests" ON)
 option(DEMCRETE_BENCH "Build the micro-benchmarks" ON)
 

@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config clang-format clang libomp-dev
+  ccache            # the four builds of scripts/test.sh reuse what an earlier one compiled
   libclang-rt-14-dev  # libFuzzer and the sanitizers' runtimes for clang 14 (tests/fuzz)
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libnlopt-cxx-dev

@@ -6,6 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc)
+# ccache (CMakeLists.txt) shares its objects between clones in any folder: paths under the
+# clone are hashed relative to it, and not the build folder (only debug info names it)
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 
 # formatting is checked, not fixed
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
