@@ -60,6 +60,7 @@ add_library(demcrete_lib
   src/detect/mesh_grid.cpp
   src/detect/body_mesh.cpp
   src/sim/simulation.cpp
+  src/sim/domain.cpp
   src/sim/simulation_state.cpp
   src/sim/energy.cpp
   src/sim/motion_check.cpp
@@ -149,6 +150,24 @@ target_link_libraries(demcrete_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nl
 if(DEMCRETE_OPENMP)
   target_link_libraries(demcrete_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()
+
+# one run on many ranks (core/ranks.hpp, docs/CLUSTER.md): MPI where it is installed (Debian's
+# libopenmpi-dev). Only core/ranks.cpp sees MPI, so that its flags change no other object;
+# DEMCRETE_MPI=OFF, or no MPI found: every run is one rank
+option(DEMCRETE_MPI "Build with MPI where it is installed" ON)
+add_library(demcrete_ranks STATIC src/core/ranks.cpp)
+target_include_directories(demcrete_ranks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(demcrete_ranks PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(DEMCRETE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(demcrete_ranks PRIVATE MPI::MPI_CXX)
+    # (its C API only: not the deprecated C++ bindings' header)
+    target_compile_definitions(demcrete_ranks PRIVATE DEMCRETE_MPI OMPI_SKIP_MPICXX
+                               MPICH_SKIP_MPICXX)
+  endif()
+endif()
+target_link_libraries(demcrete_lib PUBLIC demcrete_ranks)
 
 add_executable(demcrete app/main.cpp app/law_command.cpp app/bench_command.cpp app/pack_command.cpp
   app/run_command.cpp app/folder_commands.cpp app/completion.cpp)

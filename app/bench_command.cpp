@@ -3,11 +3,13 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
+#include "core/ranks.hpp"
 
 namespace demcrete {
 
 int benchCommand(const BenchSettings& settings) {
-  std::printf("%s\n", runBench(settings).dump(2).c_str());
+  const nlohmann::json report = runBench(settings);
+  if (Ranks::world().root()) std::printf("%s\n", report.dump(2).c_str());
   return 0;
 }
 

@@ -1,8 +1,10 @@
 // demcrete: the command line. Each subcommand reads its config, runs, and writes its
 // outputs atomically; any error is one line on stderr and exit status 2.
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <thread>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -10,8 +12,30 @@
 #include "app/commands.hpp"
 #include "app/completion.hpp"
 #include "core/build_info.hpp"
+#include "core/ranks.hpp"
 #include "launch/launcher.hpp"
 #include "setup/config_reader.hpp"
+
+namespace {
+
+// An error, in one line, exit status 2. On several ranks a rank that fails would leave the
+// others waiting in a collective, so it ends the run: rank 0 says why at once; another rank
+// waits a moment first (an error every rank finds, a config's, has ended the run from rank 0
+// by then), then says it with its rank.
+int failure(const char* what) {
+  const demcrete::Ranks& ranks = demcrete::Ranks::world();
+  if (ranks.size() > 1 && !ranks.root()) {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    std::fprintf(stderr, "demcrete: error: rank %d: %s\n", ranks.rank(), what);
+  } else {
+    std::fprintf(stderr, "demcrete: error: %s\n", what);
+  }
+  if (ranks.size() == 1) return 2;
+  std::fflush(stderr);
+  ranks.abort(2);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"demcrete: discrete element simulation of concrete under extreme confinement"};
@@ -115,12 +139,8 @@ int main(int argc, char** argv) {
   } catch (const demcrete::Interrupted& e) {  // Slurm jobs were cancelled
     std::fprintf(stderr, "demcrete: error: %s\n", e.what());
     return 128 + e.signal;
-  } catch (const demcrete::ConfigError& e) {
-    std::fprintf(stderr, "demcrete: error: %s\n", e.what());
-    return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "demcrete: error: %s\n", e.what());
-    return 2;
+    return failure(e.what());
   }
   return 0;
 }

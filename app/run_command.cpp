@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "core/ranks.hpp"
 #include "protocol/lab_test.hpp"
 #include "setup/run_config.hpp"
 
@@ -75,15 +76,17 @@ int runCommand(const std::string& config, const std::string& out, int threads, b
     std::fprintf(stderr, "demcrete: %s\n", line.c_str());
   };
   const LabTest test = runLabTest(readRunConfig(config), options);
+  // on several ranks rank 0 says what is said (the others return the same status)
+  const bool says = Ranks::world().root();
   if (test.interrupted) {
-    std::fprintf(stderr, "\ndemcrete: %s\n", interruptedMessage(test).c_str());
+    if (says) std::fprintf(stderr, "\ndemcrete: %s\n", interruptedMessage(test).c_str());
     return exitInterrupted;
   }
   // (its warnings were told as they came, through options.log)
-  fmt::print("{}\n", test.summary.dump(2));
+  if (says) fmt::print("{}\n", test.summary.dump(2));
   std::fflush(stdout);
   if (!test.finished()) {
-    std::fprintf(stderr, "demcrete: error: %s\n", maxStepsMessage(test).c_str());
+    if (says) std::fprintf(stderr, "demcrete: error: %s\n", maxStepsMessage(test).c_str());
     return exitMaxSteps;
   }
   return 0;

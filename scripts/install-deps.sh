@@ -12,6 +12,7 @@ packages=(
   pybind11-dev python3-pytest   # the Python module (python/) and its tests
   chromium          # the campaign report test loads report.html headless
   slurm-wlm munge   # the Slurm launcher's test runs a one-node cluster (tests/regression/slurm_cli.sh)
+  libopenmpi-dev openmpi-bin   # one run on many ranks (DEMCRETE_MPI, docs/CLUSTER.md)
   help2man dpkg-dev lintian   # the man page, the package's dpkg-shlibdeps and its check (docs/INSTALL.md)
 )
 missing=()

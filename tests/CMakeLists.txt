@@ -26,6 +26,7 @@ demcrete_test(sim_tests unit
   sim/energy_test.cpp
   sim/free_body_test.cpp
   sim/apart_contact_test.cpp
+  sim/domain_test.cpp
   unit/core/exact_sum_test.cpp
 )
 demcrete_test(sample_tests unit
@@ -125,6 +126,9 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   foreach(name golden campaign checkpoint impact)
     demcrete_cli_test(${name})
   endforeach()
+  # one run on 1-4 ranks under mpirun: thousands of steps on 4 ranks (and OpenMPI's own
+  # allocations left at exit would be the Debug build's LeakSanitizer reports)
+  demcrete_cli_test(ranks)
 endif()
 
 # the Debian package (cpack -G DEB) unpacked into a scratch root and run from there: the

@@ -19,6 +19,7 @@
 #include "calibrate/calibration.hpp"
 #include "campaign/campaign.hpp"
 #include "config_table.hpp"
+#include "core/ranks.hpp"
 #include "errors.hpp"
 #include "protocol/lab_test.hpp"
 #include "protocol/run_outputs.hpp"
@@ -107,6 +108,7 @@ TestResult runTest(py::handle config, py::object out, std::optional<int> threads
   const ConfigSource source = configOf(config, "run_test config");
   RunConfig c = source.isFile ? readRunConfig(source.file) : readRunTable(source.root, source.dir);
   LabTestOptions options;
+  options.ranks = &Ranks::self();  // one rank, even in a script started by mpirun
   options.threads = threads.value_or(0);
   options.plot = plot.value_or(!out.is_none());
   // OUT/checkpoint of an earlier run_test: its identity names this module's build, so only

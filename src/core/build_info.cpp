@@ -1,5 +1,7 @@
 #include "core/build_info.hpp"
 
+#include "core/ranks.hpp"
+
 #include "core/build_values.hpp"
 
 namespace demcrete {
@@ -27,7 +29,8 @@ std::string buildInfoText() {
   std::string paths;
   for (const std::string& p : b.simdPaths) paths += (paths.empty() ? "" : " ") + p;
   return "demcrete " + b.version + "\ncommit: " + b.commit + "\ncompiler: " + b.compiler +
-         "\nbuild type: " + b.buildType + "\nsimd paths: " + paths;
+         "\nbuild type: " + b.buildType + "\nsimd paths: " + paths +
+         "\nmpi: " + (buildHasMpi() ? "yes" : "no");
 }
 
 }  // namespace demcrete

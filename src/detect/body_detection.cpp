@@ -19,7 +19,8 @@ BodyContactKey keyOf(const BodyContacts& list, std::size_t c) {
 }  // namespace
 
 void rebuildBodyContacts(const Particles& particles, const std::vector<Body>& bodies,
-                         std::vector<BodyMesh>& meshes, double skin, BodyContacts& contacts) {
+                         std::vector<BodyMesh>& meshes, double skin, BodyContacts& contacts,
+                         Index ownedBegin, Index ownedEnd) {
   // each active mesh body's sphere-triangle candidates, sorted by (sphere, triangle)
   std::vector<std::vector<SphereTriangle>> near(bodies.size());
   double largest = 0;
@@ -50,17 +51,19 @@ void rebuildBodyContacts(const Particles& particles, const std::vector<Body>& bo
     for (Index k = 0; k < bodies.size(); ++k) {
       const Body& body = bodies[k];
       if (!body.active || body.shape == BodyShape::membrane) continue;  // its nodes touch
+      const bool own = i >= ownedBegin && i < ownedEnd;  // else another rank's contact
       if (body.shape == BodyShape::mesh) {
         // every feature of the sphere's candidate triangles
         triangles.clear();
         for (std::size_t& n = cursor[k]; n < near[k].size() && near[k][n].sphere == i; ++n)
           triangles.push_back(near[k][n].triangle);
-        if (triangles.empty()) continue;
+        if (triangles.empty() || !own) continue;
         featureSlots(meshes[body.mesh], triangles, keys);
         for (std::uint64_t feature : keys) add(i, k, feature);
         continue;
       }
       const Vec3& x = particles.position[i];
+      if (!own) continue;
       if (surfaceOf(body, x).distance - particles.radius[i] > skin || !withinLength(body, x, skin))
         continue;
       add(i, k, 0);

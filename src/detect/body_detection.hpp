@@ -5,6 +5,7 @@
 // gives it a slot per face, edge and vertex of its triangles within the skin
 // (detect/body_mesh.hpp), from the mesh's binned triangles; a mesh that moved since its
 // last binning is binned again here, at its pose now.
+#include <limits>
 #include <vector>
 
 #include "detect/body_mesh.hpp"
@@ -17,8 +18,10 @@ namespace demcrete {
 // contact k (`spheres` sorted)
 Incidence bodyIncidence(std::size_t particles, const std::vector<Index>& spheres);
 
-// meshes: those the mesh bodies refer to (placed at their bodies' poses here)
+// meshes: those the mesh bodies refer to (placed at their bodies' poses here); only the
+// spheres [ownedBegin, ownedEnd) get contacts (a rank's own: sim/domain.hpp)
 void rebuildBodyContacts(const Particles& particles, const std::vector<Body>& bodies,
-                         std::vector<BodyMesh>& meshes, double skin, BodyContacts& contacts);
+                         std::vector<BodyMesh>& meshes, double skin, BodyContacts& contacts,
+                         Index ownedBegin = 0, Index ownedEnd = std::numeric_limits<Index>::max());
 
 }  // namespace demcrete

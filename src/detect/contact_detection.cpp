@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/parallel.hpp"
 #include "detect/body_detection.hpp"
@@ -19,17 +20,21 @@ double bodyMoved(const Body& b, const BodyPose& pose) {
 }
 
 double ContactDetection::spheresMoved(const Particles& particles) const {
+  // (lists never built here: as if every sphere had moved; one max over the ranks)
+  if (positionAtBuild_.size() != particles.size())
+    return ranks_->max(std::numeric_limits<double>::infinity());
   const long n = long(particles.size());
   double moved2 = 0;  // a max reduction is exact: deterministic for any thread count
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= minParallelItems)
   for (long i = 0; i < n; ++i)
     moved2 = std::max(moved2, squaredNorm(particles.position[i] - positionAtBuild_[i]));
-  return std::sqrt(moved2);
+  return ranks_->max(std::sqrt(moved2));
 }
 
 Staleness ContactDetection::staleness(const Particles& particles, const std::vector<Body>& bodies,
                                       double othersMoved) const {
-  if (positionAtBuild_.size() != particles.size()) return Staleness::all;
+  const double moved = spheresMoved(particles);
+  if (moved == std::numeric_limits<double>::infinity()) return Staleness::all;
   if (bodyPoseAtBuild_.size() != bodies.size()) return Staleness::all;
   double bodiesMoved = othersMoved, anyBodyMoved = 0;
   bool putBack = false;  // a body active again since the body contacts' build
@@ -40,7 +45,6 @@ Staleness ContactDetection::staleness(const Particles& particles, const std::vec
     putBack = putBack || (bodies[k].active && !bodyPoseAtBodyBuild_[k].active);
     anyBodyMoved = std::max(anyBodyMoved, bodyMoved(bodies[k], bodyPoseAtBodyBuild_[k]));
   }
-  const double moved = spheresMoved(particles);
   if (2.0 * (moved + bodiesMoved) > skin_) return Staleness::all;
   if (putBack || 2.0 * (moved + spheresMovedAtBodyBuild_ + anyBodyMoved) > skin_)
     return Staleness::bodies;
@@ -57,14 +61,16 @@ std::vector<BodyPose> ContactDetection::posesOf(const Particles& particles,
   for (const Body& b : bodies) {
     double farthest = 0;
     for (const Vec3& x : particles.position) farthest = std::max(farthest, norm(x - b.position));
-    poses.push_back({b.position, b.normal, b.radius, farthest + largest, b.orientation, b.active});
+    farthest = ranks_->max(farthest);
+    poses.push_back(
+        {b.position, b.normal, b.radius, farthest + ranks_->max(largest), b.orientation, b.active});
   }
   return poses;
 }
 
 void ContactDetection::rebuildBodies(const Particles& particles, const std::vector<Body>& bodies,
                                      std::vector<BodyMesh>& meshes, BodyContacts& bodyContacts) {
-  rebuildBodyContacts(particles, bodies, meshes, skin_, bodyContacts);
+  rebuildBodyContacts(particles, bodies, meshes, skin_, bodyContacts, ownedBegin_, ownedEnd_);
   spheresMovedAtBodyBuild_ = spheresMoved(particles);
   bodyPoseAtBodyBuild_ = posesOf(particles, bodies);
 }
@@ -79,6 +85,9 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
     // skip pairs with a link
     while (l < links.size() && IndexPair{links.a[l], links.b[l]} < p) ++l;
     if (l < links.size() && links.a[l] == p.a && links.b[l] == p.b) continue;
+    // another rank's pair alone
+    if ((p.a < ownedBegin_ || p.a >= ownedEnd_) && (p.b < ownedBegin_ || p.b >= ownedEnd_))
+      continue;
     // carry the history of a contact already known
     while (c < contacts.size() && IndexPair{contacts.a[c], contacts.b[c]} < p) ++c;
     const bool known = c < contacts.size() && contacts.a[c] == p.a && contacts.b[c] == p.b;
@@ -89,7 +98,7 @@ void ContactDetection::rebuild(const Particles& particles, const Links& links, C
   next.results.resize(next.size());
   next.incidence = buildIncidence(particles.size(), next.a, next.b);
   contacts = std::move(next);
-  rebuildBodyContacts(particles, bodies, meshes, skin_, bodyContacts);
+  rebuildBodyContacts(particles, bodies, meshes, skin_, bodyContacts, ownedBegin_, ownedEnd_);
   positionAtBuild_ = particles.position;
   bodyPoseAtBuild_ = posesOf(particles, bodies);
   bodyPoseAtBodyBuild_ = bodyPoseAtBuild_;

@@ -6,9 +6,11 @@
 // link list (intact, or broken and still touching) are not candidates: their link carries
 // their contact.
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
+#include "core/ranks.hpp"
 #include "core/vec3.hpp"
 #include "detect/body_mesh.hpp"
 #include "model/body.hpp"
@@ -35,6 +37,14 @@ enum class Staleness { none, bodies, all };
 class ContactDetection {
  public:
   explicit ContactDetection(double skin) : skin_(skin) {}
+
+  // one rank's part of a run (sim/domain.hpp): the candidates are the pairs with a sphere of
+  // [ownedBegin, ownedEnd), and each displacement is the largest over every rank
+  void setRanks(const Ranks& ranks, Index ownedBegin, Index ownedEnd) {
+    ranks_ = &ranks;
+    ownedBegin_ = ownedBegin;
+    ownedEnd_ = ownedEnd;
+  }
 
   double skin() const { return skin_; }
   // all stale once the largest sphere displacement plus the largest displacement of a body
@@ -79,6 +89,8 @@ class ContactDetection {
 
  private:
   double skin_;
+  const Ranks* ranks_ = &Ranks::self();
+  Index ownedBegin_ = 0, ownedEnd_ = std::numeric_limits<Index>::max();
   std::vector<Vec3> positionAtBuild_;
   std::vector<BodyPose> bodyPoseAtBuild_, bodyPoseAtBodyBuild_;
   double spheresMovedAtBodyBuild_ = 0;

@@ -40,8 +40,18 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs:
   std::vector<char*> argv;
   for (std::string& a : copy) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // a campaign started by mpirun or srun: its children are runs of their own, not ranks of
+  // its job (core/ranks.cpp would join them to it)
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string_view v(*e);
+    if (v.starts_with("OMPI_COMM_WORLD") || v.starts_with("PMIX_") || v.starts_with("PMI_"))
+      continue;
+    env.push_back(*e);
+  }
+  env.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}", args[0]));
   return pid;

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "core/ranks.hpp"
+
 namespace demcrete {
 
 namespace {
@@ -31,9 +33,12 @@ std::string slurmTaskMismatch(int ranks) {
   if (ranks == 1)
     return fmt::format(
         "srun started this run as {} (SLURM_STEP_NUM_TASKS={}), but it runs alone, one MPI "
-        "rank: this build of demcrete runs one rank; start one task (srun -n 1) and give it "
-        "the cores with --cpus-per-task and --threads",
-        who, tasks);
+        "rank: {}; or start one task (srun -n 1) and give it the cores with --cpus-per-task "
+        "and --threads",
+        who, tasks,
+        buildHasMpi() ? "the tasks started as singletons, each unaware of the others: start "
+                        "them with srun --mpi=pmix (docs/CLUSTER.md)"
+                      : "this build of demcrete runs one rank (built without MPI)");
   return fmt::format(
       "srun started this run as {} (SLURM_STEP_NUM_TASKS={}), but it is one of {} MPI ranks; "
       "start as many tasks as ranks",

@@ -3,6 +3,7 @@
 // configs (setup/) can hold them without depending on the time loop.
 #include <cstdint>
 
+#include "core/ranks.hpp"
 #include "core/simd_path.hpp"
 
 namespace demcrete {
@@ -36,6 +37,9 @@ struct SimulationSettings {
   // the build of the link loop and the integrator (core/simd_path.hpp); every path gives
   // the same bits
   SimdPath simdPath = activeSimdPath();
+  // the ranks the run is split among (core/ranks.hpp, sim/domain.hpp); one: the whole sample
+  // on this process
+  const Ranks* ranks = &Ranks::self();
 };
 
 }  // namespace demcrete

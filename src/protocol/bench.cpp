@@ -92,7 +92,8 @@ void addTopPlate(Simulation& sim, std::int64_t triangles) {
 }  // namespace
 
 nlohmann::json runBench(const BenchSettings& o) {
-  if (const std::string why = slurmTaskMismatch(1); !why.empty()) throw ConfigError(why);
+  const Ranks& ranks = Ranks::world();
+  if (const std::string why = slurmTaskMismatch(ranks.size()); !why.empty()) throw ConfigError(why);
   checkSettings(o);
   if (o.threads > 0) omp_set_num_threads(o.threads);
 
@@ -105,6 +106,7 @@ nlohmann::json runBench(const BenchSettings& o) {
       o.interactionRange > 0 ? o.interactionRange : interactionRangeFor(sample, o.meanLinks);
   SimulationSettings settings;
   settings.densityScaling = o.densityScaling;
+  settings.ranks = &ranks;
   // affine axial compression about the centre: v_y = -rate (y - y_centre)
   const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
   Simulation sim(std::move(sample), material, settings);  // the sample is freed once stored
@@ -112,43 +114,79 @@ nlohmann::json runBench(const BenchSettings& o) {
     sim.particles.velocity[i].y = -o.strainRate * (sim.particles.position[i].y - yCentre);
   if (o.meshTriangles > 0) addTopPlate(sim, o.meshTriangles);
 
-  const std::size_t links = sim.links.size();
+  // the totals over the ranks (each interaction counted by the rank of its sphere a)
+  const Domain& domain = sim.domain();
+  auto total = [&](std::size_t mine) { return std::size_t(ranks.sum(std::int64_t(mine))); };
+  auto own = [&](const std::vector<Index>& a) {
+    std::size_t n = 0;
+    for (const Index i : a) n += domain.owned(i);
+    return n;
+  };
+  const std::size_t links = sim.initialLinks();
+  const std::size_t spheres = domain.spheres();
+  const double haloBefore = domain.haloSeconds;
+  const std::uint64_t bytesBefore = domain.ghostBytesSent + domain.haloBytesSent;
   const auto t1 = Clock::now();
   const std::clock_t c1 = std::clock();
   for (std::int64_t s = 0; s < o.steps; ++s) sim.step();
-  const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
+  // the slowest rank's time
+  const double wall = ranks.max(std::chrono::duration<double>(Clock::now() - t1).count());
   // the processor time of every thread of the process over the steps (on a loaded
   // machine, less disturbed than the wall time; with spinning threads it counts the spin)
   const double cpu = double(std::clock() - c1) / CLOCKS_PER_SEC;
+  const std::size_t contacts = total(own(sim.contacts.a));
+  const std::size_t bodyContacts = total(own(sim.bodyContacts.a));
+  const std::size_t broken = sim.brokenLinks();
+  const std::string stateHashText = fmt::format("{:016x}", stateHash(sim));
+  const std::string particleHashText = fmt::format("{:016x}", particleHash(sim));
+  const std::size_t ghosts = sim.particles.size() - (domain.ownedEnd - domain.ownedBegin);
+  const double ghostShare = double(total(ghosts)) / double(spheres);
+  const double ghostsMax = ranks.max(double(ghosts));
+  // the links across a boundary, evaluated on both of their ranks
+  const double twiceShare =
+      double(total(sim.links.size())) / double(std::max<std::size_t>(1, total(own(sim.links.a)))) -
+      1.0;
+  const double haloBytes =
+      double(total(std::size_t(domain.ghostBytesSent + domain.haloBytesSent - bytesBefore))) /
+      double(o.steps);
 
   const double steps = double(o.steps);
   return {
-      {"n_particles", sim.particles.size()},
+      {"n_particles", spheres},
       {"n_links", links},
-      {"n_contacts", sim.contacts.size()},
+      {"n_contacts", contacts},
       {"n_mesh_triangles", sim.meshes().empty() ? 0 : sim.meshes()[0].local().triangle.size()},
-      {"n_body_contacts", sim.bodyContacts.size()},
+      {"n_body_contacts", bodyContacts},
       {"steps", o.steps},
+      {"ranks", ranks.size()},
       {"threads", omp_get_max_threads()},
+      // on several ranks: the ghosts over the spheres, and the halo's bytes sent per step
+      // (every rank's, the refreshes included)
+      {"ghost_share", ghostShare},
+      {"ghosts_per_rank_max", ghostsMax},
+      {"links_twice_share", twiceShare},
+      {"halo_bytes_per_step", haloBytes},
+      // the slowest rank's time in the halo's exchanges (its waits for the others included)
+      {"halo_s", ranks.max(domain.haloSeconds - haloBefore)},
       {"simd_path", std::string(name(settings.simdPath))},
       {"wall_s", wall},
       {"cpu_s", cpu},
       {"steps_per_s", steps / wall},
       {"link_updates_per_s", double(links) * steps / wall},
-      {"particle_steps_per_s", double(sim.particles.size()) * steps / wall},
+      {"particle_steps_per_s", double(spheres) * steps / wall},
       {"dt", sim.timeStep()},
       {"critical_dt", sim.criticalTimeStep()},
       {"density_scaling", o.densityScaling},
       {"density_scale_max", sim.densityScaling().maxFactor},
       {"density_scale_mean", sim.densityScaling().meanFactor},
       {"interaction_range", material.interaction_range},
-      {"mean_links", 2.0 * double(links) / double(sim.particles.size())},
-      {"broken_links", sim.brokenLinks()},
+      {"mean_links", 2.0 * double(links) / double(spheres)},
+      {"broken_links", broken},
       {"contact_rebuilds", sim.detection().rebuilds()},
       {"sample_s", sampleSeconds},
-      {"state_hash", fmt::format("{:016x}", stateHash(sim))},
+      {"state_hash", stateHashText},
       // positions and spins only: what state_hash was before checkpoints (docs/PERFORMANCE.md)
-      {"particle_hash", fmt::format("{:016x}", stateHash(sim.particles))},
+      {"particle_hash", particleHashText},
   };
 }
 

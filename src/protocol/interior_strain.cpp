@@ -1,6 +1,8 @@
 #include "protocol/interior_strain.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace demcrete {
@@ -26,27 +28,36 @@ Mat3 inverse(const Mat3& m) {
 
 }  // namespace
 
-Mat3 displacementGradient(const std::vector<Vec3>& x0, const std::vector<Vec3>& x,
-                          const std::vector<Index>& which) {
-  if (which.size() < 4)
-    throw std::runtime_error("interior strain: fewer than 4 spheres far from the plates");
+Mat3 displacementGradient(const Vec3* x0, const Vec3* x, const std::vector<Index>& which,
+                          const Ranks& ranks) {
+  const auto n = double(ranks.sum(std::int64_t(which.size())));
+  if (n < 4) throw std::runtime_error("interior strain: fewer than 4 spheres far from the plates");
   // centred reference positions X and displacements u; G = (sum u X^T)(sum X X^T)^-1
-  Vec3 meanX, meanU;
-  for (Index i : which) {
-    meanX += x0[i];
-    meanU += x[i] - x0[i];
-  }
-  meanX = (1.0 / double(which.size())) * meanX;
-  meanU = (1.0 / double(which.size())) * meanU;
-  Mat3 xx{}, ux{};
+  std::array<ExactSum, 6> means;
+  for (Index i : which)
+    for (int r = 0; r < 3; ++r) {
+      means[std::size_t(r)].add(component(x0[i], r));
+      means[std::size_t(3 + r)].add(component(x[i] - x0[i], r));
+    }
+  ranks.sum(means);
+  const Vec3 meanX = (1.0 / n) * Vec3{means[0].value(), means[1].value(), means[2].value()};
+  const Vec3 meanU = (1.0 / n) * Vec3{means[3].value(), means[4].value(), means[5].value()};
+  std::array<ExactSum, 18> sums;  // X X^T, then u X^T, row after row
   for (Index i : which) {
     const Vec3 X = x0[i] - meanX, u = x[i] - x0[i] - meanU;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) {
-        xx[r][c] += component(X, r) * component(X, c);
-        ux[r][c] += component(u, r) * component(X, c);
+        sums[std::size_t(3 * r + c)].add(component(X, r) * component(X, c));
+        sums[std::size_t(9 + 3 * r + c)].add(component(u, r) * component(X, c));
       }
   }
+  ranks.sum(sums);
+  Mat3 xx{}, ux{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      xx[r][c] = sums[std::size_t(3 * r + c)].value();
+      ux[r][c] = sums[std::size_t(9 + 3 * r + c)].value();
+    }
   const Mat3 inv = inverse(xx);
   Mat3 g{};
   for (int r = 0; r < 3; ++r)

@@ -5,6 +5,7 @@
 #include <array>
 #include <vector>
 
+#include "core/ranks.hpp"
 #include "core/vec3.hpp"
 #include "model/interactions.hpp"
 
@@ -13,9 +14,15 @@ namespace demcrete {
 using Mat3 = std::array<std::array<double, 3>, 3>;
 
 // G[r][c] = d u_r / d X_c over the spheres `which` (at least 4, not coplanar), from their
-// reference positions x0 to x; throws when the spheres do not span three dimensions
-Mat3 displacementGradient(const std::vector<Vec3>& x0, const std::vector<Vec3>& x,
-                          const std::vector<Index>& which);
+// reference positions x0 to x; throws when the spheres do not span three dimensions. Its sums
+// are exact: the same bits in any order, and over the spheres of every rank of `ranks`
+// (each passing its own: x0[i] and x[i] for i in `which`)
+Mat3 displacementGradient(const Vec3* x0, const Vec3* x, const std::vector<Index>& which,
+                          const Ranks& ranks = Ranks::self());
+inline Mat3 displacementGradient(const std::vector<Vec3>& x0, const std::vector<Vec3>& x,
+                                 const std::vector<Index>& which) {
+  return displacementGradient(x0.data(), x.data(), which);
+}
 
 // the small strain of G, compression positive: eps = -(G + G^T) / 2
 Mat3 compressiveStrain(const Mat3& g);

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/hash.hpp"
+#include "core/ranks.hpp"
 #include "detect/link_detection.hpp"
 #include "launch/python_scripts.hpp"
 #include "launch/slurm_tasks.hpp"
@@ -94,6 +95,23 @@ std::string signalName(int signal) {
                              : fmt::format("signal {}", signal);
 }
 
+// what one run on several ranks cannot do yet, refused before it starts (every rank finds
+// the same: rank 0 says it)
+void checkSeveralRanks(const RunConfig& c, const LabTestOptions& options, const Sample& sample) {
+  auto refuse = [](const std::string& what, const std::string& allowed) {
+    throw ConfigError(
+        fmt::format("{} on several ranks: allowed: {} (docs/CLUSTER.md)", what, allowed));
+  };
+  if (options.resume) refuse("run --resume", "a resume on one rank");
+  if (c.snapshots) refuse("snapshots = true", "snapshots = false");
+  if (c.confinement.membrane) refuse("specimen.confinement = \"membrane\"", "\"rigid\"");
+  if (c.protocol.type == "impact" || loadedAcrossDiameter(sample.shape, 1))
+    refuse(fmt::format("protocol.type = \"{}\"", c.protocol.type),
+           "the lab tests of a prism or cylinder between platens");
+  if (!c.bodies.meshes.empty()) refuse("a [[body]] mesh", "planes and cylinders");
+  if (c.simulation.densityScaling) refuse("simulation.density_scaling = true", "false");
+}
+
 }  // namespace
 
 RunIdentity labTestIdentity(const RunConfig& c, const Sample& sample, std::uint64_t build) {
@@ -102,7 +120,11 @@ RunIdentity labTestIdentity(const RunConfig& c, const Sample& sample, std::uint6
 }
 
 LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
-  if (const std::string why = slurmTaskMismatch(1); !why.empty()) throw ConfigError(why);
+  // on several ranks (mpirun, srun: sim/domain.hpp) every rank runs the test on its part of
+  // the sample; rank 0 alone writes the folder
+  const Ranks& ranks = options.ranks ? *options.ranks : Ranks::world();
+  const bool writes = ranks.root();
+  if (const std::string why = slurmTaskMismatch(ranks.size()); !why.empty()) throw ConfigError(why);
   if (options.threads < 0)
     throw ConfigError(fmt::format("run --threads = {}: allowed: an integer > 0", options.threads));
   if (options.threads > 0) omp_set_num_threads(options.threads);
@@ -110,7 +132,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   const auto start = Clock::now();
   const StopRequest stopRequest(options.handleSignals);
   auto say = [&](const std::string& line) {
-    if (options.log) options.log(line);
+    if (options.log && writes) options.log(line);
   };
   LabTest test;
   // each warning told once, as it comes, and kept with the results
@@ -121,12 +143,14 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   // an output folder that cannot be written, or that another run writes, is refused before
   // anything is made; the lock holds until the run returns
   std::optional<FolderLock> lock;
-  try {
-    checkWritableFolder(dir);
-    lock.emplace(dir);
-  } catch (const std::runtime_error& e) {
-    throw ConfigError(fmt::format("run --out: {}", e.what()));
-  }
+  std::string refused;
+  if (writes) try {
+      checkWritableFolder(dir);
+      lock.emplace(dir);
+    } catch (const std::runtime_error& e) {
+      refused = fmt::format("run --out: {}", e.what());
+    }
+  if (ranks.any(!refused.empty())) throw ConfigError(refused);
 
   // the sample, and gamma for the requested mean link count unless the material gives it
   const Sample sample = c.pack ? generatePacking(c.pack->settings) : readSample(c.sampleFile);
@@ -155,11 +179,13 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
         throw ConfigError(
             "body.name = \"projectile\": the name of the impact's projectile; allowed: another "
             "name");
+  if (ranks.size() > 1) checkSeveralRanks(c, options, sample);
   Material material = c.material;
   material.interaction_range = interactionRangeOf(c, sample);
   if (impact) material.damping = c.protocol.impact.damping;
 
   SimulationSettings settingsOfSim = c.simulation;
+  settingsOfSim.ranks = &ranks;
   if (impact) {  // the projectile moves max_travel R_min a step at most
     settingsOfSim.maxTimeStep = c.protocol.impact.max_travel *
                                 *std::min_element(sample.radius.begin(), sample.radius.end()) /
@@ -207,11 +233,12 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
                                 sampleHash(sample), buildHash()};
 
   // a fresh start, or the state of the checkpoint and the outputs cut back to it
-  ProtocolRunner runner(sim, test.protocol, settings, options.progress);
+  ProtocolRunner runner(sim, test.protocol, settings,
+                        writes ? options.progress : std::function<void(const Progress&)>{});
   CheckpointOutputs saved;
   AppendFile curve;
   const std::filesystem::path curvePath = dir / "curve.csv";
-  removeStaleTemporaries(dir);
+  if (writes) removeStaleTemporaries(dir);
   std::error_code ignored;
   if (options.resume) {
     const auto begin = Clock::now();
@@ -228,12 +255,14 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
                     resumed.file.string(), resumed.step, restoring));
   } else {
     // no result of an earlier run in this folder stays beside the new curve
-    std::filesystem::remove(dir / "summary.json", ignored);
-    std::filesystem::remove(dir / "broken_links.csv", ignored);
-    removeCheckpoints(dir);
+    if (writes) {
+      std::filesystem::remove(dir / "summary.json", ignored);
+      std::filesystem::remove(dir / "broken_links.csv", ignored);
+      removeCheckpoints(dir);
+      curve = AppendFile::create(curvePath);
+      curve.append(curveHeader(sim.bodies));
+    }
     saved.initialTimeStep = sim.timeStep();
-    curve = AppendFile::create(curvePath);
-    curve.append(curveHeader(sim.bodies));
     runner.start();
   }
   // a disc loaded across its diameter, and an impact: the broken links as they break (the
@@ -247,7 +276,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   auto writeRows = [&] {
     const RunLog& log = runner.log();
     for (; rowsWritten < log.rows.size(); ++rowsWritten)
-      curve.append(curveRow(test.protocol, log, rowsWritten, sim.bodies));
+      if (writes) curve.append(curveRow(test.protocol, log, rowsWritten, sim.bodies));
   };
   auto elapsed = [&] {
     return saved.wallSeconds + std::chrono::duration<double>(Clock::now() - start).count();
@@ -259,7 +288,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
                              test.checkpoint.string(), test.checkpointStep);
   };
   auto checkpointNow = [&] {
-    curve.sync();
+    if (writes) curve.sync();
     CheckpointOutputs now{curve.length(),        curve.hash(),  {}, {}, elapsed(),
                           saved.initialTimeStep, cracks.links()};
     if (snapshots) {
@@ -297,9 +326,13 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
       if (breaks) cracks.observe(sim);
       writeRows();
       if (runner.done()) break;
-      const bool stop =
+      // (on several ranks, what any rank asks: a signal, rank 0's clock; one sum of the two)
+      const bool stopHere =
           stopRequest.requested() || (options.stopAtStep > 0 && sim.steps() == options.stopAtStep);
-      if (stop || (c.checkpointInterval > 0 && Clock::now() >= due)) {
+      const bool dueHere = writes && c.checkpointInterval > 0 && Clock::now() >= due;
+      const std::int64_t asked = ranks.sum(std::int64_t(stopHere) + (std::int64_t(dueHere) << 32));
+      const bool stop = (asked & 0xFFFFFFFF) != 0;
+      if (stop || (asked >> 32) != 0) {
         checkpointNow();
         due = Clock::now() + std::chrono::duration<double>(c.checkpointInterval);
       }
@@ -383,11 +416,21 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["time"] = sim.time();
   summary["wall_s"] = wall;
   summary["threads"] = omp_get_max_threads();
+  summary["ranks"] = ranks.size();
   summary["broken_links"] = sim.brokenLinks();
   summary["snapshots"] = snapshots ? snapshots->taken() : 0;
   summary["state_hash"] = fmt::format("{:016x}", stateHash(sim));
+  // how many ranks each body touches (their spheres' contacts with it, at the end)
+  nlohmann::ordered_json bodyRanks = nlohmann::ordered_json::object();
+  for (std::size_t n = 0; n < sim.bodies.size(); ++n) {
+    bool touches = false;
+    for (const Index b : sim.bodyContacts.b) touches = touches || b == n;
+    bodyRanks[sim.bodies[n].name] = ranks.sum(std::int64_t(touches));
+  }
+  summary["body_ranks"] = bodyRanks;
   summary["build"] = buildJson();
 
+  if (!writes) return test;
   // the curve is whole; the other files go to temporaries first, and the set is renamed
   // only once all are written (the sample file is the same bits for the same config)
   curve.sync();

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/message_log.hpp"
+#include "core/ranks.hpp"
 #include "protocol/analysis.hpp"
 #include "protocol/run_checkpoint.hpp"
 #include "protocol/runner.hpp"
@@ -35,6 +36,9 @@ struct LabTestOptions {
   std::int64_t stopAtStep = 0;  // a checkpoint at the end of this step, then stop (0: never)
   bool handleSignals = true;    // SIGINT, SIGTERM: a checkpoint at the end of the step, stop
   MessageLog log;  // a line per checkpoint written or resumed from, and each warning (optional)
+  // the ranks the run is split among (docs/CLUSTER.md); null: MPI's world (one rank unless
+  // started by mpirun or srun). The Python module runs one: Ranks::self()
+  const Ranks* ranks = nullptr;
 };
 
 struct LabTest {

@@ -1,6 +1,8 @@
 #include "protocol/macro_state.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -14,12 +16,14 @@ namespace demcrete {
 
 namespace {
 
+// the rank's interactions (those whose sphere a is its own)
 template <class List>
-void addForces(const List& list, double& sum, std::size_t& count) {
+void addForces(const List& list, const Domain& d, ExactSum& sum, std::int64_t& count) {
   for (std::size_t k = 0; k < list.size(); ++k) {
+    if (!d.owned(list.a[k])) continue;
     const double n = norm(forceOnB(list, k));
     if (n > 0) {
-      sum += n;
+      sum.add(n);
       ++count;
     }
   }
@@ -46,13 +50,15 @@ MacroReference referenceOf(const Simulation& sim, double margin) {
       }
     ref.fromPlates[d] = active && all;
   }
-  ref.position0 = sim.particles.position;
-  for (Index i = 0; i < sim.particles.size(); ++i) {
+  const Domain& d = sim.domain();
+  const std::vector<Vec3>& x = sim.particles.position;
+  ref.position0.assign(x.begin() + long(d.ownedBegin), x.begin() + long(d.ownedEnd));
+  for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) {
     bool far = true;
-    for (const Body& body : bodies)
-      far = far && surfaceOf(body, sim.particles.position[i]).distance > margin;
-    if (far && sim.particles.heldBy[i] < 0) ref.interior.push_back(i);
+    for (const Body& body : bodies) far = far && surfaceOf(body, x[i]).distance > margin;
+    if (far && sim.particles.heldBy[i] < 0) ref.interior.push_back(i - d.ownedBegin);
   }
+  ref.interiorSpheres = std::size_t(d.ranks->sum(std::int64_t(ref.interior.size())));
   return ref;
 }
 
@@ -76,20 +82,22 @@ PlateReading readPlates(const Simulation& sim, const MacroReference& ref) {
 
 double unbalancedForceRatio(const Simulation& sim) {
   const Particles& p = sim.particles;
-  double sphereSum = 0;
-  std::size_t spheres = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const Domain& d = sim.domain();
+  std::array<ExactSum, 2> sums;  // over the spheres, over the interactions
+  std::int64_t spheres = 0, pairs = 0;
+  for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) {
     if (p.heldBy[i] >= 0) continue;
-    sphereSum += norm(p.force[i]);
+    sums[0].add(norm(p.force[i]));
     ++spheres;
   }
-  double pairSum = 0;
-  std::size_t pairs = 0;
-  addForces(sim.links, pairSum, pairs);
-  addForces(sim.contacts, pairSum, pairs);
-  addForces(sim.bodyContacts, pairSum, pairs);
+  addForces(sim.links, d, sums[1], pairs);
+  addForces(sim.contacts, d, sums[1], pairs);
+  addForces(sim.bodyContacts, d, sums[1], pairs);
+  d.ranks->sum(sums);
+  spheres = d.ranks->sum(spheres);
+  pairs = d.ranks->sum(pairs);
   if (pairs == 0 || spheres == 0) return 0;
-  return (sphereSum / double(spheres)) / (pairSum / double(pairs));
+  return (sums[0].value() / double(spheres)) / (sums[1].value() / double(pairs));
 }
 
 MacroState measure(const Simulation& sim, const MacroReference& ref) {
@@ -101,9 +109,11 @@ MacroState measure(const Simulation& sim, const MacroReference& ref) {
   m.p = plates.p;
   m.q = plates.q;
 
-  if (ref.interior.size() >= 4) {
+  const Domain& domain = sim.domain();
+  if (ref.interiorSpheres >= 4) {
     const Mat3 e = compressiveStrain(
-        displacementGradient(ref.position0, sim.particles.position, ref.interior));
+        displacementGradient(ref.position0.data(), &sim.particles.position[domain.ownedBegin],
+                             ref.interior, *domain.ranks));
     for (int d = 0; d < 3; ++d) m.interiorStrain[d] = e[ref.axes[d]][ref.axes[d]];
   }
   m.evInterior = m.interiorStrain[0] + m.interiorStrain[1] + m.interiorStrain[2];
@@ -116,8 +126,12 @@ MacroState measure(const Simulation& sim, const MacroReference& ref) {
   m.ev = 1.0 - volumeRatio;
   m.evSum = m.strain[0] + m.strain[1] + m.strain[2];
 
-  for (InteractionState s : sim.links.results.state) ++m.counts[std::size_t(s)];
-  for (InteractionState s : sim.contacts.results.state) ++m.counts[std::size_t(s)];
+  // (each interaction counted by the rank of its sphere a)
+  for (std::size_t k = 0; k < sim.links.size(); ++k)
+    if (domain.owned(sim.links.a[k])) ++m.counts[std::size_t(sim.links.results.state[k])];
+  for (std::size_t k = 0; k < sim.contacts.size(); ++k)
+    if (domain.owned(sim.contacts.a[k])) ++m.counts[std::size_t(sim.contacts.results.state[k])];
+  for (std::size_t& count : m.counts) count = std::size_t(domain.ranks->sum(std::int64_t(count)));
   m.broken = sim.brokenLinks();
   m.unbalanced = unbalancedForceRatio(sim);
   m.energy = sim.energy();

@@ -17,8 +17,11 @@ namespace demcrete {
 struct MacroReference {
   std::array<int, 3> axes{1, 0, 2};  // coordinate axis of report direction 1, 2, 3
   std::array<double, 3> length0{};   // plate-to-plate sample size along each [m]
-  std::vector<Vec3> position0;       // sphere positions [m]
-  std::vector<Index> interior;       // spheres farther than the margin from every plate
+  // the rank's own spheres (on one rank, every sphere; sim/domain.hpp): their positions [m],
+  // and those farther than the margin from every plate, by their place among them
+  std::vector<Vec3> position0;
+  std::vector<Index> interior;
+  std::size_t interiorSpheres = 0;   // over every rank
   std::array<bool, 3> fromPlates{};  // the plate pair is active (else: interior strain)
 };
 

@@ -138,6 +138,11 @@ std::uint64_t writeCheckpoint(const fs::path& file, const RunIdentity& identity,
     writeCheckpointSections(sections, identity, sim, runner, outputs);
   };
   const SectionLayout layout = measureSections(write);
+  // on several ranks, the others send their parts to rank 0 for both of its passes
+  if (!sim.domain().ranks->root()) {
+    measureSections(write);
+    return layout.fileBytes;
+  }
   replaceKeepingPrevious(file, layout.fileBytes, [&](ByteSink& out) {
     writeSectionFile(out, checkpointMagic, checkpointVersion, layout, write);
   });

@@ -191,7 +191,7 @@ nlohmann::ordered_json resultsJson(const Protocol& protocol, const RunLog& log,
   j["rate_factor_lowest"] = log.rateFactorLowest;
   j["energy"] = energyJson(log);
   j["held_spheres"] = log.heldSpheres;
-  j["interior_spheres"] = log.reference.interior.size();
+  j["interior_spheres"] = log.reference.interiorSpheres;
   j["max_steps_reached"] = log.maxStepsReached;
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < log.stages.size(); ++k) {

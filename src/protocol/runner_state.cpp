@@ -5,6 +5,7 @@
 #include "protocol/runner.hpp"
 #include "protocol/stage_run.hpp"
 #include "record/binary_sections.hpp"
+#include "record/rank_parts.hpp"
 
 namespace demcrete {
 
@@ -101,8 +102,15 @@ void ProtocolRunner::writeState(SectionWriter& out) const {
   const MacroReference& ref = log_.reference;
   for (int a : ref.axes) w.u8(std::uint8_t(a));
   for (double l : ref.length0) w.f64(l);
-  w.list(ref.position0, [&](const Vec3& x) { w.vec3(x); });
-  w.list(ref.interior, [&](Index i) { w.u32(i); });
+  // (the spheres' lists: each rank's own, in gid order; record/rank_parts.hpp)
+  const Domain& d = sim_.domain();
+  const std::uint32_t firstGid = d.firstGid[std::size_t(d.ranks->rank())];
+  writeRankParts(w, *d.ranks, ref.position0.size(), [&](ByteWriter& part) {
+    for (const Vec3& x : ref.position0) part.vec3(x);
+  });
+  writeRankParts(w, *d.ranks, ref.interior.size(), [&](ByteWriter& part) {
+    for (const Index i : ref.interior) part.u32(firstGid + i);
+  });
   for (bool f : ref.fromPlates) w.flag(f);
   w.u64(log_.rows.size());
   for (std::size_t k = 0; k < log_.rows.size(); ++k) {
@@ -138,6 +146,7 @@ void ProtocolRunner::readState(SectionReader& in) {
   for (double& l : ref.length0) l = w.f64();
   ref.position0 = w.list<Vec3>(24, [&] { return w.vec3(); });
   ref.interior = w.list<Index>(4, [&] { return Index(w.u32()); });
+  ref.interiorSpheres = ref.interior.size();
   for (bool& f : ref.fromPlates) f = w.flag();
   if (ref.position0.size() != spheres)
     w.fail(fmt::format("reference positions of {} spheres; this sample has {}",

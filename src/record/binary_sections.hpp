@@ -69,6 +69,8 @@ class ByteWriter {
     u64(s.size());
     put(s.data(), s.size());
   }
+  // bytes another writer wrote, as they are
+  void raw(std::string_view bytes) { put(bytes.data(), bytes.size()); }
   // the number of items, then each one as `each` writes it
   template <class List, class Each>
   void list(const List& items, Each each) {

@@ -2,13 +2,16 @@
 // Sphere-body contacts (SPEC section 3): the contact law with R_avg = R of the sphere, at
 // rest at D = R (the sphere's centre at its radius from the body's surface), Coulomb
 // friction with the body's coefficient, no rolling moment. Each contact writes its own
-// result slot; each body then sums its contacts in list order: its force, its torque about
-// its position, its normal force and the stiffness it pushes on. A mesh's contacts take
+// result slot; each body then sums its contacts exactly (BodyLoadSums): its force, its torque
+// about its position, its normal force and the stiffness it pushes on. A mesh's contacts take
 // their geometry from the step's seam rule (sim/mesh_body_loop.hpp): the distance to the
 // feature's point and the normal toward it; a slot whose feature does not touch this step
 // writes nothing and forgets its history.
+#include <array>
 #include <vector>
 
+#include "core/exact_sum.hpp"
+#include "core/ranks.hpp"
 #include "detect/body_detection.hpp"
 #include "laws/contact_law.hpp"
 #include "model/body.hpp"
@@ -45,10 +48,49 @@ inline BodySurface contactSurface(const BodyContacts& list, std::size_t k, const
   return body.shape == BodyShape::mesh ? mesh.surface[k] : surfaceOf(body, p.position[list.a[k]]);
 }
 
-// mesh: the mesh contacts' geometry of this step (meshContactGeometry)
+// A body's load of the step, summed exactly over its contacts and its held spheres: the same
+// bits in any order, on any number of ranks (each rank its own spheres', then the ranks'
+// sums added: applyBodyLoads)
+struct BodyLoadSums {
+  std::array<ExactSum, 3> force, torque;
+  ExactSum normalForce, stiffness;
+  void addForce(const Vec3& f) { addVec(force, f); }
+  void addTorque(const Vec3& t) { addVec(torque, t); }
+
+ private:
+  static void addVec(std::array<ExactSum, 3>& s, const Vec3& v) {
+    if (v.x != 0) s[0].add(v.x);
+    if (v.y != 0) s[1].add(v.y);
+    if (v.z != 0) s[2].add(v.z);
+  }
+};
+
+// each body's force, torque, normal force and stiffness: the sums of every rank
+inline void applyBodyLoads(std::vector<Body>& bodies, std::vector<BodyLoadSums>& sums,
+                           const Ranks& ranks) {
+  std::vector<ExactSum> flat;
+  flat.reserve(8 * sums.size());
+  for (const BodyLoadSums& s : sums) {
+    flat.insert(flat.end(), s.force.begin(), s.force.end());
+    flat.insert(flat.end(), s.torque.begin(), s.torque.end());
+    flat.push_back(s.normalForce);
+    flat.push_back(s.stiffness);
+  }
+  ranks.sum(flat);
+  for (std::size_t n = 0; n < bodies.size(); ++n) {
+    const ExactSum* s = &flat[8 * n];
+    bodies[n].force = {s[0].value(), s[1].value(), s[2].value()};
+    bodies[n].torque = {s[3].value(), s[4].value(), s[5].value()};
+    bodies[n].normalForce = s[6].value();
+    bodies[n].stiffness = s[7].value();
+  }
+}
+
+// mesh: the mesh contacts' geometry of this step (meshContactGeometry); each body's load
+// into `sums` (from zero)
 inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
                                  const ContactLaw& sphereLaw, const Particles& p, double dt,
-                                 const MeshContactGeometry& mesh,
+                                 const MeshContactGeometry& mesh, std::vector<BodyLoadSums>& sums,
                                  DissipationSums* dissipated = nullptr) {
   InteractionResults& out = list.results;
   for (std::size_t k = 0; k < list.size(); ++k) {
@@ -90,23 +132,19 @@ inline void evaluateBodyContacts(BodyContacts& list, std::vector<Body>& bodies,
     out.normalForce[k] = r.normalForce;
     out.state[k] = r.state;
   }
-  // each body's force and torque: its contacts summed in list order
-  for (Body& body : bodies) {
-    body.force = {};
-    body.torque = {};
-    body.normalForce = 0;
-    body.stiffness = 0;
-  }
+  // each body's force and torque: its contacts, exactly
+  sums.assign(bodies.size(), BodyLoadSums{});
   for (std::size_t k = 0; k < list.size(); ++k) {
-    Body& body = bodies[list.b[k]];
+    const Body& body = bodies[list.b[k]];
+    BodyLoadSums& load = sums[list.b[k]];
     const Index i = list.a[k];
-    body.force += out.forceOnB[k];
+    load.addForce(out.forceOnB[k]);
     if (!body.active) continue;  // nothing written
     const BodySurface s = contactSurface(list, k, body, p, mesh);
-    body.torque += cross(p.position[i] + s.distance * s.normal - body.position, out.forceOnB[k]);
-    body.normalForce += out.normalForce[k];
+    load.addTorque(cross(p.position[i] + s.distance * s.normal - body.position, out.forceOnB[k]));
+    if (out.normalForce[k] != 0) load.normalForce.add(out.normalForce[k]);
     if (out.normalForce[k] > 0)
-      body.stiffness += pairConstants(sphereLaw.stiffness, p.radius[i], p.radius[i]).kn;
+      load.stiffness.add(pairConstants(sphereLaw.stiffness, p.radius[i], p.radius[i]).kn);
   }
 }
 

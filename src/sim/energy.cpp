@@ -1,5 +1,6 @@
 #include "sim/energy.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "core/parallel.hpp"
@@ -41,8 +42,9 @@ void addContact(ExactSum& elastic, const PairConstants& c, double fn, const Tang
 
 template <class List>
 void addContacts(StoredSums& total, const List& list, const Particles& p,
-                 const StiffnessCoefficients& k, double radiusB) {
+                 const StiffnessCoefficients& k, double radiusB, const SphereShare& share) {
   addOver(list.size(), total, [&](std::size_t c, StoredSums& s) {
+    if (!share.has(list.a[c])) return;
     const double rb = radiusB > 0 ? radiusB : p.radius[list.b[c]];
     addContact(s.elastic, pairConstants(k, p.radius[list.a[c]], rb), list.results.normalForce[c],
                list.state[c]);
@@ -54,18 +56,19 @@ void addContacts(StoredSums& total, const List& list, const Particles& p,
 StoredEnergy storedEnergy(const Particles& p, const std::vector<Body>& bodies, const Links& links,
                           const Contacts& contacts, const BodyContacts& bodyContacts,
                           const MembraneBoundary* membrane, const LinkLaw& linkLaw,
-                          const ContactLaw& contactLaw, double toForces) {
+                          const ContactLaw& contactLaw, double toForces, const SphereShare& share) {
   StoredSums total;
   const bool anyHeld = !p.heldBy.empty();
   addOver(p.size(), total, [&](std::size_t i, StoredSums& s) {
     if (anyHeld && p.heldBy[i] >= 0) return;  // part of its body
+    if (!share.has(Index(i))) return;
     const double e = 0.5 * p.mass[i] * squaredNorm(p.velocity[i]) +
                      0.5 * p.inertia[i] * squaredNorm(p.spin[i]) +
                      toForces * (dot(p.velocity[i], p.force[i]) + dot(p.spin[i], p.torque[i]));
     if (e != 0) s.kinetic.add(e);
   });
   for (const Body& b : bodies) {
-    if (b.freedom == BodyFreedom::prescribed) continue;
+    if (b.freedom == BodyFreedom::prescribed || !share.ranks->root()) continue;
     const double e = 0.5 * b.mass * squaredNorm(b.velocity) +
                      0.5 * dot(b.angularVelocity, b.angularMomentum) +
                      toForces * (dot(b.velocity, b.force) + dot(b.angularVelocity, b.torque));
@@ -74,6 +77,7 @@ StoredEnergy storedEnergy(const Particles& p, const std::vector<Body>& bodies, c
   const LinkNormal& normal = linkLaw.normalLaw;
   addOver(links.size(), total, [&](std::size_t k, StoredSums& s) {
     const Index a = links.a[k], b = links.b[k];
+    if (!share.has(a)) return;
     const LinkState state = links.state.get(k);
     const PairConstants c = pairConstants(linkLaw.stiffness, p.radius[a], p.radius[b]);
     const double fn = links.results.normalForce[k];
@@ -89,15 +93,20 @@ StoredEnergy storedEnergy(const Particles& p, const std::vector<Body>& bodies, c
     const double softened = softeningDissipated(normal, c, state.normal);
     if (softened != 0) s.softening.add(softened);
   });
-  addContacts(total, contacts, p, contactLaw.stiffness, 0.0);
+  addContacts(total, contacts, p, contactLaw.stiffness, 0.0, share);
   // a body contact has the sphere's radius on both sides
   addOver(bodyContacts.size(), total, [&](std::size_t c, StoredSums& s) {
+    if (!share.has(bodyContacts.a[c])) return;
     const double r = p.radius[bodyContacts.a[c]];
     addContact(s.elastic, pairConstants(contactLaw.stiffness, r, r),
                bodyContacts.results.normalForce[c], bodyContacts.state[c]);
   });
   if (membrane)
-    addContacts(total, membrane->contacts, p, contactLaw.stiffness, membrane->membrane.nodeRadius);
+    addContacts(total, membrane->contacts, p, contactLaw.stiffness, membrane->membrane.nodeRadius,
+                share);
+  std::array<ExactSum, 4> sums{total.kinetic, total.elastic, total.compaction, total.softening};
+  share.ranks->sum(sums);
+  total = {sums[0], sums[1], sums[2], sums[3]};
   return {total.kinetic.value(), total.elastic.value(), total.compaction.value(),
           total.softening.value()};
 }
@@ -122,15 +131,21 @@ EnergyBalance energyBalance(const EnergyLedger& ledger, const StoredEnergy& stor
 }
 
 void retireLinks(EnergyLedger& ledger, const std::vector<RemovedLink>& removed, const LinkLaw& law,
-                 const Particles& p) {
+                 const Particles& p, const SphereShare& share) {
+  EnergyLedger mine;
   for (const RemovedLink& r : removed) {
+    if (!share.has(r.a)) continue;
     const PairConstants c = pairConstants(law.stiffness, p.radius[r.a], p.radius[r.b]);
     const double compacted = compactionDissipated(law.normalLaw, c, r.state.normal);
-    if (compacted != 0) ledger.compactionRemoved.add(compacted);
+    if (compacted != 0) mine.compactionRemoved.add(compacted);
     const double softened = softeningDissipated(law.normalLaw, c, r.state.normal);
-    if (softened != 0) ledger.softeningRemoved.add(softened);
-    ledger.law.add(releasedOnOpening(c, r.state.tangential, r.state.tangential));
+    if (softened != 0) mine.softeningRemoved.add(softened);
+    mine.law.add(releasedOnOpening(c, r.state.tangential, r.state.tangential));
   }
+  // (the rank's part: the ledger adds the ranks' parts when read, sim/energy_ledger.hpp)
+  ledger.compactionRemoved.add(mine.compactionRemoved);
+  ledger.softeningRemoved.add(mine.softeningRemoved);
+  ledger.law.add(mine.law);
 }
 
 void bodyLoads(const std::vector<Body>& bodies, std::vector<BodyLoad>& loads) {

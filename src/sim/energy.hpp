@@ -22,8 +22,10 @@
 // relative to initial + the work put in, it is what the tests bound.
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
+#include "core/ranks.hpp"
 #include "detect/contact_detection.hpp"
 #include "laws/contact_law.hpp"
 #include "laws/link_law.hpp"
@@ -61,20 +63,29 @@ struct EnergyBalance {
 struct StoredEnergy {
   double kinetic = 0, elastic = 0, compaction = 0, softening = 0;  // [J]
 };
+// a rank's share of the sums (sim/domain.hpp): the spheres [begin, end), the interactions
+// whose sphere a is one of them, the bodies on rank 0; the totals over `ranks`
+struct SphereShare {
+  Index begin = 0, end = std::numeric_limits<Index>::max();
+  const Ranks* ranks = &Ranks::self();
+  bool has(Index i) const { return i >= begin && i < end; }
+};
 // `toForces`: -dt/2 after a step (the velocities are half a step past the forces' positions),
 // +dt/2 before the first motion (half a step before them)
 StoredEnergy storedEnergy(const Particles& p, const std::vector<Body>& bodies, const Links& links,
                           const Contacts& contacts, const BodyContacts& bodyContacts,
                           const MembraneBoundary* membrane, const LinkLaw& linkLaw,
-                          const ContactLaw& contactLaw, double toForces);
+                          const ContactLaw& contactLaw, double toForces,
+                          const SphereShare& share = {});
 
 EnergyBalance energyBalance(const EnergyLedger& ledger, const StoredEnergy& stored);
 
 // links compacted away: what their histories held leaves the state for the ledger; the
 // springs of a broken link whose spheres moved apart since its last step let go (friction
 // and rolling, as an opening contact)
+// (those whose sphere a the share holds: the rank's part of the ledger)
 void retireLinks(EnergyLedger& ledger, const std::vector<RemovedLink>& removed, const LinkLaw& law,
-                 const Particles& p);
+                 const Particles& p, const SphereShare& share = {});
 
 // the bodies as the servo found them: the spheres' load on each (before the membrane's nodes
 // add theirs to the platens) and its velocities before the servo set the step's

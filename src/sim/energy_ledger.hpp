@@ -5,15 +5,19 @@
 // path. What is stored (kinetic, elastic) and what the normal law dissipated are functions
 // of the state, evaluated when asked (sim/energy.hpp); the ledger keeps the part of them
 // that left the state: links compacted away.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
 #include "core/exact_sum.hpp"
+#include "core/ranks.hpp"
 #include "laws/pair_kinematics.hpp"
 
 namespace demcrete {
 
-// a step's (or a thread's) dissipation, as the law reports it
+// a step's (or a thread's, or a rank's) dissipation, as the law reports it: each
+// interaction's terms added exactly, so that the sums do not depend on which thread, SIMD
+// path or rank evaluated which interaction, nor in which order
 struct DissipationSums {
   ExactSum friction, rolling, softening;
 
@@ -29,38 +33,11 @@ struct DissipationSums {
   }
 };
 
-// the dissipation of a run of consecutive interactions, summed per block of BlockSize of
-// them in a double, in their order, then exactly: one exact addition per block and kind
-// instead of one per interaction, with the same bits for any thread count and SIMD path as
-// long as every block is summed whole, by one thread, its interactions in increasing order
-// (adding a zero changes no double sum, so a path may skip them)
-template <std::size_t BlockSize>
-class BlockSums {
- public:
-  void add(std::size_t item, const Dissipation& d) {
-    if (d.friction == 0 && d.rolling == 0 && d.softening == 0) return;
-    const std::size_t block = item / BlockSize;
-    if (block != block_) {
-      flush();
-      block_ = block;
-    }
-    partial_.friction += d.friction;
-    partial_.rolling += d.rolling;
-    partial_.softening += d.softening;
-  }
-  // the block under way into `sums` (at the end of a run)
-  void flush() {
-    sums.add(partial_);
-    partial_ = {};
-  }
-
-  DissipationSums sums;
-
- private:
-  std::size_t block_ = std::size_t(-1);
-  Dissipation partial_;
-};
-
+// On several ranks (sim/domain.hpp) the boundaries' work is the same on every rank (their
+// loads are summed over the ranks first), while each rank's ledger holds its own part of
+// what the law and the damping dissipated and of the links compacted away: `total` adds
+// the ranks' parts, exactly, when the ledger is read, so that no step waits for the others
+// to count its dissipation.
 struct EnergyLedger {
   bool started = false;  // `initial` is set (after the first step's forces)
   double initial = 0;    // kinetic + elastic when the run started [J]
@@ -72,6 +49,20 @@ struct EnergyLedger {
   ExactSum damping;      // by the local damping [J]
   // what the state functions held for links compacted away [J]
   ExactSum compactionRemoved, softeningRemoved;
+
+  // the whole ledger from the ranks' parts (a collective: every rank calls it)
+  EnergyLedger total(const Ranks& ranks) const {
+    EnergyLedger t = *this;
+    if (ranks.size() == 1) return t;
+    std::array<ExactSum, 6> parts{law.friction, law.rolling,       law.softening,
+                                  damping,      compactionRemoved, softeningRemoved};
+    ranks.sum(parts);
+    t.law = {parts[0], parts[1], parts[2]};
+    t.damping = parts[3];
+    t.compactionRemoved = parts[4];
+    t.softeningRemoved = parts[5];
+    return t;
+  }
 };
 
 }  // namespace demcrete

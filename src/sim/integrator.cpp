@@ -20,15 +20,14 @@ void integrateChunkScalar(IntegratorChunk& c) {
       integrateSphere(c.p, c.bodies, c.damping, c.dt, i,
                       count ? translation + 3 * (i - block) : nullptr,
                       count ? rotation + 3 * (i - block) : nullptr);
-    if (!count) continue;
-    const double power = blockDampingPower(translation, rotation, blockEnd - block);
-    if (power != 0) c.dampingWork->add(power * c.dt);
+    if (count) addDampingWork(*c.dampingWork, translation, rotation, blockEnd - block, c.dt);
   }
 }
 
 void integrate(Particles& p, const std::vector<Body>& bodies, double damping, double dt,
-               SimdPath path, ExactSum* dampingWork) {
-  const std::size_t n = p.size();
+               SimdPath path, ExactSum* dampingWork, std::size_t begin, std::size_t end) {
+  end = std::min(end, p.size());
+  const std::size_t n = end - begin;
   void (*chunkFunction)(IntegratorChunk&) = integrateChunkScalar;
 #if defined(__x86_64__)
   if (path == SimdPath::avx512) chunkFunction = integrateChunkAvx512;
@@ -42,16 +41,15 @@ void integrate(Particles& p, const std::vector<Body>& bodies, double damping, do
 #else
     const std::size_t t = 0, threads = 1;
 #endif
-    // thread t takes a run of whole blocks of spheres, so that lanes start aligned and the
-    // damping's blocks are the same for any thread count
+    // thread t takes a run of whole blocks of spheres
     const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize;
     ExactSum mine;
     IntegratorChunk c{p,
                       bodies,
                       damping,
                       dt,
-                      std::min(n, t * blocks / threads * linkBlockSize),
-                      std::min(n, (t + 1) * blocks / threads * linkBlockSize),
+                      begin + std::min(n, t * blocks / threads * linkBlockSize),
+                      begin + std::min(n, (t + 1) * blocks / threads * linkBlockSize),
                       dampingWork ? &mine : nullptr};
     chunkFunction(c);
     if (dampingWork) {

@@ -71,22 +71,22 @@ inline void integrateSphere(Particles& p, const std::vector<Body>& bodies, doubl
   p.position[i] += dt * p.velocity[i];
 }
 
-// the damping's power of `spheres` consecutive spheres from their components (3 per sphere,
-// in memory order), summed sphere after sphere: the same order on every build [W]
-inline double blockDampingPower(const double* translation, const double* rotation,
-                                std::size_t spheres) {
-  double sum = 0;
+// the damping's work over the step of `spheres` consecutive spheres from their components'
+// power (3 per sphere), each sphere's sum added exactly: the same bits on every build, for
+// any split of the spheres among threads and ranks [J]
+inline void addDampingWork(ExactSum& work, const double* translation, const double* rotation,
+                           std::size_t spheres, double dt) {
   for (std::size_t j = 0; j < spheres; ++j) {
     const double* t = translation + 3 * j;
     const double* r = rotation + 3 * j;
-    sum += ((t[0] + t[1]) + t[2]) + ((r[0] + r[1]) + r[2]);
+    const double power = ((t[0] + t[1]) + t[2]) + ((r[0] + r[1]) + r[2]);
+    if (power != 0) work.add(power * dt);
   }
-  return sum;
 }
 
 // spheres [begin, end) of one thread, by integrateSphere or in lanes (sim/integrator_lanes.hpp),
-// in blocks of linkBlockSize spheres (begin is a multiple of it); `dampingWork`, when given,
-// gets each block's damping power times dt, exactly (sim/energy.hpp)
+// in blocks of linkBlockSize spheres; `dampingWork`, when given, gets each sphere's damping
+// work, exactly (sim/energy.hpp)
 struct IntegratorChunk {
   Particles& p;
   const std::vector<Body>& bodies;
@@ -98,9 +98,11 @@ void integrateChunkScalar(IntegratorChunk& c);
 void integrateChunkAvx2(IntegratorChunk& c);
 void integrateChunkAvx512(IntegratorChunk& c);
 
-// every sphere, on the given build (the same bits on each); what the damping dissipated over
-// the step is added to `dampingWork`, when given [J]
+// the spheres [begin, end) (by default all of them; a rank's own spheres, sim/domain.hpp), on
+// the given build (the same bits on each); what the damping dissipated over the step is
+// added to `dampingWork`, when given [J]
 void integrate(Particles& p, const std::vector<Body>& bodies, double damping, double dt,
-               SimdPath path = activeSimdPath(), ExactSum* dampingWork = nullptr);
+               SimdPath path = activeSimdPath(), ExactSum* dampingWork = nullptr,
+               std::size_t begin = 0, std::size_t end = std::size_t(-1));
 
 }  // namespace demcrete

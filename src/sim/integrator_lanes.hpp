@@ -40,7 +40,7 @@ void integrateRange(IntegratorChunk& c) {
   Particles& p = c.p;
   const bool anyHeld = !p.heldBy.empty();
   const bool count = c.dampingWork && c.damping != 0;
-  // the damping's power of the block's components, in memory order (blockDampingPower)
+  // the damping's power of the block's components (addDampingWork)
   double translation[3 * linkBlockSize], rotation[3 * linkBlockSize];
   for (std::size_t block = c.begin; block < c.end; block += linkBlockSize) {
     const std::size_t blockEnd = std::min(c.end, block + linkBlockSize);
@@ -86,9 +86,7 @@ void integrateRange(IntegratorChunk& c) {
       integrateSphere(p, c.bodies, c.damping, c.dt, i,
                       count ? translation + 3 * (i - block) : nullptr,
                       count ? rotation + 3 * (i - block) : nullptr);
-    if (!count) continue;
-    const double power = blockDampingPower(translation, rotation, blockEnd - block);
-    if (power != 0) c.dampingWork->add(power * c.dt);
+    if (count) addDampingWork(*c.dampingWork, translation, rotation, blockEnd - block, c.dt);
   }
 }
 

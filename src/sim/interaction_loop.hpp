@@ -19,8 +19,8 @@ namespace demcrete {
 // it, without its velocities, spins or law. The law would advance its empty history by the
 // step's increments dF = -K dU (the trial), find it apart, and let that history go: the
 // history before the step, the trial less dF, is +0, so the energy let go is +0 or -0, and
-// BlockSums skips both; the history is left empty. The forces are 0 n + 0 and the torques
-// -arm (n x 0) -+ 0, whose zeros keep their signs by computing them the same way. The same
+// the dissipation's sums skip both; the history is left empty. The forces are 0 n + 0 and the
+// torques -arm (n x 0) -+ 0, whose zeros keep their signs by computing them the same way. The same
 // bits, for a few per cent of the work (tests/sim/apart_contact_test.cpp). Most candidates
 // of a Verlet list with a wide skin are such pairs.
 template <class State>
@@ -76,38 +76,34 @@ template <class Law, class State>
   return r.dissipated;
 }
 
-// pairs per block of the dissipation's sums (sim/energy_ledger.hpp: BlockSums)
-inline constexpr std::size_t pairBlockSize = 64;
-
-// evaluate(k) -> Dissipation for every pair k < n, on the threads, in blocks of
-// pairBlockSize pairs; what they dissipated is added to `dissipated`, when given (each block
-// summed whole by one thread: the threads' split changes nothing)
-template <class Evaluate>
-void forPairBlocks(std::size_t n, DissipationSums* dissipated, Evaluate evaluate) {
-  const std::size_t blocks = (n + pairBlockSize - 1) / pairBlockSize;
+// evaluate(k) -> Dissipation for every pair k < n, on the threads; what they dissipated is
+// added to `dissipated`, when given, for the pairs k where counted(k) (exact sums: the
+// threads' split changes nothing)
+template <class Evaluate, class Counted>
+void forPairs(std::size_t n, DissipationSums* dissipated, Evaluate evaluate, Counted counted) {
 #pragma omp parallel if (long(n) >= minParallelItems)
   {
-    BlockSums<pairBlockSize> mine;
+    DissipationSums mine;
 #pragma omp for schedule(static)
-    for (long block = 0; block < long(blocks); ++block) {
-      const std::size_t end = std::min(n, std::size_t(block + 1) * pairBlockSize);
-      for (std::size_t k = std::size_t(block) * pairBlockSize; k < end; ++k)
-        mine.add(k, evaluate(k));
+    for (long k = 0; k < long(n); ++k) {
+      const Dissipation d = evaluate(std::size_t(k));
+      if (counted(std::size_t(k))) mine.add(d);
     }
-    mine.flush();
     if (dissipated) {
 #pragma omp critical(demcrete_dissipation)
-      dissipated->add(mine.sums);
+      dissipated->add(mine);
     }
   }
 }
 
-// every pair of the list
+// every pair of the list; the dissipation of those whose sphere a is countedFrom or above
+// (the others, across a rank's boundary, are another rank's to count: sim/domain.hpp)
 template <class Law, class State>
 void evaluatePairs(PairList<State>& list, const Law& law, const Particles& p, double dt,
-                   DissipationSums* dissipated = nullptr) {
-  forPairBlocks(list.size(), dissipated,
-                [&](std::size_t k) { return evaluatePair(list, law, p, dt, k); });
+                   DissipationSums* dissipated = nullptr, Index countedFrom = 0) {
+  forPairs(
+      list.size(), dissipated, [&](std::size_t k) { return evaluatePair(list, law, p, dt, k); },
+      [&](std::size_t k) { return list.a[k] >= countedFrom; });
 }
 
 }  // namespace demcrete

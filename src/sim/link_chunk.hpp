@@ -23,24 +23,24 @@ struct LinkLoopCounts {
   std::size_t scalarLinks = 0;  // links evaluated by the scalar law
 };
 
-// links per block of the dissipation's sums (sim/energy_ledger.hpp: BlockSums); the chunks
-// start at multiples of it, so that a block is always one chunk's
-inline constexpr std::size_t linkEnergyBlock = 64;
-static_assert(linkEnergyBlock % linkBlockSize == 0);
+// the chunks start at multiples of this many links: whole batches of the lanes' groups
+inline constexpr std::size_t linkChunkAlignment = 64;
+static_assert(linkChunkAlignment % linkBlockSize == 0);
 
 struct LinkChunk {
   Links& links;
   const LinkLaw& law;
   Particles& p;
   double dt;
-  std::size_t begin, end;     // begin is a multiple of linkEnergyBlock
+  std::size_t begin, end;     // begin is a multiple of linkChunkAlignment
   std::uint8_t index;         // the chunk's number
   const std::uint8_t* owner;  // per sphere: the chunk that owns it (LinkPartition)
   const std::uint8_t* blockShared;
   std::vector<QueuedForce>* queue;
   LinkLoopCounts counts;
-  BlockSums<linkEnergyBlock> dissipated;  // what the chunk's links dissipated this step, in
-                                          // link order (sim/energy_ledger.hpp)
+  // a link whose sphere a is below this one is another rank's to count (sim/domain.hpp)
+  Index countedFrom;
+  DissipationSums dissipated;  // what the chunk's links dissipated this step
 };
 
 // The states of the links this many ahead of the one evaluated are asked for before their
@@ -84,7 +84,7 @@ inline void evaluateLinkScalar(LinkChunk& c, std::size_t k) {
   const PairForces f = pairForces(kin, r);
   c.links.results.normalForce[k] = r.normalForce;
   c.links.results.state[k] = r.state;
-  c.dissipated.add(k, r.dissipated);
+  if (i >= c.countedFrom) c.dissipated.add(r.dissipated);
   addLinkForce(c, i, false, f.forceOnB, f.torqueOnA);
   addLinkForce(c, j, true, f.forceOnB, f.torqueOnB);
 }

@@ -181,8 +181,8 @@ template <int W>
         evaluateLinkScalar(c, k0 + std::size_t(l));
         continue;
       }
-      if (g.dissipating & (1u << l))
-        c.dissipated.add(k0 + std::size_t(l), {g.friction[l], g.rolling[l], 0.0});
+      if ((g.dissipating & (1u << l)) && a[l] >= c.countedFrom)
+        c.dissipated.add(Dissipation{g.friction[l], g.rolling[l], 0.0});
       auto vec = [](Quad q) { return Vec3{q[0], q[1], q[2]}; };
       addLinkForce(c, a[l], false, vec(g.force[l]), vec(g.torqueA[l]));
       addLinkForce(c, b[l], true, vec(g.force[l]), vec(g.torqueB[l]));
@@ -194,7 +194,7 @@ template <int W>
   // before that sphere's own links (b > a, and a grows with the lane)
   for (unsigned bits = g.dissipating; bits != 0; bits &= bits - 1) {
     const int l = __builtin_ctz(bits);
-    c.dissipated.add(k0 + std::size_t(l), {g.friction[l], g.rolling[l], 0.0});
+    if (a[l] >= c.countedFrom) c.dissipated.add(Dissipation{g.friction[l], g.rolling[l], 0.0});
   }
   Particles& q = c.p;
   Index current = a[0];
@@ -223,9 +223,9 @@ inline constexpr int groupsPerBatch = 2;
 
 template <int W>
 void evaluateChunk(LinkChunk& c) {
-  // a batch is whole blocks of states (a chunk begins at a multiple of linkEnergyBlock)
+  // a batch is whole blocks of states (a chunk begins at a multiple of linkChunkAlignment)
   constexpr std::size_t batch = groupsPerBatch * W;
-  static_assert(batch % linkBlockSize == 0 && linkEnergyBlock % batch == 0);
+  static_assert(batch % linkBlockSize == 0 && linkChunkAlignment % batch == 0);
   const std::size_t groupsEnd = c.begin + (c.end - c.begin) / W * W;
   GroupWork<W> work[groupsPerBatch];
   for (std::size_t k0 = c.begin; k0 < groupsEnd; k0 += batch) {

@@ -38,7 +38,7 @@ ChunkFunction chunkFunction(SimdPath path, const LinkLaw& law) {
   return evaluateLinkChunkScalar;
 }
 
-// chunk c takes the units [c nu / C, (c + 1) nu / C) of the nu units of linkEnergyBlock links
+// chunk c takes the units [c nu / C, (c + 1) nu / C) of the nu units of linkChunkAlignment links
 void ensurePartition(Links& links, std::size_t spheres, int chunks) {
   LinkPartition& part = links.partition;
   const std::size_t n = links.size();
@@ -49,10 +49,10 @@ void ensurePartition(Links& links, std::size_t spheres, int chunks) {
   part.links = n;
   part.a = links.a.data();
   const std::size_t blocks = (n + linkBlockSize - 1) / linkBlockSize, count = std::size_t(chunks);
-  const std::size_t units = (n + linkEnergyBlock - 1) / linkEnergyBlock;
+  const std::size_t units = (n + linkChunkAlignment - 1) / linkChunkAlignment;
   part.begin.resize(count + 1);
   for (std::size_t c = 0; c <= count; ++c)
-    part.begin[c] = std::min(n, c * units / count * linkEnergyBlock);
+    part.begin[c] = std::min(n, c * units / count * linkChunkAlignment);
   part.queues.resize(count);
   part.owner.assign(spheres, LinkPartition::notOwned);
   std::vector<std::uint8_t> touched(spheres, 0);
@@ -76,7 +76,7 @@ void ensurePartition(Links& links, std::size_t spheres, int chunks) {
 }  // namespace
 
 LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, double dt,
-                             SimdPath path, DissipationSums* dissipated) {
+                             SimdPath path, DissipationSums* dissipated, Index countedFrom) {
   const ChunkFunction evaluateChunk = chunkFunction(path, law);
   const std::size_t spheres = p.size();
   // one chunk per thread (at most notOwned of them), one chunk for few links
@@ -108,11 +108,12 @@ LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, dou
                     part.owner.data(),
                     part.blockShared.data(),
                     &part.queues[std::size_t(c)],
+                    {},
+                    countedFrom,
                     {}};
     evaluateChunk(chunk);
     counts[std::size_t(c)] = chunk.counts;
-    chunk.dissipated.flush();
-    sums[std::size_t(c)] = chunk.dissipated.sums;
+    sums[std::size_t(c)] = chunk.dissipated;
   }
   // the spheres no chunk owns: from zero, every chunk's queue in chunk order (link order)
   for (const Index i : part.notOwnedSpheres) p.force[i] = p.torque[i] = {};

@@ -15,9 +15,10 @@
 namespace demcrete {
 
 // sets p.force and p.torque to the sums of the links' forces; adds what the links
-// dissipated to `dissipated`, when given
+// dissipated to `dissipated`, when given: those whose sphere a is countedFrom or above (the
+// others, across a rank's boundary, are another rank's to count: sim/domain.hpp)
 LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, double dt,
                              SimdPath path = activeSimdPath(),
-                             DissipationSums* dissipated = nullptr);
+                             DissipationSums* dissipated = nullptr, Index countedFrom = 0);
 
 }  // namespace demcrete

@@ -73,19 +73,23 @@ void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw, 
   MembraneContacts& list = m.contacts;
   InteractionResults& out = list.results;
   const double r = m.membrane.nodeRadius;
-  forPairBlocks(list.size(), dissipated, [&](std::size_t k) {
-    const Index i = list.a[k], j = list.b[k];
-    const PairKinematics kin = pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i],
-                                              m.position[j], m.velocity[j], Vec3{}, r, dt);
-    const LawResult res = law(kin, list.state[k]);
-    const PairForces f = pairForces(kin, res);
-    out.forceOnB[k] = f.forceOnB;
-    out.torqueOnA[k] = f.torqueOnA;
-    out.torqueOnB[k] = {};  // a node does not spin
-    out.normalForce[k] = res.normalForce;
-    out.state[k] = res.state;
-    return res.dissipated;
-  });
+  forPairs(
+      list.size(), dissipated,
+      [&](std::size_t k) {
+        const Index i = list.a[k], j = list.b[k];
+        const PairKinematics kin =
+            pairKinematics(p.position[i], p.velocity[i], p.spin[i], p.radius[i], m.position[j],
+                           m.velocity[j], Vec3{}, r, dt);
+        const LawResult res = law(kin, list.state[k]);
+        const PairForces f = pairForces(kin, res);
+        out.forceOnB[k] = f.forceOnB;
+        out.torqueOnA[k] = f.torqueOnA;
+        out.torqueOnB[k] = {};  // a node does not spin
+        out.normalForce[k] = res.normalForce;
+        out.state[k] = res.state;
+        return res.dissipated;
+      },
+      [](std::size_t) { return true; });
 }
 
 void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts) {

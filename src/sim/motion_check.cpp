@@ -32,7 +32,10 @@ std::optional<std::string> checkMotion(const Simulation& sim) {
   const double dt = sim.timeStep(), limit = blowUpSkinFraction * sim.detection().skin();
   std::string what;
   std::size_t sphere = 0;
-  for (std::size_t i = 0; i < p.size() && what.empty(); ++i) {
+  // the rank's own spheres (a ghost's force is not its whole force); any rank's blow-up
+  // stops every rank
+  const Domain& d = sim.domain();
+  for (std::size_t i = d.ownedBegin; i < d.ownedEnd && what.empty(); ++i) {
     sphere = i;
     if (!finite(p.position[i]) || !finite(p.velocity[i]))
       what = "has a position or velocity that is not a finite number";
@@ -42,7 +45,8 @@ std::optional<std::string> checkMotion(const Simulation& sim) {
       what = fmt::format("moved {:.3g} m in one step, more than {:g} of the skin ({:.3g} m)", moved,
                          blowUpSkinFraction, sim.detection().skin());
   }
-  if (what.empty()) return std::nullopt;
+  if (!d.ranks->any(!what.empty())) return std::nullopt;
+  if (what.empty()) return fmt::format("blow-up at step {} on another rank", sim.steps());
   // above the largest safety a step may take on the estimate now (links stiffened faster
   // than the step was shortened), the step is to blame; within it, the loading
   const double critical = criticalNow(sim);
@@ -58,7 +62,7 @@ std::optional<std::string> checkMotion(const Simulation& sim) {
                 "unbalanced_max)",
                 dt, maxTimeStepSafety, critical);
   return fmt::format("blow-up at step {}: sphere {} (sample index {}) {}; likely cause: {}",
-                     sim.steps(), sphere, p.sampleIndex[sphere], what, cause);
+                     sim.steps(), d.gid[sphere], p.sampleIndex[sphere], what, cause);
 }
 
 }  // namespace demcrete

@@ -58,35 +58,40 @@ inline void read(ByteReader& r, LinkState& s) {
 
 // a pair list in its order: each pair (and its feature, for body contacts), its law state
 // and its last result
+// (pair k's record, its spheres a and b written as `a`, `b`: their gids on several ranks)
+template <class State>
+inline void writePairRecord(ByteWriter& w, const PairList<State>& list, std::size_t k,
+                            std::uint32_t a, std::uint32_t b,
+                            const std::vector<std::uint64_t>* feature = nullptr) {
+  const InteractionResults& out = list.results;
+  w.u32(a);
+  w.u32(b);
+  if (feature) w.u64((*feature)[k]);
+  write(w, list.state[k]);
+  w.vec3(out.forceOnB[k]);
+  w.vec3(out.torqueOnA[k]);
+  w.vec3(out.torqueOnB[k]);
+  w.f64(out.normalForce[k]);
+  w.u8(std::uint8_t(out.state[k]));
+}
 template <class State>
 inline void writePairs(ByteWriter& w, const PairList<State>& list,
                        const std::vector<std::uint64_t>* feature = nullptr) {
-  const InteractionResults& out = list.results;
   w.u64(list.size());
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    w.u32(list.a[k]);
-    w.u32(list.b[k]);
-    if (feature) w.u64((*feature)[k]);
-    write(w, list.state[k]);
-    w.vec3(out.forceOnB[k]);
-    w.vec3(out.torqueOnA[k]);
-    w.vec3(out.torqueOnB[k]);
-    w.f64(out.normalForce[k]);
-    w.u8(std::uint8_t(out.state[k]));
-  }
+  for (std::size_t k = 0; k < list.size(); ++k)
+    writePairRecord(w, list, k, list.a[k], list.b[k], feature);
 }
 
 // the links in their order: each pair, its law state and what its last step kept (Fn and
 // the state; its forces went to the spheres)
-inline void writeLinks(ByteWriter& w, const Links& links) {
-  w.u64(links.size());
-  for (std::size_t k = 0; k < links.size(); ++k) {
-    w.u32(links.a[k]);
-    w.u32(links.b[k]);
-    write(w, links.state.get(k));
-    w.f64(links.results.normalForce[k]);
-    w.u8(std::uint8_t(links.results.state[k]));
-  }
+// (link k's record, its spheres written as `a`, `b`: their gids on several ranks)
+inline void writeLinkRecord(ByteWriter& w, const Links& links, std::size_t k, std::uint32_t a,
+                            std::uint32_t b) {
+  w.u32(a);
+  w.u32(b);
+  write(w, links.state.get(k));
+  w.f64(links.results.normalForce[k]);
+  w.u8(std::uint8_t(links.results.state[k]));
 }
 
 // a pair (a, b) of a sorted list, checked: below the limits (and a below b for two

@@ -1,11 +1,14 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "boundary/body_motion.hpp"
 #include "boundary/held_layer.hpp"
@@ -69,25 +72,57 @@ Links linksOf(const Sample& sample, const Material& material) {
 
 }  // namespace
 
-Simulation::StoredSample Simulation::store(Sample sample, bool spatialOrder) {
+Simulation::StoredSample Simulation::store(Sample sample, const SimulationSettings& settings,
+                                           const Material& material) {
   StoredSample stored;
-  if (spatialOrder) {
+  if (settings.spatialOrder) {
     stored.order = mortonOrder(sample);
   } else {
     stored.order.resize(sample.size());
     for (std::size_t i = 0; i < sample.size(); ++i) stored.order[i] = Index(i);
   }
-  stored.sample = reordered(sample, stored.order);
+  stored.skin =
+      settings.skinFraction *
+      (sample.size() ? *std::min_element(sample.radius.begin(), sample.radius.end()) : 0.0);
+  Domain& d = stored.domain;
+  d.ranks = settings.ranks;
+  d.firstGid = evenSplit(sample.size(), d.ranks->size());
+  if (sample.size() < std::size_t(d.ranks->size()))
+    throw std::invalid_argument(
+        fmt::format("a sample of {} spheres on {} ranks: allowed: at least one sphere per rank",
+                    sample.size(), d.ranks->size()));
+  if (!d.several()) {
+    stored.sample = reordered(sample, stored.order);
+    d.gid.resize(sample.size());
+    for (std::size_t i = 0; i < sample.size(); ++i) d.gid[i] = std::uint32_t(i);
+    d.ownedEnd = Index(sample.size());
+    return stored;
+  }
+  // the halo of the first links and candidates (refreshHalo draws it again at once)
+  Sample all = reordered(sample, stored.order);
+  sample = Sample{};
+  const double largest = *std::max_element(all.radius.begin(), all.radius.end());
+  const double halo =
+      (2.0 * largest * std::max(1.0, material.interaction_range) + stored.skin) * 1.01;
+  d.gid = localSpheres(all.position, d.firstGid, d.ranks->rank(), halo);
+  std::vector<Index> local(d.gid.begin(), d.gid.end()), order;
+  for (const Index g : local) order.push_back(stored.order[g]);
+  stored.order = std::move(order);
+  stored.sample = reordered(all, local);
+  const std::uint32_t first = d.firstGid[std::size_t(d.ranks->rank())];
+  const std::uint32_t last = d.firstGid[std::size_t(d.ranks->rank()) + 1];
+  d.ownedBegin = Index(std::lower_bound(d.gid.begin(), d.gid.end(), first) - d.gid.begin());
+  d.ownedEnd = Index(std::lower_bound(d.gid.begin(), d.gid.end(), last) - d.gid.begin());
   return stored;
 }
 
 Simulation::Simulation(const Sample& sample, const Material& material,
                        const SimulationSettings& settings)
-    : Simulation(store(sample, settings.spatialOrder), material, settings) {}
+    : Simulation(store(sample, settings, material), material, settings) {}
 
 Simulation::Simulation(Sample&& sample, const Material& material,
                        const SimulationSettings& settings)
-    : Simulation(store(std::move(sample), settings.spatialOrder), material, settings) {}
+    : Simulation(store(std::move(sample), settings, material), material, settings) {}
 
 Simulation::Simulation(StoredSample&& stored, const Material& material,
                        const SimulationSettings& settings)
@@ -95,25 +130,33 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
       links(linksOf(stored.sample, material)),
       linkLaw_(linkLawOf(material)),
       contactLaw_(contactLawOf(material)),
-      detection_(settings.skinFraction *
-                 (particles.size()
-                      ? *std::min_element(particles.radius.begin(), particles.radius.end())
-                      : 0.0)),
+      detection_(stored.skin),
       damping_(material.damping),
       safety_(settings.timeStepSafety),
       simdPath_(settings.simdPath),
       timeStepCheckInterval_(
           settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
   stored.sample = Sample{};  // the particles hold it now (memory: docs/PERFORMANCE.md)
-  initialLinks_ = links.size();
+  domain_ = std::move(stored.domain);
   removedPerSphere_.assign(particles.size(), 0);
+  if (domain_.several()) {
+    if (settings.densityScaling)
+      throw std::invalid_argument(
+          "density scaling on several ranks: allowed: one rank (its target is a median over "
+          "every sphere)");
+    keepOwnLinks(domain_, links);
+    refreshHalo(domain_, particles, links, contacts, bodyContacts, removedPerSphere_,
+                haloWidth(particles, links, detection_.skin(), *domain_.ranks));
+    detection_.setRanks(*domain_.ranks, domain_.ownedBegin, domain_.ownedEnd);
+  }
+  initialLinks_ = std::size_t(domain_.ranks->sum(std::int64_t(ownLinks())));
   detection_.rebuild(particles, links, contacts, bodies, meshes_, bodyContacts);
   // a granular packing may not touch yet: its first estimate counts every candidate
   std::vector<double> critical =
       material.links ? criticalTimeSteps(particles, links, contacts, linkLaw_, contactLaw_)
                      : contactTimeSteps(particles, contacts, contactLaw_);
   if (critical.empty()) throw std::runtime_error("the sample has no sphere");
-  criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
+  criticalTimeStep_ = domain_.ranks->min(*std::min_element(critical.begin(), critical.end()));
   if (settings.timeStep > 0) {
     dt_ = settings.timeStep;
   } else if (settings.densityScaling) {
@@ -144,8 +187,16 @@ void Simulation::step() {
       detection_.staleness(particles, bodies, membrane ? membraneMoved(*membrane) : 0.0);
   if (stale == Staleness::all) {
     removedLinkStates_.clear();
-    removedLinks_ += compactBrokenLinks(links, particles, &removedPerSphere_, &removedLinkStates_);
-    retireLinks(energy_, removedLinkStates_, linkLaw_, particles);
+    compactBrokenLinks(links, particles, &removedPerSphere_, &removedLinkStates_);
+    std::int64_t removed = 0;  // each counted by the rank of its sphere a
+    for (const RemovedLink& r : removedLinkStates_) removed += domain_.owned(r.a);
+    removedLinks_ += std::size_t(domain_.ranks->sum(removed));
+    retireLinks(energy_, removedLinkStates_, linkLaw_, particles, share());
+    if (domain_.several()) {
+      refreshHalo(domain_, particles, links, contacts, bodyContacts, removedPerSphere_,
+                  haloWidth(particles, links, detection_.skin(), *domain_.ranks));
+      detection_.setRanks(*domain_.ranks, domain_.ownedBegin, domain_.ownedEnd);
+    }
     rebuildContacts();
   } else if (stale == Staleness::bodies) {
     detection_.rebuildBodies(particles, bodies, meshes_, bodyContacts);
@@ -154,15 +205,22 @@ void Simulation::step() {
   // forces: every interaction writes its own result (and what it dissipated), then every
   // sphere gathers its own
   DissipationSums dissipated;
-  evaluateLinks(links, linkLaw_, particles, dt_, simdPath_, &dissipated);
-  evaluatePairs(contacts, contactLaw_, particles, dt_, &dissipated);
+  evaluateLinks(links, linkLaw_, particles, dt_, simdPath_, &dissipated, domain_.ownedBegin);
+  evaluatePairs(contacts, contactLaw_, particles, dt_, &dissipated, domain_.ownedBegin);
   meshContactGeometry(bodyContacts, bodies, meshes_, particles, meshGeometry_);
-  evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_, meshGeometry_,
+  evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_, meshGeometry_, bodySums_,
                        &dissipated);
   if (membrane) evaluateMembraneContacts(*membrane, contactLaw_, particles, dt_, &dissipated);
   gatherForces(particles, contacts, bodyContacts);
   if (membrane) gatherMembraneContacts(particles, membrane->contacts);
-  if (anyHeld_) addHeldLayerForces(bodies, particles);
+  if (anyHeld_)
+    addHeldLayerForces(bodies, particles, domain_.ownedBegin, domain_.ownedEnd,
+                       [&](std::size_t n, const Vec3& force, const Vec3& torque, double normal) {
+                         bodySums_[n].addForce(force);
+                         bodySums_[n].addTorque(torque);
+                         if (normal != 0) bodySums_[n].normalForce.add(normal);
+                       });
+  applyBodyLoads(bodies, bodySums_, *domain_.ranks);
   bodyLoads(bodies, bodyLoads_);
   // the energy balance starts from the first step's forces (sim/energy.hpp)
   const bool first = !energy_.started;
@@ -182,7 +240,9 @@ void Simulation::step() {
   // energy balance counts the damping's and the boundaries' work over it
   ExactSum damping, ahead;
   ExactSum work = bodyWork(bodyLoads_, bodies, dt_, ahead, first);
-  integrate(particles, bodies, damping_, dt_, simdPath_, &damping);
+  integrate(particles, bodies, damping_, dt_, simdPath_, &damping, domain_.ownedBegin,
+            domain_.ownedEnd);
+  exchangeGhosts(domain_, particles);
   if (membrane) {
     nodeVelocity_ = membrane->velocity;
     integrateMembrane(*membrane, bodies, damping_, dt_);
@@ -202,7 +262,7 @@ void Simulation::step() {
 void Simulation::startEnergyBalance() {
   const StoredEnergy e =
       storedEnergy(particles, bodies, links, contacts, bodyContacts,
-                   membrane ? &*membrane : nullptr, linkLaw_, contactLaw_, 0.5 * dt_);
+                   membrane ? &*membrane : nullptr, linkLaw_, contactLaw_, 0.5 * dt_, share());
   energy_.initial = e.kinetic + e.elastic + e.compaction + e.softening;
   energy_.started = true;
 }
@@ -220,9 +280,9 @@ void Simulation::recordEnergy(const DissipationSums& law, const ExactSum& dampin
 }
 
 EnergyBalance Simulation::energy() const {
-  return energyBalance(
-      energy_, storedEnergy(particles, bodies, links, contacts, bodyContacts,
-                            membrane ? &*membrane : nullptr, linkLaw_, contactLaw_, -0.5 * dt_));
+  return energyBalance(energyLedger(), storedEnergy(particles, bodies, links, contacts,
+                                                    bodyContacts, membrane ? &*membrane : nullptr,
+                                                    linkLaw_, contactLaw_, -0.5 * dt_, share()));
 }
 
 void Simulation::rebuildContacts() {
@@ -262,7 +322,7 @@ void Simulation::checkTimeStep() {
   if (membrane) extra = membraneSphereStiffness(*membrane, particles, contactLaw_);
   const std::vector<double> critical = criticalTimeSteps(
       particles, links, contacts, linkLaw_, contactLaw_, bodyContacts, extra ? &*extra : nullptr);
-  criticalTimeStep_ = *std::min_element(critical.begin(), critical.end());
+  criticalTimeStep_ = domain_.ranks->min(*std::min_element(critical.begin(), critical.end()));
   if (safety_ * criticalTimeStep_ < dt_) {
     dt_ = safety_ * criticalTimeStep_;
     ++timeStepReductions_;
@@ -288,6 +348,11 @@ void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
     if (b.shape == BodyShape::mesh && b.mesh >= meshes_.size())
       throw std::invalid_argument("a mesh body refers to mesh " + std::to_string(b.mesh) +
                                   ": only " + std::to_string(meshes_.size()) + " were added");
+  for (const Body& b : next)
+    if (domain_.several() && (b.shape == BodyShape::mesh || b.shape == BodyShape::membrane))
+      throw std::invalid_argument(
+          "a mesh or membrane body on several ranks: allowed: planes and cylinders (meshes, "
+          "membranes and projectiles run on one rank in this version)");
   bodies = std::move(next);
   loadingAxis_ = loadingAxis;
   bodyControls.assign(bodies.size(), BodyControl{});
@@ -302,9 +367,17 @@ void Simulation::addBoxPlates(const Box& box, double lateralFriction, double pla
 }
 
 std::size_t Simulation::holdEndLayer(int body, double thickness) {
-  const std::size_t held = holdLayer(particles, bodies, body, thickness);
-  anyHeld_ = anyHeld_ || held > 0;
-  return held;
+  // the own spheres held, on every rank
+  const auto total = std::size_t(domain_.ranks->sum(std::int64_t(
+      holdLayer(particles, bodies, body, thickness, domain_.ownedBegin, domain_.ownedEnd))));
+  anyHeld_ = anyHeld_ || total > 0;
+  return total;
+}
+
+std::size_t Simulation::ownLinks() const {
+  std::size_t own = 0;
+  for (std::size_t k = 0; k < links.size(); ++k) own += domain_.owned(links.a[k]);
+  return own;
 }
 
 std::vector<std::uint32_t> Simulation::brokenLinksPerSphere() const {
@@ -319,9 +392,10 @@ std::vector<std::uint32_t> Simulation::brokenLinksPerSphere() const {
 }
 
 std::size_t Simulation::brokenLinks() const {
-  std::size_t broken = 0;
-  for (std::size_t k = 0; k < links.size(); ++k) broken += links.state.broken(k);
-  return removedLinks_ + broken;
+  std::int64_t broken = 0;
+  for (std::size_t k = 0; k < links.size(); ++k)
+    broken += links.state.broken(k) && domain_.owned(links.a[k]);
+  return removedLinks_ + std::size_t(domain_.ranks->sum(broken));
 }
 
 }  // namespace demcrete

@@ -19,6 +19,8 @@
 #include "model/particles.hpp"
 #include "model/sample.hpp"
 #include "model/simulation_settings.hpp"
+#include "sim/body_loop.hpp"
+#include "sim/domain.hpp"
 #include "sim/energy.hpp"
 #include "sim/energy_ledger.hpp"
 #include "sim/mesh_body_loop.hpp"
@@ -82,6 +84,8 @@ class Simulation {
   std::int64_t steps() const { return steps_; }
   const DensityScaling& densityScaling() const { return scaling_; }
   const ContactDetection& detection() const { return detection_; }
+  // this rank's part of the run (sim/domain.hpp): on one rank, every sphere
+  const Domain& domain() const { return domain_; }
   std::size_t timeStepReductions() const { return timeStepReductions_; }
   const LinkLaw& linkLaw() const { return linkLaw_; }
   const ContactLaw& contactLaw() const { return contactLaw_; }
@@ -95,7 +99,8 @@ class Simulation {
 
   // the energy balance now (sim/energy.hpp): the ledger's sums and what the state stores
   EnergyBalance energy() const;
-  const EnergyLedger& energyLedger() const { return energy_; }
+  // (on several ranks, the ranks' parts added: a collective)
+  EnergyLedger energyLedger() const { return energy_.total(*domain_.ranks); }
 
   // The whole state as the sections of a checkpoint, field by field in storage order
   // (sim/simulation_state.cpp, docs/RELIABILITY.md): the time step, its reductions and the
@@ -113,19 +118,26 @@ class Simulation {
 
  private:
   // the sample in storage order; order[k] = sample index of sphere k
+  // on several ranks, this rank's own spheres and its ghosts (sim/domain.hpp)
   struct StoredSample {
     Sample sample;
     std::vector<Index> order;
+    Domain domain;
+    double skin = 0;  // the contacts' skin, from the smallest sphere of all
   };
-  static StoredSample store(Sample sample, bool spatialOrder);
+  static StoredSample store(Sample sample, const SimulationSettings& settings,
+                            const Material& material);
   Simulation(StoredSample&& stored, const Material& material, const SimulationSettings& settings);
 
+  Domain domain_;
   LinkLaw linkLaw_;
   ContactLaw contactLaw_;
   ContactDetection detection_;
   std::vector<BodyMesh> meshes_;
   MeshContactGeometry meshGeometry_;
   void checkTimeStep();
+  SphereShare share() const { return {domain_.ownedBegin, domain_.ownedEnd, domain_.ranks}; }
+  std::size_t ownLinks() const;  // the links whose sphere a is the rank's own
   void rebuildContacts();
   void setMembranePressure();
 
@@ -145,6 +157,7 @@ class Simulation {
   std::vector<RemovedLink> removedLinkStates_;  // of the last compaction
   std::vector<Vec3> nodeVelocity_;              // the membrane's, before its step
   std::vector<BodyLoad> bodyLoads_;             // the bodies' loads, before the servo
+  std::vector<BodyLoadSums> bodySums_;          // their terms of the step
   void startEnergyBalance();
   void recordEnergy(const DissipationSums& law, const ExactSum& damping, const ExactSum& work,
                     double workAhead);

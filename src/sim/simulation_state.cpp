@@ -1,7 +1,9 @@
 // Simulation::writeState and readState: the state of the time loop as checkpoint sections
 // (record/binary_sections.hpp), each field written on its own so that a change of layout
 // in memory (LinkState, say) changes nothing in the file.
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -9,6 +11,7 @@
 #include "detect/cell_grid.hpp"
 #include "detect/incidence.hpp"
 #include "record/binary_sections.hpp"
+#include "record/rank_parts.hpp"
 #include "sim/pair_records.hpp"
 #include "sim/simulation.hpp"
 
@@ -101,29 +104,68 @@ void Simulation::writeState(SectionWriter& out) const {
   w.f64(servo.gain);
   w.f64(servo.maxSpeed);
 
+  // the lists over the spheres and interactions: each rank's own, in gid order
+  // (record/rank_parts.hpp)
+  const Domain& dom = domain_;
+  auto distributed = [&](ByteWriter& w, std::size_t mine, auto writeMine) {
+    writeRankParts(w, *dom.ranks, mine, writeMine);
+  };
+  const Index own = dom.ownedEnd - dom.ownedBegin;
+  // the interactions whose sphere a is the rank's own, with their spheres' gids
+  auto ownInteractions = [&](const auto& a, std::size_t& count) {
+    std::size_t first = a.size(), last = 0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (dom.owned(a[k])) {
+        first = std::min(first, k);
+        last = k + 1;
+      }
+    count = first < last ? last - first : 0;
+    return first;
+  };
+
   // the spheres, velocities and spins at the last half step
   ByteWriter& s = out.add("particles");
   const Particles& p = particles;
-  s.u64(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.spin[i], &p.force[i], &p.torque[i]})
-      s.vec3(*v);
-    s.f64(p.radius[i]);
-    s.f64(p.mass[i]);
-    s.f64(p.inertia[i]);
-    s.f64(p.densityScale[i]);
-    s.u32(p.sampleIndex[i]);
-    s.u8(std::uint8_t(p.heldBy[i]));
-    s.u32(removedPerSphere_[i]);
-  }
+  distributed(s, own, [&](ByteWriter& w) {
+    for (std::size_t i = dom.ownedBegin; i < dom.ownedEnd; ++i) {
+      for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.spin[i], &p.force[i], &p.torque[i]})
+        w.vec3(*v);
+      w.f64(p.radius[i]);
+      w.f64(p.mass[i]);
+      w.f64(p.inertia[i]);
+      w.f64(p.densityScale[i]);
+      w.u32(p.sampleIndex[i]);
+      w.u8(std::uint8_t(p.heldBy[i]));
+      w.u32(removedPerSphere_[i]);
+    }
+  });
 
-  writeLinks(out.add("links"), links);
-  writePairs(out.add("contacts"), contacts);
-  writePairs(out.add("body contacts"), bodyContacts, &bodyContacts.feature);
+  // (an interaction's a is its owner's: those of one rank are a run of the sorted list)
+  std::size_t count = 0;
+  std::size_t first = ownInteractions(links.a, count);
+  distributed(out.add("links"), count, [&](ByteWriter& w) {
+    for (std::size_t k = first; k < first + count; ++k)
+      writeLinkRecord(w, links, k, dom.gid[links.a[k]], dom.gid[links.b[k]]);
+  });
+  first = ownInteractions(contacts.a, count);
+  distributed(out.add("contacts"), count, [&](ByteWriter& w) {
+    for (std::size_t k = first; k < first + count; ++k)
+      writePairRecord(w, contacts, k, dom.gid[contacts.a[k]], dom.gid[contacts.b[k]]);
+  });
+  // (a body contact's b is its body)
+  first = ownInteractions(bodyContacts.a, count);
+  distributed(out.add("body contacts"), count, [&](ByteWriter& w) {
+    for (std::size_t k = first; k < first + count; ++k)
+      writePairRecord(w, bodyContacts, k, dom.gid[bodyContacts.a[k]], bodyContacts.b[k],
+                      &bodyContacts.feature);
+  });
 
   // what detection measures staleness from
   ByteWriter& d = out.add("detection");
-  d.list(detection_.positionsAtBuild(), [&](const Vec3& x) { d.vec3(x); });
+  distributed(d, own, [&](ByteWriter& w) {
+    for (std::size_t i = dom.ownedBegin; i < dom.ownedEnd; ++i)
+      w.vec3(detection_.positionsAtBuild()[i]);
+  });
   auto writePose = [&](const BodyPose& pose) {
     d.vec3(pose.position);
     d.vec3(pose.normal);
@@ -155,10 +197,11 @@ void Simulation::writeState(SectionWriter& out) const {
 
   // the energy balance's ledger (sim/energy_ledger.hpp): exact sums as their digits
   ByteWriter& e = out.add("energy");
-  e.flag(energy_.started);
-  e.f64(energy_.initial);
-  e.f64(energy_.workAhead);
-  for (const ExactSum* sum : ledgerSums(energy_)) {
+  const EnergyLedger ledger = energyLedger();
+  e.flag(ledger.started);
+  e.f64(ledger.initial);
+  e.f64(ledger.workAhead);
+  for (const ExactSum* sum : ledgerSums(ledger)) {
     e.flag(sum->invalid());
     for (const std::int64_t digit : sum->canonical()) e.i64(digit);
   }
@@ -167,6 +210,10 @@ void Simulation::writeState(SectionWriter& out) const {
 // every count and index is checked against what this simulation, built from the same config
 // and sample, has: its spheres, its bodies (each of its shape and goal), its link count
 void Simulation::readState(SectionReader& in) {
+  if (domain_.several())
+    throw std::invalid_argument(
+        "a resume on several ranks: allowed: one rank (in this version a checkpoint is read "
+        "whole by one)");
   ByteReader t = in.next("time loop");
   const double dt = t.f64();
   criticalTimeStep_ = t.f64();

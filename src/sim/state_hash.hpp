@@ -10,6 +10,7 @@
 //     checkpoints; docs/PERFORMANCE.md quotes values of both).
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <string_view>
 
 #include "core/hash.hpp"
@@ -36,6 +37,31 @@ inline std::uint64_t stateHash(const Particles& p) {
   return h;
 }
 
+// the same hash over the spheres of every rank, in gid order (a collective; every rank gets
+// rank 0's hash)
+inline std::uint64_t particleHash(const Simulation& sim) {
+  const Domain& d = sim.domain();
+  if (!d.several()) return stateHash(sim.particles);
+  std::string mine;
+  const Particles& p = sim.particles;
+  for (Index i = d.ownedBegin; i < d.ownedEnd; ++i)
+    for (const Vec3* v : {&p.position[i], &p.spin[i]})
+      mine.append(reinterpret_cast<const char*>(v), sizeof(Vec3));
+  std::uint64_t h = fnvOffset;
+  // (every piece is whole doubles: a rank's part is, and a piece of it a power of two)
+  d.ranks->gatherToRoot(mine, [&](std::string_view bytes) {
+    for (std::size_t at = 0; at + 8 <= bytes.size(); at += 8) {
+      std::uint64_t bits;
+      std::memcpy(&bits, bytes.data() + at, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+  });
+  std::string out(reinterpret_cast<const char*>(&h), sizeof h);
+  d.ranks->broadcast(out);
+  std::memcpy(&h, out.data(), sizeof h);
+  return h;
+}
+
 // each section's name, then its payload, hashed as they are written: never the whole state
 // in memory a second time
 class SectionHash final : public SectionSink {
@@ -49,12 +75,21 @@ class SectionHash final : public SectionSink {
   HashSink hash_;
 };
 
+// (on several ranks, a collective: every rank writes its part, rank 0 hashes the whole, and
+// every rank gets rank 0's hash)
 inline std::uint64_t stateHash(const Simulation& sim) {
   SectionHash hash;
   SectionWriter sections(hash);
   sim.writeState(sections);
   sections.finish();
-  return hash.hash();
+  std::uint64_t h = hash.hash();
+  const Ranks& ranks = *sim.domain().ranks;
+  if (ranks.size() > 1) {
+    std::string bytes(reinterpret_cast<const char*>(&h), sizeof h);
+    ranks.broadcast(bytes);
+    std::memcpy(&h, bytes.data(), sizeof h);
+  }
+  return h;
 }
 
 }  // namespace demcrete

@@ -13,7 +13,7 @@ for t in 1 2; do
     fail "bench --threads $t"
 done
 for key in n_particles n_links n_contacts steps threads wall_s steps_per_s link_updates_per_s \
-           particle_steps_per_s dt critical_dt simd_path state_hash particle_hash; do
+           particle_steps_per_s dt critical_dt simd_path state_hash ranks ghost_share halo_bytes_per_step; do
   grep -q "\"$key\"" "$work/b1.json" || fail "no $key in the report"
 done
 h1=$(grep state_hash "$work/b1.json"); h2=$(grep state_hash "$work/b2.json")

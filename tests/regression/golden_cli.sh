@@ -5,7 +5,10 @@
 # code before loading paths wrote (commit 25f0f38, the gcc release build). The hydrostatic
 # and triaxial ones were renewed on 2026-12-23, when the servo began to feed a stress ramp
 # forward (docs/PROTOCOLS.md, "Servo tracking": a ramp trailed its target by 4.7 % at 5 %
-# of it); their curves are those of that change's commit. A change that moves any bit of a
+# of it); their curves are those of that change's commit. They were renewed again on
+# 2026-12-24, when every sum over the spheres became exact so that a run gives the same
+# bits on any number of MPI ranks (docs/CLUSTER.md): a body's load used to be a sum of
+# doubles in memory order (the uniaxial ones' columns kept their bits). A change that moves any bit of a
 # preset's run fails here; when a change means to (a new default, a new law), make new
 # values in a commit of their own and say why. The
 # configs give the settings of 25f0f38's defaults that changed since (time_step_safety 0.8,
@@ -40,9 +43,9 @@ PY
 declare -A golden=(
   [compression]=c4aa0c1a9e93b753fcc2e8a34503a855e011a1acbaa9703cf4cddc9bfd9785b1
   [tension]=76c1defaf991fcb0e2ca007a871b4ba252d60dd6dc1040bbe8a7a408667beb40
-  [hydrostatic]=d9632441f090ef991b52b5bbdf6a2d7254320e6f9243bb926cf61b61712e727d
-  [triaxial]=179ffacf1634af28d2650e9084fbb09eab9a2c1916e7b86e8c29abd27d027bcd
-  [triaxial_stress]=5f1bb177994051b070caafce100f53c7e9d6678239c15fbb03990a801306d702
+  [hydrostatic]=6754f0c42a321dd63c75b5a7a9e9f2f0c8585cb8390822a50352cdad0a42b693
+  [triaxial]=320e805055ec1b27630370e4d63eacf511b82adde6e807fde4ab3c26ee0f69b8
+  [triaxial_stress]=1deeadc73c81b1e023b771fc828ef424ab37718dee890396c251ca821b743ec3
 )
 declare -A protocol=(
   [compression]='type = "uniaxial-compression"\nstrain_rate = "4 1/s"\naxial_strain_limit = 0.0005'

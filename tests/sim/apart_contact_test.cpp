@@ -4,7 +4,7 @@
 // touching, exactly at contact, with a history or one of -0 only, the shortcut must take
 // exactly the pairs apart with no history, and evaluatePair must give the bits of
 // pairKinematics, ContactLaw and pairForces, signed zeros included, the same state after, and
-// a dissipation BlockSums cannot tell apart.
+// a dissipation the exact sums cannot tell apart.
 #include <bit>
 #include <cstdint>
 
@@ -122,7 +122,7 @@ TEST(ApartContact, TheShortcutGivesTheLawsBits) {
     expectSameBits(after.bending, wantState.bending, "bending", k);
     expectSameBits(after.normal, wantState.normal, "normal", k);
     EXPECT_EQ(bitsOf(after.twisting), bitsOf(wantState.twisting)) << k;
-    // BlockSums skips a zero of either sign, and adds anything else
+    // the exact sums skip a zero of either sign, and adds anything else
     for (const auto& [g, w] : {std::pair{got.friction, want.dissipated.friction},
                                std::pair{got.rolling, want.dissipated.rolling},
                                std::pair{got.softening, want.dissipated.softening}}) {

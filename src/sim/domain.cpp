@@ -1,0 +1,275 @@
+#include "sim/domain.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace demcrete {
+
+namespace {
+
+// a box around points, and whether a point is within `reach` of it
+struct Bounds {
+  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity()};
+  Vec3 hi = -1.0 * lo;
+  void add(const Vec3& x) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  bool near(const Vec3& x, double reach) const {
+    return x.x >= lo.x - reach && x.x <= hi.x + reach && x.y >= lo.y - reach &&
+           x.y <= hi.y + reach && x.z >= lo.z - reach && x.z <= hi.z + reach;
+  }
+};
+
+// the halo's margin over the farthest partner: the box test's rounding, many times over
+constexpr double haloMargin = 1e-6;
+
+// a sphere as it moves between ranks: everything of it that is not an interaction's
+struct SphereRecord {
+  std::uint32_t gid, sampleIndex;
+  std::int8_t heldBy;
+  Vec3 position, velocity, spin;
+  double radius, mass, inertia, densityScale;
+};
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+// a record with its padding zeroed: the same bytes for the same sphere
+SphereRecord recordOf(const Particles& p, std::uint32_t gid, Index i) {
+  SphereRecord s;
+  std::memset(static_cast<void*>(&s), 0, sizeof s);
+  s.gid = gid;
+  s.sampleIndex = p.sampleIndex[i];
+  s.heldBy = p.heldBy[i];
+  s.position = p.position[i];
+  s.velocity = p.velocity[i];
+  s.spin = p.spin[i];
+  s.radius = p.radius[i];
+  s.mass = p.mass[i];
+  s.inertia = p.inertia[i];
+  s.densityScale = p.densityScale[i];
+  return s;
+}
+
+template <class T>
+T take(const std::string& in, std::size_t& at) {
+  T v;
+  std::memcpy(&v, in.data() + at, sizeof v);
+  at += sizeof v;
+  return v;
+}
+
+}  // namespace
+
+int Domain::ownerOf(std::uint32_t g) const {
+  return int(std::upper_bound(firstGid.begin(), firstGid.end(), g) - firstGid.begin()) - 1;
+}
+
+std::vector<std::uint32_t> evenSplit(std::size_t spheres, int ranks) {
+  std::vector<std::uint32_t> first(std::size_t(ranks) + 1);
+  for (int r = 0; r <= ranks; ++r)
+    first[std::size_t(r)] = std::uint32_t(spheres * std::size_t(r) / std::size_t(ranks));
+  return first;
+}
+
+std::vector<std::uint32_t> localSpheres(const std::vector<Vec3>& position,
+                                        const std::vector<std::uint32_t>& firstGid, int rank,
+                                        double halo) {
+  const std::uint32_t lo = firstGid[std::size_t(rank)], hi = firstGid[std::size_t(rank) + 1];
+  Bounds own;
+  for (std::uint32_t g = lo; g < hi; ++g) own.add(position[g]);
+  std::vector<std::uint32_t> local;
+  for (std::uint32_t g = 0; g < position.size(); ++g)
+    if ((g >= lo && g < hi) || own.near(position[g], halo)) local.push_back(g);
+  return local;
+}
+
+void keepOwnLinks(const Domain& d, Links& links) {
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    if (!d.owned(links.a[k]) && !d.owned(links.b[k])) continue;
+    links.a[kept] = links.a[k];
+    links.b[kept] = links.b[k];
+    links.state.set(kept, links.state.get(k));
+    links.results.normalForce[kept] = links.results.normalForce[k];
+    links.results.state[kept] = links.results.state[k];
+    ++kept;
+  }
+  links.a.resize(kept);
+  links.b.resize(kept);
+  links.state.resize(kept);
+  links.results.resize(kept);
+  links.partition = LinkPartition{};
+}
+
+double haloWidth(const Particles& p, const Links& links, double skin, const Ranks& ranks) {
+  double largest = 0, longest = 0;
+  for (double r : p.radius) largest = std::max(largest, r);
+  for (std::size_t k = 0; k < links.size(); ++k)
+    longest = std::max(longest, norm(p.position[links.b[k]] - p.position[links.a[k]]));
+  const double width = std::max(2.0 * largest + skin, longest);
+  return ranks.max(width) * (1.0 + haloMargin);
+}
+
+void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
+                 BodyContacts& bodyContacts, std::vector<std::uint32_t>& perSphere, double halo) {
+  const auto start = std::chrono::steady_clock::now();
+  const Ranks& ranks = *d.ranks;
+  const auto n = std::size_t(ranks.size()), me = std::size_t(ranks.rank());
+  d.halo = halo;
+  // every rank's box of its own spheres
+  Bounds own;
+  for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) own.add(p.position[i]);
+  const std::vector<double> boxes = ranks.allGather(
+      std::vector<double>{own.lo.x, own.lo.y, own.lo.z, own.hi.x, own.hi.y, own.hi.z});
+  // an own sphere goes to rank r if it is within the halo of r's box, or a link joins it to
+  // one of r's spheres (so that every link finds both its spheres on both its ranks)
+  std::vector<std::vector<std::uint8_t>> needed(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (r == me) continue;
+    needed[r].assign(d.ownedEnd - d.ownedBegin, 0);
+    Bounds box;
+    box.lo = {boxes[6 * r], boxes[6 * r + 1], boxes[6 * r + 2]};
+    box.hi = {boxes[6 * r + 3], boxes[6 * r + 4], boxes[6 * r + 5]};
+    if (box.lo.x > box.hi.x) continue;  // no sphere of its own
+    for (Index i = d.ownedBegin; i < d.ownedEnd; ++i)
+      needed[r][i - d.ownedBegin] = box.near(p.position[i], halo);
+  }
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const Index a = links.a[k], b = links.b[k];
+    if (d.owned(a) && !d.owned(b)) needed[std::size_t(d.ownerOf(d.gid[b]))][a - d.ownedBegin] = 1;
+    if (d.owned(b) && !d.owned(a)) needed[std::size_t(d.ownerOf(d.gid[a]))][b - d.ownedBegin] = 1;
+  }
+  std::vector<std::string> send(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (r == me) continue;
+    for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) {
+      if (!needed[r][i - d.ownedBegin]) continue;
+      put(send[r], recordOf(p, d.gid[i], i));
+    }
+    d.haloBytesSent += send[r].size();
+  }
+  const std::vector<std::string> received = ranks.exchange(send);
+
+  // the new local spheres: the ghosts of lower ranks, the own ones, the ghosts of higher ranks
+  // (each rank's records in gid order, so all of them in gid order)
+  Particles next;
+  std::vector<std::uint32_t> nextGid, nextPerSphere;
+  std::vector<Index> receiveBegin(n, 0), receiveEnd(n, 0);
+  auto append = [&](const SphereRecord& s, std::uint32_t count) {
+    nextGid.push_back(s.gid);
+    next.sampleIndex.push_back(s.sampleIndex);
+    next.heldBy.push_back(s.heldBy);
+    next.position.push_back(s.position);
+    next.velocity.push_back(s.velocity);
+    next.spin.push_back(s.spin);
+    next.force.push_back({});
+    next.torque.push_back({});
+    next.radius.push_back(s.radius);
+    next.mass.push_back(s.mass);
+    next.inertia.push_back(s.inertia);
+    next.densityScale.push_back(s.densityScale);
+    nextPerSphere.push_back(count);
+  };
+  auto appendReceived = [&](std::size_t r) {
+    receiveBegin[r] = Index(nextGid.size());
+    const std::string& bytes = received[r];
+    for (std::size_t at = 0; at < bytes.size();) append(take<SphereRecord>(bytes, at), 0);
+    receiveEnd[r] = Index(nextGid.size());
+  };
+  for (std::size_t r = 0; r < me; ++r) appendReceived(r);
+  const Index ownedBegin = Index(nextGid.size());
+  for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) {
+    append(recordOf(p, d.gid[i], i), perSphere[i]);
+    next.force.back() = p.force[i];
+    next.torque.back() = p.torque[i];
+  }
+  const Index ownedEnd = Index(nextGid.size());
+  for (std::size_t r = me + 1; r < n; ++r) appendReceived(r);
+
+  // old local index -> new (gid order kept, so every sorted list stays sorted)
+  constexpr Index gone = std::numeric_limits<Index>::max();
+  std::vector<Index> renumber(p.size(), gone);
+  for (std::size_t i = 0, j = 0; i < p.size(); ++i) {
+    while (j < nextGid.size() && nextGid[j] < d.gid[i]) ++j;
+    if (j < nextGid.size() && nextGid[j] == d.gid[i]) renumber[i] = Index(j);
+  }
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    links.a[k] = renumber[links.a[k]];
+    links.b[k] = renumber[links.b[k]];
+    if (links.a[k] == gone || links.b[k] == gone)
+      throw std::logic_error("refreshHalo: a link's sphere left the halo");
+  }
+  links.partition = LinkPartition{};
+  // a contact with no own sphere, or a sphere gone, is no longer this rank's (its pair is
+  // beyond the candidates' reach, or another rank's alone)
+  Contacts kept;
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Index a = renumber[contacts.a[k]], b = renumber[contacts.b[k]];
+    if (a == gone || b == gone) continue;
+    if (!(a >= ownedBegin && a < ownedEnd) && !(b >= ownedBegin && b < ownedEnd)) continue;
+    kept.a.push_back(a);
+    kept.b.push_back(b);
+    kept.state.push_back(contacts.state[k]);
+  }
+  kept.results.resize(kept.size());
+  contacts = std::move(kept);
+  // (their incidence is built again with the contacts, next)
+  for (Index& a : bodyContacts.a) a = renumber[a];
+
+  p = std::move(next);
+  perSphere = std::move(nextPerSphere);
+  d.gid = std::move(nextGid);
+  d.ownedBegin = ownedBegin;
+  d.ownedEnd = ownedEnd;
+  d.receiveBegin = std::move(receiveBegin);
+  d.receiveEnd = std::move(receiveEnd);
+  d.sendTo.assign(n, {});
+  for (std::size_t r = 0; r < n; ++r)
+    for (Index i = 0; r != me && i < ownedEnd - ownedBegin; ++i)
+      if (needed[r][i]) d.sendTo[r].push_back(ownedBegin + i);
+  d.haloSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void exchangeGhosts(Domain& d, Particles& p) {
+  if (!d.several()) return;
+  const auto start = std::chrono::steady_clock::now();
+  const auto n = std::size_t(d.ranks->size());
+  std::vector<std::string> send(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    std::string& out = send[r];
+    out.reserve(d.sendTo[r].size() * 3 * sizeof(Vec3));
+    for (const Index i : d.sendTo[r]) {
+      put(out, p.position[i]);
+      put(out, p.velocity[i]);
+      put(out, p.spin[i]);
+    }
+    d.ghostBytesSent += out.size();
+  }
+  std::vector<std::uint64_t> expected(n);
+  for (std::size_t r = 0; r < n; ++r)
+    expected[r] = std::uint64_t(d.receiveEnd[r] - d.receiveBegin[r]) * 3 * sizeof(Vec3);
+  const std::vector<std::string> received = d.ranks->exchange(send, expected);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (r == std::size_t(d.ranks->rank())) continue;
+    const std::string& in = received[r];
+    if (in.size() != std::size_t(d.receiveEnd[r] - d.receiveBegin[r]) * 3 * sizeof(Vec3))
+      throw std::logic_error("exchangeGhosts: another count of ghosts than at the refresh");
+    std::size_t at = 0;
+    for (Index i = d.receiveBegin[r]; i < d.receiveEnd[r]; ++i) {
+      p.position[i] = take<Vec3>(in, at);
+      p.velocity[i] = take<Vec3>(in, at);
+      p.spin[i] = take<Vec3>(in, at);
+    }
+  }
+  d.haloSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace demcrete

@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# One run on several ranks (docs/CLUSTER.md, "One run on many ranks"):
+# - `demcrete bench` under mpirun on 1, 2, 3 and 4 ranks gives the state hash of the run on
+#   one process, in compression (contacts made, links broken, the halo drawn again at every
+#   rebuild) and in tension (links breaking across the ranks' boundaries), with 1 and 2
+#   threads and the scalar link loop;
+# - `demcrete run` of a triaxial test to 10 % axial strain (plates touching the spheres
+#   of every rank, whose summary says so) and of the quick uniaxial tension test (held layers,
+#   links breaking across boundaries) writes the curve.csv and summary.json of one process;
+# - a checkpoint written on 4 ranks resumes on one to the bits of a run never stopped, and so
+#   does a run one of whose ranks was killed (kill -9): mpirun ends the others at once;
+# - what several ranks cannot run yet is refused in one line.
+# OpenMPI refuses to run as root and to start more ranks than cores unless told: the
+# variables below tell it (CI runs as root on 2 cores).
+set -u
+bin=$1
+root=$2
+source "$(dirname "$0")/common.sh"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
+# (waiting ranks give their core away: other tests run beside this one)
+export OMPI_MCA_mpi_yield_when_idle=1
+if ! "$bin" --version | grep -q "mpi: yes"; then
+  echo "built without MPI: one rank only, nothing to compare"
+  exit 0
+fi
+
+"$bin" pack "$root/examples/pack/small.toml" --out "$work/s.sample" > /dev/null || fail "pack"
+hash_of() { grep '"state_hash"' "$1" | tr -d ' ,"' | cut -d: -f2; }
+for rate in 2000 -2000; do
+  args=(bench --sample "$work/s.sample" --steps 600 --strain-rate "$rate")
+  "$bin" "${args[@]}" --threads 1 > "$work/one.json" || fail "bench on one process"
+  want=$(hash_of "$work/one.json")
+  grep -q '"broken_links": 0,' "$work/one.json" && fail "rate $rate: no link broke"
+  for run in "1 1" "2 1" "3 1" "4 1" "2 2"; do
+    set -- $run
+    timeout 300 mpirun -n "$1" "$bin" "${args[@]}" --threads "$2" > "$work/r.json" 2> "$work/r.err" ||
+      fail "mpirun -n $1 --threads $2: $(tail -3 "$work/r.err")"
+    grep -q "\"ranks\": $1," "$work/r.json" || fail "mpirun -n $1 reports $(grep ranks "$work/r.json")"
+    [ "$(hash_of "$work/r.json")" = "$want" ] ||
+      fail "rate $rate, $1 ranks x $2 threads: $(hash_of "$work/r.json"), one process $want"
+  done
+  DEMCRETE_SIMD=scalar timeout 300 mpirun -n 3 -x DEMCRETE_SIMD "$bin" "${args[@]}" --threads 1 \
+    > "$work/r.json" 2> /dev/null || fail "mpirun -n 3, scalar"
+  [ "$(hash_of "$work/r.json")" = "$want" ] || fail "rate $rate, 3 ranks, scalar loop differs"
+done
+# same_run REF DIR: DIR has REF's curve.csv and summary.json (but for the wall time, the
+# ranks, the threads and the ranks each body touches)
+same_run() {
+  cmp -s "$1/curve.csv" "$2/curve.csv" || fail "$2: curve.csv differs from $1's"
+  /usr/bin/python3 - "$1/summary.json" "$2/summary.json" <<'PY' || fail "$2: summary.json differs"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+for s in (a, b):
+    for k in ("wall_s", "ranks", "threads", "body_ranks"):
+        s.pop(k, None)
+diff = [k for k in set(a) | set(b) if a.get(k) != b.get(k)]
+if diff:
+    sys.exit(f"differ: {diff}")
+PY
+}
+{ tiny_pack; cat <<'TOML'; } > "$work/triaxial.toml"
+[protocol]
+type = "triaxial"
+confinement = "50 MPa"
+strain_rate = "100 1/s"
+axial_strain_limit = 0.1
+[output]
+snapshots = false
+TOML
+{ cat "$root/examples/quick/uniaxial_tension.toml"; printf '\n[output]\nsnapshots = false\n'; } \
+  > "$work/tension.toml"
+for test in triaxial tension; do
+  "$bin" run "$work/$test.toml" --out "$work/$test" --no-plot --threads 1 > /dev/null 2>&1 ||
+    fail "$test on one process"
+  grep -q '"broken_links": 0,' "$work/$test/summary.json" && fail "$test: no link broke"
+  for n in 2 3 4; do
+    timeout 300 mpirun -n $n "$bin" run "$work/$test.toml" --out "$work/$test$n" --no-plot \
+      --threads 1 > /dev/null 2> "$work/err" || fail "$test on $n ranks: $(tail -3 "$work/err")"
+    same_run "$work/$test" "$work/$test$n"
+    grep -q "\"ranks\": $n," "$work/$test$n/summary.json" || fail "$test: not $n ranks"
+  done
+done
+# some plates of the triaxial test touch spheres of each of the 4 ranks, every plate of
+# more than one
+/usr/bin/python3 - "$work/triaxial4/summary.json" <<'PY' || fail "no plate touches every rank"
+import json, sys
+ranks = json.load(open(sys.argv[1]))["body_ranks"]
+assert len(ranks) == 6 and max(ranks.values()) == 4 and min(ranks.values()) >= 2, ranks
+PY
+
+# a checkpoint on 4 ranks, resumed on one: the bits of a run never stopped (status 4: stopped
+# with its checkpoint written)
+timeout 300 mpirun -n 4 "$bin" run "$work/triaxial.toml" --out "$work/split" --no-plot \
+  --threads 1 --stop-at-step 2500 > /dev/null 2> "$work/err"
+[ $? -ne 0 ] && [ -e "$work/split/checkpoint" ] || fail "no checkpoint on 4 ranks: $(tail -3 "$work/err")"
+[ -e "$work/split/summary.json" ] && fail "the run on 4 ranks did not stop at step 2500"
+"$bin" run "$work/triaxial.toml" --out "$work/split" --no-plot --threads 2 --resume \
+  > /dev/null 2> "$work/err" || fail "resume on one rank: $(tail -1 "$work/err")"
+same_run "$work/triaxial" "$work/split"
+
+# kill -9 of one rank once a checkpoint exists: the others end within seconds, mpirun names
+# the lost one, and the run resumes on one rank to the same bits
+printf 'checkpoint_interval = "0.2 s"\n' | cat "$work/triaxial.toml" - > "$work/killed.toml"
+mpirun -n 3 "$bin" run "$work/killed.toml" --out "$work/killed" --no-plot --threads 1 \
+  > /dev/null 2> "$work/err" &
+launcher=$!
+for _ in $(seq 600); do [ -e "$work/killed/checkpoint" ] && break; sleep 0.1; done
+[ -e "$work/killed/checkpoint" ] || fail "no checkpoint before the kill"
+victim=$(pgrep -P "$launcher" -f "demcrete run" | tail -1)
+[ -n "$victim" ] || fail "no rank to kill"
+kill -9 "$victim"
+for _ in $(seq 100); do kill -0 "$launcher" 2> /dev/null || break; sleep 0.1; done
+kill -0 "$launcher" 2> /dev/null && fail "the other ranks still run 10 s after one was killed"
+wait "$launcher" && fail "mpirun reported success after a rank was killed"
+grep -q "signal 9" "$work/err" || fail "the lost rank is not named: $(cat "$work/err")"
+[ -e "$work/killed/summary.json" ] && fail "the run ended before the kill"
+"$bin" run "$work/killed.toml" --out "$work/killed" --no-plot --resume > /dev/null 2> "$work/err" ||
+  fail "resume after the kill: $(tail -1 "$work/err")"
+cmp -s "$work/triaxial/curve.csv" "$work/killed/curve.csv" || fail "killed and resumed: another curve"
+[ "$(grep state_hash "$work/triaxial/summary.json")" = "$(grep state_hash "$work/killed/summary.json")" ] ||
+  fail "killed and resumed: another state"
+
+# several ranks on one body: one line, from rank 0 (mpirun adds its own report of the exit)
+timeout 120 mpirun -n 2 "$bin" bench --sample "$work/s.sample" --steps 5 --mesh-triangles 8 \
+  > /dev/null 2> "$work/err" && fail "bodies on two ranks accepted"
+[ "$(grep -c "demcrete: error" "$work/err")" -eq 1 ] || fail "not one line: $(cat "$work/err")"
+grep -q "demcrete: error: a mesh or membrane body on several ranks" "$work/err" || fail "unclear: $(cat "$work/err")"
+echo "ok"
