@@ -2,10 +2,11 @@
 """The scaling model of docs/PERFORMANCE.md ("Scaling"): a step's time on P ranks of n = N/P
 spheres each, from what `demcrete bench` measures on this machine and a stated network.
 
-    T(P) = c n (1 + d(n))                       the rank's own work, its links across a
-                                                boundary evaluated twice (share d)
-         + m lat + g(n) b / bw                  the ghosts' states: m messages, g ghosts of b
-                                                bytes each
+    T(P) = c(n) n (1 + d(n))                    the rank's own work (c measured per sphere-step
+                                                at 10^4, 10^5, 10^6 spheres), its links across
+                                                a boundary evaluated twice (share d)
+         + m lat + g(n) (b / bw + h)            the ghosts' states: m messages, g ghosts of b
+                                                bytes each, h to pack and unpack one
          + k 2 lat log2(P)                      k exact reductions (a tree of latencies)
 
 with the ghosts g(n) = a n^(2/3) and the twice-evaluated share d(n) = e n^(-1/3) of a
@@ -17,10 +18,24 @@ import math
 import sys
 
 
+def cost_per_sphere(n, m):
+    """the measured cost of a sphere-step at n spheres per rank, interpolated in log n"""
+    points = m["c"]  # [[spheres, seconds], ...] increasing
+    if n <= points[0][0]:
+        return points[0][1]
+    for (n0, c0), (n1, c1) in zip(points, points[1:]):
+        if n <= n1:
+            f = math.log(n / n0) / math.log(n1 / n0)
+            return c0 + f * (c1 - c0)
+    return points[-1][1]
+
+
 def step_time(n, ranks, m):
-    own = m["c"] * n * (1.0 + m["e"] * n ** (-1.0 / 3.0))
+    own = cost_per_sphere(n, m) * n * (1.0 + m["e"] * n ** (-1.0 / 3.0))
     neighbours = min(ranks - 1, m["neighbours"])
-    halo = 0.0 if ranks == 1 else neighbours * m["latency"] + m["a"] * n ** (2.0 / 3.0) * m["b"] / m["bandwidth"]
+    ghosts = m["a"] * n ** (2.0 / 3.0)
+    halo = 0.0 if ranks == 1 else (neighbours * m["latency"] + ghosts * m["b"] / m["bandwidth"] +
+                                  ghosts * m["handling"])
     reductions = 0.0 if ranks == 1 else m["k"] * 2.0 * m["latency"] * math.log2(ranks)
     return own, halo + reductions
 

@@ -120,6 +120,19 @@ std::vector<double> Ranks::allGather(std::span<const double> mine) const {
   return all;
 }
 
+std::vector<std::uint64_t> Ranks::allGather(std::span<const std::uint64_t> mine) const {
+  std::vector<std::uint64_t> all(mine.size() * std::size_t(size_));
+#if defined(DEMCRETE_MPI)
+  if (mpi_) {
+    MPI_Allgather(mine.data(), int(mine.size()), MPI_UINT64_T, all.data(), int(mine.size()),
+                  MPI_UINT64_T, MPI_COMM_WORLD);
+    return all;
+  }
+#endif
+  std::copy(mine.begin(), mine.end(), all.begin());
+  return all;
+}
+
 std::vector<std::string> Ranks::exchange(const std::vector<std::string>& send) const {
   std::vector<std::uint64_t> receiveBytes(send.size());
 #if defined(DEMCRETE_MPI)

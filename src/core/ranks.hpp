@@ -40,8 +40,9 @@ class Ranks {
   double min(double value) const;
   bool any(bool value) const { return max(value ? 1.0 : 0.0) > 0; }
 
-  // every rank's doubles (as many on each), in rank order
+  // every rank's doubles (or words), as many on each, in rank order
   std::vector<double> allGather(std::span<const double> mine) const;
+  std::vector<std::uint64_t> allGather(std::span<const std::uint64_t> mine) const;
   // send[r] to rank r (send.size() == size()); returns received[r], what rank r sent here
   std::vector<std::string> exchange(const std::vector<std::string>& send) const;
   // the same, when each rank knows what the others send it: receiveBytes[r] from rank r

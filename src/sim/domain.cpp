@@ -1,10 +1,15 @@
 #include "sim/domain.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <stdexcept>
+
+#include "model/link_states.hpp"
 
 namespace demcrete {
 
@@ -27,6 +32,72 @@ struct Bounds {
 
 // the halo's margin over the farthest partner: the box test's rounding, many times over
 constexpr double haloMargin = 1e-6;
+
+// Cells of side at least the halo over every sphere, and the cells that hold each rank's own
+// spheres (a bitset per rank): a sphere within the halo of one of rank r's lies in one of the
+// 27 cells around a cell of r's, so only those spheres go to r (a box around a run of the
+// Morton order can hold most of the sample)
+class OwnCells {
+ public:
+  // most cells the grid takes (its side grows beyond the halo above it): 8 MB of bits a rank
+  static constexpr std::uint64_t maxCells = std::uint64_t(1) << 26;
+
+  OwnCells(const std::vector<double>& boxes, double halo, const Ranks& ranks) {
+    lo_ = Vec3{1, 1, 1} * std::numeric_limits<double>::infinity();
+    Vec3 hi = -1.0 * lo_;
+    for (std::size_t r = 0; r < std::size_t(ranks.size()); ++r) {
+      if (boxes[6 * r] > boxes[6 * r + 3]) continue;  // no sphere of its own
+      lo_ = {std::min(lo_.x, boxes[6 * r]), std::min(lo_.y, boxes[6 * r + 1]),
+             std::min(lo_.z, boxes[6 * r + 2])};
+      hi = {std::max(hi.x, boxes[6 * r + 3]), std::max(hi.y, boxes[6 * r + 4]),
+            std::max(hi.z, boxes[6 * r + 5])};
+    }
+    side_ = halo;
+    const Vec3 extent = hi - lo_;
+    for (;;) {
+      for (int a = 0; a < 3; ++a)
+        n_[a] =
+            std::max<std::int64_t>(1, std::int64_t(std::floor(component(extent, a) / side_)) + 1);
+      if (std::uint64_t(n_[0] * n_[1] * n_[2]) <= maxCells) break;
+      side_ *= 2;
+    }
+    words_ = (std::size_t(n_[0] * n_[1] * n_[2]) + 63) / 64;
+  }
+  // the cell of x, each index in [0, n)
+  std::array<std::int64_t, 3> cellOf(const Vec3& x) const {
+    std::array<std::int64_t, 3> c;
+    for (int a = 0; a < 3; ++a)
+      c[std::size_t(a)] = std::clamp<std::int64_t>(
+          std::int64_t(std::floor((component(x, a) - component(lo_, a)) / side_)), 0, n_[a] - 1);
+    return c;
+  }
+  std::uint64_t index(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    return std::uint64_t((x * n_[1] + y) * n_[2] + z);
+  }
+  std::size_t words() const { return words_; }
+  // rank r's bits in `all` (every rank's words, rank after rank): a cell near c holds one
+  // of its own spheres
+  bool near(const std::vector<std::uint64_t>& all, std::size_t r,
+            const std::array<std::int64_t, 3>& c) const {
+    const std::uint64_t* bits = all.data() + r * words_;
+    for (std::int64_t x = std::max<std::int64_t>(0, c[0] - 1); x <= std::min(n_[0] - 1, c[0] + 1);
+         ++x)
+      for (std::int64_t y = std::max<std::int64_t>(0, c[1] - 1); y <= std::min(n_[1] - 1, c[1] + 1);
+           ++y)
+        for (std::int64_t z = std::max<std::int64_t>(0, c[2] - 1);
+             z <= std::min(n_[2] - 1, c[2] + 1); ++z) {
+          const std::uint64_t k = index(x, y, z);
+          if (bits[k / 64] >> (k % 64) & 1) return true;
+        }
+    return false;
+  }
+
+ private:
+  Vec3 lo_;
+  double side_;
+  std::array<std::int64_t, 3> n_{};
+  std::size_t words_ = 0;
+};
 
 // a sphere as it moves between ranks: everything of it that is not an interaction's
 struct SphereRecord {
@@ -74,8 +145,10 @@ int Domain::ownerOf(std::uint32_t g) const {
 
 std::vector<std::uint32_t> evenSplit(std::size_t spheres, int ranks) {
   std::vector<std::uint32_t> first(std::size_t(ranks) + 1);
-  for (int r = 0; r <= ranks; ++r)
-    first[std::size_t(r)] = std::uint32_t(spheres * std::size_t(r) / std::size_t(ranks));
+  for (int r = 0; r < ranks; ++r)
+    first[std::size_t(r)] = std::uint32_t(spheres * std::size_t(r) / std::size_t(ranks) /
+                                          linkBlockSize * linkBlockSize);
+  first.back() = std::uint32_t(spheres);
   return first;
 }
 
@@ -129,8 +202,19 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
   for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) own.add(p.position[i]);
   const std::vector<double> boxes = ranks.allGather(
       std::vector<double>{own.lo.x, own.lo.y, own.lo.z, own.hi.x, own.hi.y, own.hi.z});
-  // an own sphere goes to rank r if it is within the halo of r's box, or a link joins it to
-  // one of r's spheres (so that every link finds both its spheres on both its ranks)
+  // an own sphere goes to rank r if it is within the halo of r's box and in a cell next to
+  // one of r's own (OwnCells), or if a link joins it to one of r's spheres (so that every link
+  // finds both its spheres on both its ranks)
+  const OwnCells cells(boxes, halo, ranks);
+  std::vector<std::uint64_t> mine(cells.words(), 0);
+  std::vector<std::array<std::int64_t, 3>> cellOfOwn(d.ownedEnd - d.ownedBegin);
+  for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) {
+    const std::array<std::int64_t, 3> c = cells.cellOf(p.position[i]);
+    cellOfOwn[i - d.ownedBegin] = c;
+    const std::uint64_t k = cells.index(c[0], c[1], c[2]);
+    mine[k / 64] |= std::uint64_t(1) << (k % 64);
+  }
+  const std::vector<std::uint64_t> all = ranks.allGather(std::span<const std::uint64_t>(mine));
   std::vector<std::vector<std::uint8_t>> needed(n);
   for (std::size_t r = 0; r < n; ++r) {
     if (r == me) continue;
@@ -140,7 +224,8 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
     box.hi = {boxes[6 * r + 3], boxes[6 * r + 4], boxes[6 * r + 5]};
     if (box.lo.x > box.hi.x) continue;  // no sphere of its own
     for (Index i = d.ownedBegin; i < d.ownedEnd; ++i)
-      needed[r][i - d.ownedBegin] = box.near(p.position[i], halo);
+      needed[r][i - d.ownedBegin] =
+          box.near(p.position[i], halo) && cells.near(all, r, cellOfOwn[i - d.ownedBegin]);
   }
   for (std::size_t k = 0; k < links.size(); ++k) {
     const Index a = links.a[k], b = links.b[k];

@@ -48,7 +48,8 @@ struct Domain {
   std::size_t spheres() const { return firstGid.empty() ? 0 : firstGid.back(); }
 };
 
-// the gid split of `spheres` among the ranks: runs of equal length, to a sphere
+// the gid split of `spheres` among the ranks: runs of equal length, each starting at a
+// multiple of linkBlockSize (the damping's blocks: sim/integrator.hpp)
 std::vector<std::uint32_t> evenSplit(std::size_t spheres, int ranks);
 
 // the local spheres of rank `ranks.rank()` among all the spheres at `position` (gid order):

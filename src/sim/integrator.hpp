@@ -71,22 +71,27 @@ inline void integrateSphere(Particles& p, const std::vector<Body>& bodies, doubl
   p.position[i] += dt * p.velocity[i];
 }
 
-// the damping's work over the step of `spheres` consecutive spheres from their components'
-// power (3 per sphere), each sphere's sum added exactly: the same bits on every build, for
-// any split of the spheres among threads and ranks [J]
+// the damping's work over the step of a block of `spheres` consecutive spheres (at most
+// linkBlockSize) from their components' power (3 per sphere), summed sphere after sphere in
+// a double, then added exactly: one exact addition per block. The blocks are runs of
+// linkBlockSize gids from a multiple of it, whole on one rank (sim/domain.hpp: evenSplit)
+// and on one thread, so that the sum has the same bits for any thread count, rank count and
+// build [J]
 inline void addDampingWork(ExactSum& work, const double* translation, const double* rotation,
                            std::size_t spheres, double dt) {
+  double power = 0;
   for (std::size_t j = 0; j < spheres; ++j) {
     const double* t = translation + 3 * j;
     const double* r = rotation + 3 * j;
-    const double power = ((t[0] + t[1]) + t[2]) + ((r[0] + r[1]) + r[2]);
-    if (power != 0) work.add(power * dt);
+    power += ((t[0] + t[1]) + t[2]) + ((r[0] + r[1]) + r[2]);
   }
+  if (power != 0) work.add(power * dt);
 }
 
 // spheres [begin, end) of one thread, by integrateSphere or in lanes (sim/integrator_lanes.hpp),
-// in blocks of linkBlockSize spheres; `dampingWork`, when given, gets each sphere's damping
-// work, exactly (sim/energy.hpp)
+// in blocks of linkBlockSize spheres (from the first of the rank's own, whose gid is a
+// multiple of it); `dampingWork`, when given, gets each block's damping work, exactly
+// (sim/energy.hpp)
 struct IntegratorChunk {
   Particles& p;
   const std::vector<Body>& bodies;

@@ -87,10 +87,10 @@ Simulation::StoredSample Simulation::store(Sample sample, const SimulationSettin
   Domain& d = stored.domain;
   d.ranks = settings.ranks;
   d.firstGid = evenSplit(sample.size(), d.ranks->size());
-  if (sample.size() < std::size_t(d.ranks->size()))
+  if (d.several() && sample.size() < linkBlockSize * std::size_t(d.ranks->size()))
     throw std::invalid_argument(
-        fmt::format("a sample of {} spheres on {} ranks: allowed: at least one sphere per rank",
-                    sample.size(), d.ranks->size()));
+        fmt::format("a sample of {} spheres on {} ranks: allowed: at least {} spheres per rank",
+                    sample.size(), d.ranks->size(), linkBlockSize));
   if (!d.several()) {
     stored.sample = reordered(sample, stored.order);
     d.gid.resize(sample.size());

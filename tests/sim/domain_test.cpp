@@ -9,6 +9,7 @@
 #include "core/random.hpp"
 #include "core/ranks.hpp"
 #include "laws/contact_law.hpp"
+#include "model/link_states.hpp"
 #include "sim/domain.hpp"
 #include "sim/interaction_loop.hpp"
 
@@ -22,9 +23,11 @@ TEST(Domain, TheSplitIsRunsOfGidsOfEqualSize) {
     EXPECT_EQ(first.front(), 0u);
     EXPECT_EQ(first.back(), 1000u);
     for (int r = 0; r < ranks; ++r) {
+      // whole blocks of the damping's sums, but the last run's end
+      EXPECT_EQ(first[std::size_t(r)] % linkBlockSize, 0u);
       const std::uint32_t n = first[std::size_t(r) + 1] - first[std::size_t(r)];
-      EXPECT_GE(n, 1000u / std::uint32_t(ranks));
-      EXPECT_LE(n, 1000u / std::uint32_t(ranks) + 1);
+      EXPECT_GE(n + linkBlockSize, 1000u / std::uint32_t(ranks));
+      EXPECT_LE(n, 1000u / std::uint32_t(ranks) + linkBlockSize);
     }
     Domain d;
     d.firstGid = first;
