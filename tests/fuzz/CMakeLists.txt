@@ -14,9 +14,9 @@ if(DEMCRETE_FUZZ)
     setup/packing setup/overlap_relaxation setup/stl_file setup/mesh_solid
     record/atomic_file record/binary_sections record/durable_file record/vtk_polydata
     calibrate/target_curves
-    core/simd_path
+    core/simd_path core/ranks
     sim/simulation sim/simulation_state sim/motion_check sim/link_loop sim/lanes_avx2
-    sim/lanes_avx512 sim/integrator sim/time_step sim/energy
+    sim/lanes_avx512 sim/integrator sim/time_step sim/energy sim/domain
     detect/cell_grid detect/contact_detection detect/incidence detect/body_detection
     detect/link_detection detect/spatial_order detect/mesh_topology laws/material_laws
     protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots
