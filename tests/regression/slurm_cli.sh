@@ -15,7 +15,9 @@
 # - a bad config caught only at run time (no gamma gives 60 links per sphere) is reported
 #   with each job's state FAILED and its stderr;
 # - scancel of one job mid-run is reported as CANCELLED; SIGTERM on the campaign cancels
-#   the other job (scancel) and ends it with status 143.
+#   the other job (scancel) and ends it with status 143;
+# - one run on 2 ranks started by `srun --mpi=pmix` gives the bits of one process, and
+#   srun's singletons (no PMIx) are refused, one line each.
 # Exit status 77 (skipped) only where the daemons cannot run: not root, or not installed.
 set -u
 bin=$1
@@ -125,6 +127,24 @@ local_s=$((SECONDS - start))
 chmod 755 "$work"  # munged wants every folder above its socket open to all
 start_cluster "$work/cluster" || fail "the test cluster did not start"
 echo "slurm: cluster up: $(sinfo -h -o '%P %c CPUs %l %t')"
+
+# one run on 2 ranks through srun with PMIx (docs/CLUSTER.md): the bits of one process (and
+# so of mpirun: cli.ranks); srun's tasks without it are singletons, each refused in a line
+if "$bin" --version | grep -q "mpi: yes"; then
+  "$bin" pack "$root/examples/pack/small.toml" --out s.sample > /dev/null || fail "pack"
+  bench=(bench --sample s.sample --steps 300 --strain-rate -2000 --threads 1)
+  "$bin" "${bench[@]}" > one.json || fail "bench on one process"
+  timeout 300 srun -n 2 --mpi=pmix "$bin" "${bench[@]}" > srun.json 2> srun.err ||
+    fail "srun -n 2 --mpi=pmix: $(tail -3 srun.err)"
+  grep -q '"ranks": 2,' srun.json || fail "srun -n 2 --mpi=pmix: not 2 ranks"
+  [ "$(grep state_hash srun.json)" = "$(grep state_hash one.json)" ] ||
+    fail "srun -n 2 --mpi=pmix: $(grep state_hash srun.json), one process $(grep state_hash one.json)"
+  timeout 120 srun -n 2 --mpi=none "$bin" "${bench[@]}" > /dev/null 2> singles.err &&
+    fail "srun's singletons accepted"
+  [ "$(grep -c 'but it runs alone, one MPI rank' singles.err)" -eq 2 ] ||
+    fail "srun's singletons: $(cat singles.err)"
+  echo "slurm: srun -n 2 --mpi=pmix: the bits of one process"
+fi
 
 before=$(jobs_known)
 refused bad8 'launcher: Slurm refuses a job with' '--partition=nope' 'invalid partition' -- \
