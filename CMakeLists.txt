@@ -61,6 +61,7 @@ add_library(demcrete_lib
   src/detect/body_mesh.cpp
   src/sim/simulation.cpp
   src/sim/domain.cpp
+  src/sim/migration.cpp
   src/sim/simulation_state.cpp
   src/sim/energy.cpp
   src/sim/motion_check.cpp

@@ -31,18 +31,23 @@ CLI::App* addFolderCommand(CLI::App& app, FolderArgs& a, const char* name, const
   c->add_option_function<std::string>("--account", text("account"), "Slurm account");
   c->add_option_function<std::string>("--time-limit", text("time_limit"),
                                       "Slurm time limit of each run (\"2:00:00\")");
+  // an integer as an integer, anything else as text (the table's reader says what is allowed)
+  auto count = [&a](const char* key) {
+    return [&a, key](const std::string& v) {
+      std::size_t used = 0;
+      try {
+        const long long n = std::stoll(v, &used);
+        if (used == v.size()) return void(a.launcher.insert_or_assign(key, n));
+      } catch (const std::logic_error&) {
+      }
+      a.launcher.insert_or_assign(key, v);
+    };
+  };
+  c->add_option_function<std::string>("--cpus-per-run", count("cpus_per_run"),
+                                      "CPUs of each Slurm task, and its run's threads (default 1)");
   c->add_option_function<std::string>(
-      "--cpus-per-run",
-      [&a](const std::string& v) {
-        std::size_t used = 0;
-        try {
-          const long long n = std::stoll(v, &used);
-          if (used == v.size()) return void(a.launcher.insert_or_assign("cpus_per_run", n));
-        } catch (const std::logic_error&) {
-        }
-        a.launcher.insert_or_assign("cpus_per_run", v);
-      },
-      "CPUs of each Slurm job, and its run's threads (default 1)");
+      "--ranks", count("ranks"),
+      "MPI ranks of each Slurm run, started by srun --mpi=pmix (default 1; docs/CLUSTER.md)");
   c->add_option_function<std::vector<std::string>>(
        "--sbatch-arg",
        [&a](const std::vector<std::string>& v) {

@@ -122,6 +122,9 @@ int main(int argc, char** argv) {
   benchCommand->add_option("--strain-rate", bench.strainRate, "affine axial compression [1/s]");
   benchCommand->add_option("--mesh-triangles", bench.meshTriangles,
                            "a fixed flat mesh plate of about N triangles on the sample's top");
+  benchCommand->add_option("--rebalance-threshold", bench.rebalanceThreshold,
+                           "on several ranks: move the cuts once the largest rank's work exceeds "
+                           "the mean by this factor (1: at every rebuild; 0: never)");
   benchCommand->add_flag("--density-scaling", bench.densityScaling,
                          "scale each sphere's mass so that all are stable at the median step");
 

@@ -27,6 +27,7 @@ demcrete_test(sim_tests unit
   sim/free_body_test.cpp
   sim/apart_contact_test.cpp
   sim/domain_test.cpp
+  sim/migration_test.cpp
   unit/core/exact_sum_test.cpp
 )
 demcrete_test(sample_tests unit

@@ -23,6 +23,7 @@ struct SlurmSettings {
   std::string partition, account;       // sbatch --partition, --account; "": the default
   std::string timeLimit;                // sbatch --time, per run ("30", "2:00:00"); "": default
   int cpusPerRun = 1;                   // sbatch --cpus-per-task, and the run's --threads
+  int ranksPerRun = 1;                  // sbatch --ntasks; above 1, srun --mpi=pmix starts it
   std::vector<std::string> sbatchArgs;  // more sbatch arguments ("--qos=short", "--mem=4G")
   double pollInterval = 2;              // [s] between two looks at the controller
   std::string jobName = "demcrete";     // sbatch --job-name

@@ -98,15 +98,20 @@ std::string field(const std::string& line, const std::string& key) {
   return "";
 }
 
-// the script of one array: task i execs run i with its stdout and stderr
-std::string jobScript(const std::vector<ChildRun>& runs) {
+// the script of one array: task i execs run i with its stdout and stderr (on several ranks,
+// through srun with PMIx: one run on the job's tasks, docs/CLUSTER.md)
+std::string jobScript(const std::vector<ChildRun>& runs, const SlurmSettings& settings) {
   std::string s =
       "#!/bin/bash\n"
       "# written by demcrete: array task i runs child run i, whose stdout and stderr go\n"
       "# where a local run's go\n"
       "case \"$SLURM_ARRAY_TASK_ID\" in\n";
+  const std::string srun = settings.ranksPerRun > 1
+                               ? fmt::format("srun --mpi=pmix --ntasks={} --cpus-per-task={} ",
+                                             settings.ranksPerRun, settings.cpusPerRun)
+                               : "";
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    std::string command;
+    std::string command = srun;
     for (const std::string& a : runs[i].args) command += shellQuoted(a) + " ";
     s += fmt::format("  {}) exec {}>{} 2>{} ;;\n", i, command,
                      shellQuoted(fs::absolute(runs[i].stdoutFile).string()),
@@ -136,7 +141,7 @@ std::vector<std::string> sbatchCommand(const SlurmSettings& s) {
   std::vector<std::string> args{"sbatch",
                                 "--parsable",
                                 "--job-name=" + s.jobName,
-                                "--ntasks=1",
+                                fmt::format("--ntasks={}", s.ranksPerRun),
                                 fmt::format("--cpus-per-task={}", s.cpusPerRun),
                                 "--chdir=" + fs::current_path().string()};
   if (!s.partition.empty()) args.push_back("--partition=" + s.partition);
@@ -180,7 +185,7 @@ void runSlurmJobs(const SlurmSettings& s, std::vector<ChildRun>& runs, int paral
   const fs::path folder = fs::absolute(jobFolder);
   fs::create_directories(folder);
   const fs::path draft = folder / fmt::format("batch-{}.sh", getpid());
-  std::ofstream(draft) << jobScript(runs);
+  std::ofstream(draft) << jobScript(runs, s);
   const std::size_t n = runs.size();
   std::vector<std::string> submit = sbatchCommand(s);
   submit.push_back(parallel > 0 && std::size_t(parallel) < n
@@ -199,8 +204,9 @@ void runSlurmJobs(const SlurmSettings& s, std::vector<ChildRun>& runs, int paral
     throw LaunchError(fmt::format("sbatch failed: {}", firstLine(r)));
   }
   fs::rename(draft, folder / (job + ".sh"));
-  events.log(fmt::format("{} run(s) submitted as Slurm job {} (array 0-{}{}), {} CPU(s) each{}", n,
-                         job, n - 1, parallel > 0 ? fmt::format(", {} at a time", parallel) : "",
+  events.log(fmt::format("{} run(s) submitted as Slurm job {} (array 0-{}{}), {}{} CPU(s) each{}",
+                         n, job, n - 1, parallel > 0 ? fmt::format(", {} at a time", parallel) : "",
+                         s.ranksPerRun > 1 ? fmt::format("{} ranks x ", s.ranksPerRun) : "",
                          s.cpusPerRun, s.partition.empty() ? "" : ", partition " + s.partition));
   for (std::size_t i = 0; i < n; ++i) {
     runs[i].job = fmt::format("{}_{}", job, i);

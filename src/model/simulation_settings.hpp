@@ -22,6 +22,10 @@ inline constexpr double maxSkinFraction = 4.0;
 // the skin in one step: beyond half of it a gap can close between two detections unseen
 inline constexpr double blowUpSkinFraction = 0.5;
 
+// the rebalancing threshold unless a config says otherwise: a tenth over the mean costs a
+// tenth of the run's speed, and a migration at 10^5 spheres costs about one step's time
+inline constexpr double defaultRebalanceThreshold = 1.1;
+
 struct SimulationSettings {
   double timeStepSafety = 0.5;  // dt = safety * min over spheres of sqrt(m / K) [-]
   double skinFraction = 0.2;    // Verlet skin of contact detection, in R_min [-]
@@ -40,6 +44,10 @@ struct SimulationSettings {
   // the ranks the run is split among (core/ranks.hpp, sim/domain.hpp); one: the whole sample
   // on this process
   const Ranks* ranks = &Ranks::self();
+  // on several ranks, at a rebuild of the contacts the cuts move to even the ranks' work once
+  // the largest exceeds the mean by this factor (sim/migration.hpp); 1: at every rebuild
+  // whose work is uneven at all, 0: never. The bits do not depend on it.
+  double rebalanceThreshold = defaultRebalanceThreshold;
 };
 
 }  // namespace demcrete

@@ -14,6 +14,7 @@
 #include "setup/config_reader.hpp"
 #include "setup/packing.hpp"
 #include "setup/sample_file.hpp"
+#include "sim/migration.hpp"
 #include "sim/simulation.hpp"
 #include "sim/state_hash.hpp"
 
@@ -38,6 +39,8 @@ void checkSettings(const BenchSettings& o) {
     fail("--strain-rate", fmt::format("{}", o.strainRate), "a finite number [1/s]");
   if (o.meshTriangles < 0)
     fail("--mesh-triangles", std::to_string(o.meshTriangles), "an integer >= 0");
+  if (!(o.rebalanceThreshold == 0 || o.rebalanceThreshold >= 1))
+    fail("--rebalance-threshold", fmt::format("{}", o.rebalanceThreshold), "0 (never) or >= 1");
   if (!o.sample.empty() && !o.importText.empty())
     fail("--import", o.importText, "either --sample or --import, not both");
 }
@@ -107,6 +110,7 @@ nlohmann::json runBench(const BenchSettings& o) {
   SimulationSettings settings;
   settings.densityScaling = o.densityScaling;
   settings.ranks = &ranks;
+  settings.rebalanceThreshold = o.rebalanceThreshold;
   // affine axial compression about the centre: v_y = -rate (y - y_centre)
   const double yCentre = 0.5 * (sample.box.lo.y + sample.box.hi.y);
   Simulation sim(std::move(sample), material, settings);  // the sample is freed once stored
@@ -146,6 +150,7 @@ nlohmann::json runBench(const BenchSettings& o) {
   const double twiceShare =
       double(total(sim.links.size())) / double(std::max<std::size_t>(1, total(own(sim.links.a)))) -
       1.0;
+  const double imbalance = workImbalance(domain, sim.links, sim.contacts);
   const double haloBytes =
       double(total(std::size_t(domain.ghostBytesSent + domain.haloBytesSent - bytesBefore))) /
       double(o.steps);
@@ -168,6 +173,11 @@ nlohmann::json runBench(const BenchSettings& o) {
       {"halo_bytes_per_step", haloBytes},
       // the slowest rank's time in the halo's exchanges (its waits for the others included)
       {"halo_s", ranks.max(domain.haloSeconds - haloBefore)},
+      // the cuts' moves (sim/migration.hpp), the spheres that changed owner with them, and the
+      // largest rank's work over the mean at the end
+      {"rebalances", domain.rebalances},
+      {"migrated_spheres", domain.migratedSpheres},
+      {"work_imbalance", imbalance},
       {"simd_path", std::string(name(settings.simdPath))},
       {"wall_s", wall},
       {"cpu_s", cpu},

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/simulation_settings.hpp"
+
 namespace demcrete {
 
 struct BenchSettings {
@@ -26,6 +28,9 @@ struct BenchSettings {
   // square cells of two triangles, over the whole sample's top (y) face and touching it, that
   // the compression pushes the spheres into (docs/PERFORMANCE.md)
   std::int64_t meshTriangles = 0;
+  // on several ranks: the cuts move once the largest rank's work exceeds the mean by this
+  // factor (model/simulation_settings.hpp; 1: at every rebuild, 0: never)
+  double rebalanceThreshold = defaultRebalanceThreshold;
 };
 
 // the report (JSON): sizes (with the mesh's triangles and the body contacts), threads, simd_path,

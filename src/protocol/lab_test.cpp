@@ -79,6 +79,9 @@ std::uint64_t configHash(const RunConfig& c, double gamma, const SliceSettings& 
   toml::table t = resolvedRunTable(c, gamma, "", slice.position, slice.thickness);
   if (toml::table* sample = t["sample"].as_table()) sample->erase("file");
   if (toml::table* output = t["output"].as_table()) output->erase("checkpoint_interval");
+  // (the bits do not depend on the ranks' cuts: sim/migration.hpp)
+  if (toml::table* simulation = t["simulation"].as_table())
+    simulation->erase("rebalance_threshold");
   std::ostringstream text;
   text << t;
   return fnv1a(text.str());
@@ -97,19 +100,15 @@ std::string signalName(int signal) {
 
 // what one run on several ranks cannot do yet, refused before it starts (every rank finds
 // the same: rank 0 says it)
-void checkSeveralRanks(const RunConfig& c, const LabTestOptions& options, const Sample& sample) {
+void checkSeveralRanks(const RunConfig& c, const Sample& sample) {
   auto refuse = [](const std::string& what, const std::string& allowed) {
     throw ConfigError(
         fmt::format("{} on several ranks: allowed: {} (docs/CLUSTER.md)", what, allowed));
   };
-  if (options.resume) refuse("run --resume", "a resume on one rank");
-  if (c.snapshots) refuse("snapshots = true", "snapshots = false");
   if (c.confinement.membrane) refuse("specimen.confinement = \"membrane\"", "\"rigid\"");
   if (c.protocol.type == "impact" || loadedAcrossDiameter(sample.shape, 1))
     refuse(fmt::format("protocol.type = \"{}\"", c.protocol.type),
            "the lab tests of a prism or cylinder between platens");
-  if (!c.bodies.meshes.empty()) refuse("a [[body]] mesh", "planes and cylinders");
-  if (c.simulation.densityScaling) refuse("simulation.density_scaling = true", "false");
 }
 
 }  // namespace
@@ -179,7 +178,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
         throw ConfigError(
             "body.name = \"projectile\": the name of the impact's projectile; allowed: another "
             "name");
-  if (ranks.size() > 1) checkSeveralRanks(c, options, sample);
+  if (ranks.size() > 1) checkSeveralRanks(c, sample);
   Material material = c.material;
   material.interaction_range = interactionRangeOf(c, sample);
   if (impact) material.damping = c.protocol.impact.damping;
@@ -225,7 +224,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   const SliceSettings slice = sliceOf(c, sample, rMax);
   std::optional<Snapshots> snapshots;
   if (c.snapshots) {
-    snapshots.emplace(dir, slice);
+    snapshots.emplace(dir, slice, ranks);
     settings.snapshots = &*snapshots;
     settings.snapshotInterval = c.snapshotInterval;
   }
@@ -246,8 +245,10 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     const double restoring = std::chrono::duration<double>(Clock::now() - begin).count();
     for (const std::string& w : resumed.warnings) warn(w);
     // a damaged checkpoint goes, so that the next one does not push the good previous out
-    if (resumed.file != checkpointFile(dir)) std::filesystem::remove(checkpointFile(dir), ignored);
-    curve = AppendFile::resume(curvePath, saved.curveLength, saved.curveHash);
+    // (every rank read the same file: sim/migration.hpp)
+    if (writes && resumed.file != checkpointFile(dir))
+      std::filesystem::remove(checkpointFile(dir), ignored);
+    if (writes) curve = AppendFile::resume(curvePath, saved.curveLength, saved.curveHash);
     if (snapshots) snapshots->restore(saved.spheres, saved.interactions);
     test.checkpoint = resumed.file;
     test.checkpointStep = resumed.step;
@@ -417,6 +418,10 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   summary["wall_s"] = wall;
   summary["threads"] = omp_get_max_threads();
   summary["ranks"] = ranks.size();
+  // the cuts' moves of this process (a resume counts from its start) and the spheres that
+  // changed owner with them (sim/migration.hpp)
+  summary["rebalances"] = sim.domain().rebalances;
+  summary["migrated_spheres"] = sim.domain().migratedSpheres;
   summary["broken_links"] = sim.brokenLinks();
   summary["snapshots"] = snapshots ? snapshots->taken() : 0;
   summary["state_hash"] = fmt::format("{:016x}", stateHash(sim));

@@ -11,6 +11,7 @@
 #include "boundary/specimen_geometry.hpp"
 #include "protocol/interior_strain.hpp"
 #include "sim/interaction_forces.hpp"
+#include "sim/migration.hpp"
 
 namespace demcrete {
 
@@ -59,7 +60,22 @@ MacroReference referenceOf(const Simulation& sim, double margin) {
     if (far && sim.particles.heldBy[i] < 0) ref.interior.push_back(i - d.ownedBegin);
   }
   ref.interiorSpheres = std::size_t(d.ranks->sum(std::int64_t(ref.interior.size())));
+  ref.firstGid = d.firstGid;
   return ref;
+}
+
+void followCuts(MacroReference& ref, const Simulation& sim) {
+  const Domain& d = sim.domain();
+  if (ref.firstGid == d.firstGid) return;
+  ref.position0 = moveOwnValues(*d.ranks, ref.firstGid, d.firstGid, ref.position0);
+  std::vector<std::uint8_t> interior(ref.firstGid[std::size_t(d.ranks->rank()) + 1] -
+                                     ref.firstGid[std::size_t(d.ranks->rank())]);
+  for (const Index i : ref.interior) interior[i] = 1;
+  interior = moveOwnValues(*d.ranks, ref.firstGid, d.firstGid, interior);
+  ref.interior.clear();
+  for (std::size_t i = 0; i < interior.size(); ++i)
+    if (interior[i]) ref.interior.push_back(Index(i));
+  ref.firstGid = d.firstGid;
 }
 
 PlateReading readPlates(const Simulation& sim, const MacroReference& ref) {

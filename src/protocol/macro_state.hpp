@@ -21,12 +21,17 @@ struct MacroReference {
   // and those farther than the margin from every plate, by their place among them
   std::vector<Vec3> position0;
   std::vector<Index> interior;
-  std::size_t interiorSpheres = 0;   // over every rank
-  std::array<bool, 3> fromPlates{};  // the plate pair is active (else: interior strain)
+  std::size_t interiorSpheres = 0;      // over every rank
+  std::vector<std::uint32_t> firstGid;  // the split they are laid out for (sim/domain.hpp)
+  std::array<bool, 3> fromPlates{};     // the plate pair is active (else: interior strain)
 };
 
 // the reference of `sim` now; `margin` [m] is the interior's distance to every plate
 MacroReference referenceOf(const Simulation& sim, double margin);
+
+// the own spheres' lists laid out for the split of `sim` now: moved with their spheres when the
+// cuts moved (sim/migration.hpp; a collective, every rank after the same step)
+void followCuts(MacroReference& ref, const Simulation& sim);
 
 // the plates' reading only: cheap enough for every step
 struct PlateReading {

@@ -93,6 +93,7 @@ void ProtocolRunner::advance() {
   const Stage& stage = protocol_.stages[stage_];
   run_->control(sim_, log_.reference, factor_);
   sim_.step();
+  followCuts(log_.reference, sim_);
   ++totalSteps_;
 
   const PlateReading now = readPlates(sim_, log_.reference);

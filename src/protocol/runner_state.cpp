@@ -138,7 +138,7 @@ void ProtocolRunner::writeState(SectionWriter& out) const {
 }
 
 void ProtocolRunner::readState(SectionReader& in) {
-  const std::size_t spheres = sim_.particles.size(), stages = protocol_.stages.size();
+  const std::size_t spheres = sim_.domain().spheres(), stages = protocol_.stages.size();
   ByteReader w = in.next("run log");
   RunLog log;
   MacroReference& ref = log.reference;
@@ -153,6 +153,16 @@ void ProtocolRunner::readState(SectionReader& in) {
                        ref.position0.size(), spheres));
   for (Index i : ref.interior)
     if (i >= spheres) w.fail(fmt::format("interior sphere {}: no such sphere", i));
+  // the rank's own part (sim/migration.hpp: the simulation has kept its own spheres)
+  const Domain& d = sim_.domain();
+  const std::uint32_t first = d.firstGid[std::size_t(d.ranks->rank())];
+  const std::uint32_t last = d.firstGid[std::size_t(d.ranks->rank()) + 1];
+  ref.position0 = std::vector<Vec3>(ref.position0.begin() + first, ref.position0.begin() + last);
+  std::vector<Index> interior;
+  for (const Index i : ref.interior)
+    if (i >= first && i < last) interior.push_back(i - first);
+  ref.interior = std::move(interior);
+  ref.firstGid = d.firstGid;
   const std::size_t rows = w.count(rowBytes);
   for (std::size_t k = 0; k < rows; ++k) {
     log.rows.push_back(readRow(w));

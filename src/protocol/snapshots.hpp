@@ -32,7 +32,10 @@ struct SliceSettings {
 // is none: not yet evaluated), contacts only while they touch
 class Snapshots {
  public:
-  Snapshots(std::filesystem::path dir, SliceSettings slice);
+  // on several ranks (sim/domain.hpp), every rank takes each snapshot of its simulation and
+  // rank 0 writes the files of one rank, gathered in gid order; `ranks` are the run's (rank 0
+  // alone rewrites the collections at a restore)
+  Snapshots(std::filesystem::path dir, SliceSettings slice, const Ranks& ranks = Ranks::self());
 
   // writes both files of this step and rewrites both collections
   void take(const Simulation& sim, const MacroReference& ref);
@@ -53,6 +56,7 @@ class Snapshots {
  private:
   std::filesystem::path dir_;
   SliceSettings slice_;
+  const Ranks* ranks_;
   std::vector<std::pair<double, std::string>> spheres_, interactions_;
   std::vector<std::filesystem::path> unsynced_;
 };

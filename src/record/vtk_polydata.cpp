@@ -51,6 +51,12 @@ class StreamSink final : public ByteSink {
   std::ofstream& s_;
 };
 
+// the bytes of the ranks but rank 0, which writes the file
+class NullSink final : public ByteSink {
+ public:
+  void write(std::string_view) override {}
+};
+
 }  // namespace
 
 void VtkValueWriter::put(const void* v, std::size_t n) {
@@ -154,7 +160,7 @@ void VtkPolyData::write(const std::filesystem::path& file) const {
     for (const Array& a : *arrays)
       if (a.count != (arrays == &pointArrays_ ? pointCount_ : cellCount_))
         throw std::logic_error(fmt::format("VtkPolyData: array {} has the wrong size", a.name));
-  std::vector<const Array*> order;  // appended in this order
+  const std::vector<const Array*> order = appendOrder();
   std::string xml;
   std::uint64_t offset = 0;
   auto declare = [&](const Array& a, const std::string& indent) {
@@ -163,7 +169,6 @@ void VtkPolyData::write(const std::filesystem::path& file) const {
         "offset=\"{}\"/>\n",
         indent, typeName(a.type), a.name, a.components, offset);
     offset += sizeof(std::uint64_t) + a.bytes();
-    order.push_back(&a);
   };
   xml += "<?xml version=\"1.0\"?>\n";
   xml +=
@@ -206,6 +211,35 @@ void VtkPolyData::write(const std::filesystem::path& file) const {
   }
   sink.write("\n  </AppendedData>\n</VTKFile>\n");
   out.commit();
+}
+
+// (the order in which write() declares them)
+std::vector<const VtkPolyData::Array*> VtkPolyData::appendOrder() const {
+  std::vector<const Array*> order;
+  for (const Array& a : pointArrays_) order.push_back(&a);
+  for (const Array& a : cellArrays_) order.push_back(&a);
+  for (const Array* a : {&points_, &connectivity_, &offsets_}) order.push_back(a);
+  return order;
+}
+
+void VtkPolyData::write(const std::filesystem::path& file, const Ranks& ranks) const {
+  if (ranks.root()) return write(file);
+  NullSink none;
+  for (const Array* a : appendOrder()) {
+    VtkValueWriter values(none);
+    if (a->values) a->values(values);
+  }
+}
+
+VtkValues vtkGathered(const Ranks& ranks, VtkValues own) {
+  if (ranks.size() == 1) return own;
+  return [&ranks, own = std::move(own)](VtkValueWriter& w) {
+    StringSink mine;
+    VtkValueWriter values(mine);
+    own(values);
+    values.flush();
+    ranks.gatherToRoot(mine.bytes(), [&](std::string_view piece) { w.raw(piece); });
+  };
 }
 
 void writePvd(const std::filesystem::path& file,

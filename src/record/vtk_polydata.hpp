@@ -15,8 +15,10 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "core/ranks.hpp"
 #include "core/vec3.hpp"
 #include "record/byte_sink.hpp"
 
@@ -37,6 +39,7 @@ class VtkValueWriter {
     f64(v.y);
     f64(v.z);
   }
+  void raw(std::string_view bytes) { put(bytes.data(), bytes.size()); }
   void flush();
   std::uint64_t bytes() const { return written_ + buffer_.size(); }
 
@@ -79,6 +82,10 @@ class VtkPolyData {
   std::size_t points() const { return pointCount_; }
   std::size_t cells() const { return cellCount_; }
   void write(const std::filesystem::path& file) const;
+  // the file written by rank 0 of `ranks`, its counts over every rank; the other ranks call
+  // the arrays' functions in the file's order as it is written, so that each array gathered
+  // from the ranks (vtkGathered) gives rank 0 their values (a collective)
+  void write(const std::filesystem::path& file, const Ranks& ranks) const;
 
  private:
   struct Array {
@@ -91,6 +98,7 @@ class VtkPolyData {
   };
   template <class T>
   static Array kept(std::string name, std::vector<T> values);
+  std::vector<const Array*> appendOrder() const;  // the arrays in the file's order
 
   std::size_t pointCount_ = 0;
   Array points_;
@@ -101,6 +109,11 @@ class VtkPolyData {
   std::size_t cellCount_ = 0;
   std::vector<Array> pointArrays_, cellArrays_;
 };
+
+// an array's values spread over the ranks: each rank's `own` in rank order, to rank 0 a piece
+// at a time (a run's own spheres in gid order: sim/domain.hpp); on one rank, `own` itself.
+// On several, each rank holds its own part of one array at a time.
+VtkValues vtkGathered(const Ranks& ranks, VtkValues own);
 
 // a .pvd collection: one dataset per (time, file), files relative to the .pvd's folder
 void writePvd(const std::filesystem::path& file,

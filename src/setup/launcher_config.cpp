@@ -29,6 +29,7 @@ SlurmSettings readSlurmKeys(const toml::table& table) {
         "\"HH:MM:SS\", \"DAYS-HH\", \"DAYS-HH:MM\" or \"DAYS-HH:MM:SS\"",
         s.timeLimit));
   s.cpusPerRun = int(r.positiveInteger("cpus_per_run", s.cpusPerRun));
+  s.ranksPerRun = int(r.positiveInteger("ranks", s.ranksPerRun));
   if (const toml::array* extra = r.array("sbatch_args")) {
     for (std::size_t i = 0; i < extra->size(); ++i) {
       const auto* a = extra->get(i)->as_string();

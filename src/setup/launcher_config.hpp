@@ -8,6 +8,8 @@
 //                  "HH:MM:SS", "DAYS-HH", "DAYS-HH:MM", "DAYS-HH:MM:SS" (default: the
 //                  partition's)
 //   cpus_per_run   sbatch --cpus-per-task, and the run's --threads (1)
+//   ranks          the MPI ranks of each run (1): sbatch --ntasks, each run started by
+//                  srun --mpi=pmix (docs/CLUSTER.md); the bits do not depend on it
 //   sbatch_args    more sbatch arguments, each a string ("--qos=short", "--mem=4G")
 //   poll_interval  time between two looks at the controller (2 s; at least 0.1 s)
 // The Slurm keys are errors with type = "local" (a table of type "slurm" that the command

@@ -45,6 +45,9 @@ void readSimulationTable(const toml::table& table, RunConfig& c) {
   c.servo.maxSpeed = r.quantity("servo_max_speed", Dimension::speed, c.servo.maxSpeed, positive());
   c.interiorMargin =
       r.quantity("interior_margin", Dimension::none, c.interiorMargin, nonNegative());
+  c.simulation.rebalanceThreshold =
+      r.quantity("rebalance_threshold", Dimension::none, c.simulation.rebalanceThreshold,
+                 Allowed{[](double v) { return v == 0 || v >= 1; }, "0 (never) or >= 1"});
   r.finish();
 }
 
@@ -122,7 +125,8 @@ toml::table resolvedRunTable(const RunConfig& c, double gamma, const std::string
                                  {"record_interval", c.recordInterval},
                                  {"servo_gain", c.servo.gain},
                                  {"servo_max_speed", c.servo.maxSpeed},
-                                 {"interior_margin", c.interiorMargin}}},
+                                 {"interior_margin", c.interiorMargin},
+                                 {"rebalance_threshold", c.simulation.rebalanceThreshold}}},
   };
   toml::table output{{"snapshots", c.snapshots},
                      {"snapshot_interval", c.snapshotInterval},

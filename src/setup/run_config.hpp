@@ -17,7 +17,9 @@
 //                skin (0.2 R_min, the Verlet skin; an impact's 1.0), density_scaling
 //                (false), record_interval (100 steps), servo_gain (0.2),
 //                servo_max_speed ("1 m/s"), interior_margin (3, in R_max: the interior strain's
-//                spheres lie farther from every plate)
+//                spheres lie farther from every plate), rebalance_threshold (1.1: on several
+//                ranks the cuts move once the largest rank's work exceeds the mean by it; 1:
+//                at every rebuild, 0: never; sim/migration.hpp)
 //   [output]     snapshots (true: ParaView files at the start and at each stage's end),
 //                snapshot_interval (0 steps: no others), slice_axis ("none" | "x" | "y" |
 //                "z"), slice_position (the box's centre), slice_thickness (2 R_max),

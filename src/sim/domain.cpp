@@ -9,7 +9,10 @@
 #include <span>
 #include <stdexcept>
 
+#include "detect/body_detection.hpp"
+#include "detect/incidence.hpp"
 #include "model/link_states.hpp"
+#include "sim/sphere_record.hpp"
 
 namespace demcrete {
 
@@ -99,44 +102,6 @@ class OwnCells {
   std::size_t words_ = 0;
 };
 
-// a sphere as it moves between ranks: everything of it that is not an interaction's
-struct SphereRecord {
-  std::uint32_t gid, sampleIndex;
-  std::int8_t heldBy;
-  Vec3 position, velocity, spin;
-  double radius, mass, inertia, densityScale;
-};
-
-template <class T>
-void put(std::string& out, const T& v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
-// a record with its padding zeroed: the same bytes for the same sphere
-SphereRecord recordOf(const Particles& p, std::uint32_t gid, Index i) {
-  SphereRecord s;
-  std::memset(static_cast<void*>(&s), 0, sizeof s);
-  s.gid = gid;
-  s.sampleIndex = p.sampleIndex[i];
-  s.heldBy = p.heldBy[i];
-  s.position = p.position[i];
-  s.velocity = p.velocity[i];
-  s.spin = p.spin[i];
-  s.radius = p.radius[i];
-  s.mass = p.mass[i];
-  s.inertia = p.inertia[i];
-  s.densityScale = p.densityScale[i];
-  return s;
-}
-
-template <class T>
-T take(const std::string& in, std::size_t& at) {
-  T v;
-  std::memcpy(&v, in.data() + at, sizeof v);
-  at += sizeof v;
-  return v;
-}
-
 }  // namespace
 
 int Domain::ownerOf(std::uint32_t g) const {
@@ -203,8 +168,9 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
   const std::vector<double> boxes = ranks.allGather(
       std::vector<double>{own.lo.x, own.lo.y, own.lo.z, own.hi.x, own.hi.y, own.hi.z});
   // an own sphere goes to rank r if it is within the halo of r's box and in a cell next to
-  // one of r's own (OwnCells), or if a link joins it to one of r's spheres (so that every link
-  // finds both its spheres on both its ranks)
+  // one of r's own (OwnCells), or if a link or a contact joins it to one of r's spheres (so
+  // that every interaction finds both its spheres on both its ranks, at any step: a resume's
+  // or a migration's refresh comes between two rebuilds)
   const OwnCells cells(boxes, halo, ranks);
   std::vector<std::uint64_t> mine(cells.words(), 0);
   std::vector<std::array<std::int64_t, 3>> cellOfOwn(d.ownedEnd - d.ownedBegin);
@@ -227,17 +193,21 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
       needed[r][i - d.ownedBegin] =
           box.near(p.position[i], halo) && cells.near(all, r, cellOfOwn[i - d.ownedBegin]);
   }
-  for (std::size_t k = 0; k < links.size(); ++k) {
-    const Index a = links.a[k], b = links.b[k];
-    if (d.owned(a) && !d.owned(b)) needed[std::size_t(d.ownerOf(d.gid[b]))][a - d.ownedBegin] = 1;
-    if (d.owned(b) && !d.owned(a)) needed[std::size_t(d.ownerOf(d.gid[a]))][b - d.ownedBegin] = 1;
-  }
+  auto partners = [&](const std::vector<Index>& as, const std::vector<Index>& bs) {
+    for (std::size_t k = 0; k < as.size(); ++k) {
+      const Index a = as[k], b = bs[k];
+      if (d.owned(a) && !d.owned(b)) needed[std::size_t(d.ownerOf(d.gid[b]))][a - d.ownedBegin] = 1;
+      if (d.owned(b) && !d.owned(a)) needed[std::size_t(d.ownerOf(d.gid[a]))][b - d.ownedBegin] = 1;
+    }
+  };
+  partners(links.a, links.b);
+  partners(contacts.a, contacts.b);
   std::vector<std::string> send(n);
   for (std::size_t r = 0; r < n; ++r) {
     if (r == me) continue;
     for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) {
       if (!needed[r][i - d.ownedBegin]) continue;
-      put(send[r], recordOf(p, d.gid[i], i));
+      putRaw(send[r], recordOf(p, d.gid[i], i));
     }
     d.haloBytesSent += send[r].size();
   }
@@ -248,31 +218,21 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
   Particles next;
   std::vector<std::uint32_t> nextGid, nextPerSphere;
   std::vector<Index> receiveBegin(n, 0), receiveEnd(n, 0);
-  auto append = [&](const SphereRecord& s, std::uint32_t count) {
+  auto add = [&](const SphereRecord& s, std::uint32_t count) {
     nextGid.push_back(s.gid);
-    next.sampleIndex.push_back(s.sampleIndex);
-    next.heldBy.push_back(s.heldBy);
-    next.position.push_back(s.position);
-    next.velocity.push_back(s.velocity);
-    next.spin.push_back(s.spin);
-    next.force.push_back({});
-    next.torque.push_back({});
-    next.radius.push_back(s.radius);
-    next.mass.push_back(s.mass);
-    next.inertia.push_back(s.inertia);
-    next.densityScale.push_back(s.densityScale);
+    append(next, s);
     nextPerSphere.push_back(count);
   };
   auto appendReceived = [&](std::size_t r) {
     receiveBegin[r] = Index(nextGid.size());
     const std::string& bytes = received[r];
-    for (std::size_t at = 0; at < bytes.size();) append(take<SphereRecord>(bytes, at), 0);
+    for (std::size_t at = 0; at < bytes.size();) add(takeRaw<SphereRecord>(bytes, at), 0);
     receiveEnd[r] = Index(nextGid.size());
   };
   for (std::size_t r = 0; r < me; ++r) appendReceived(r);
   const Index ownedBegin = Index(nextGid.size());
   for (Index i = d.ownedBegin; i < d.ownedEnd; ++i) {
-    append(recordOf(p, d.gid[i], i), perSphere[i]);
+    add(recordOf(p, d.gid[i], i), perSphere[i]);
     next.force.back() = p.force[i];
     next.torque.back() = p.torque[i];
   }
@@ -293,8 +253,7 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
       throw std::logic_error("refreshHalo: a link's sphere left the halo");
   }
   links.partition = LinkPartition{};
-  // a contact with no own sphere, or a sphere gone, is no longer this rank's (its pair is
-  // beyond the candidates' reach, or another rank's alone)
+  // a contact with no own sphere is no longer this rank's (another rank's alone)
   Contacts kept;
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const Index a = renumber[contacts.a[k]], b = renumber[contacts.b[k]];
@@ -303,13 +262,21 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
     kept.a.push_back(a);
     kept.b.push_back(b);
     kept.state.push_back(contacts.state[k]);
+    const InteractionResults& from = contacts.results;
+    InteractionResults& to = kept.results;
+    to.forceOnB.push_back(from.forceOnB[k]);
+    to.torqueOnA.push_back(from.torqueOnA[k]);
+    to.torqueOnB.push_back(from.torqueOnB[k]);
+    to.normalForce.push_back(from.normalForce[k]);
+    to.state.push_back(from.state[k]);
   }
-  kept.results.resize(kept.size());
   contacts = std::move(kept);
-  // (their incidence is built again with the contacts, next)
   for (Index& a : bodyContacts.a) a = renumber[a];
 
   p = std::move(next);
+  // (a refresh may come between two rebuilds: a resume's, a migration's)
+  contacts.incidence = buildIncidence(p.size(), contacts.a, contacts.b);
+  bodyContacts.incidence = bodyIncidence(p.size(), bodyContacts.a);
   perSphere = std::move(nextPerSphere);
   d.gid = std::move(nextGid);
   d.ownedBegin = ownedBegin;
@@ -332,9 +299,9 @@ void exchangeGhosts(Domain& d, Particles& p) {
     std::string& out = send[r];
     out.reserve(d.sendTo[r].size() * 3 * sizeof(Vec3));
     for (const Index i : d.sendTo[r]) {
-      put(out, p.position[i]);
-      put(out, p.velocity[i]);
-      put(out, p.spin[i]);
+      putRaw(out, p.position[i]);
+      putRaw(out, p.velocity[i]);
+      putRaw(out, p.spin[i]);
     }
     d.ghostBytesSent += out.size();
   }
@@ -349,12 +316,28 @@ void exchangeGhosts(Domain& d, Particles& p) {
       throw std::logic_error("exchangeGhosts: another count of ghosts than at the refresh");
     std::size_t at = 0;
     for (Index i = d.receiveBegin[r]; i < d.receiveEnd[r]; ++i) {
-      p.position[i] = take<Vec3>(in, at);
-      p.velocity[i] = take<Vec3>(in, at);
-      p.spin[i] = take<Vec3>(in, at);
+      p.position[i] = takeRaw<Vec3>(in, at);
+      p.velocity[i] = takeRaw<Vec3>(in, at);
+      p.spin[i] = takeRaw<Vec3>(in, at);
     }
   }
   d.haloSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void exchangeGhostBytes(const Domain& d, char* values, std::size_t itemBytes) {
+  if (!d.several()) return;
+  const auto n = std::size_t(d.ranks->size());
+  std::vector<std::string> send(n);
+  std::vector<std::uint64_t> expected(n, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    for (const Index i : d.sendTo[r]) send[r].append(values + i * itemBytes, itemBytes);
+    if (r != std::size_t(d.ranks->rank()))
+      expected[r] = std::uint64_t(d.receiveEnd[r] - d.receiveBegin[r]) * itemBytes;
+  }
+  const std::vector<std::string> received = d.ranks->exchange(send, expected);
+  for (std::size_t r = 0; r < n; ++r)
+    if (r != std::size_t(d.ranks->rank()))
+      std::memcpy(values + d.receiveBegin[r] * itemBytes, received[r].data(), received[r].size());
 }
 
 }  // namespace demcrete

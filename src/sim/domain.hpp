@@ -41,6 +41,8 @@ struct Domain {
   // waits for the other ranks included)
   std::uint64_t ghostBytesSent = 0, haloBytesSent = 0;
   double haloSeconds = 0;
+  // the cuts moved so far (sim/migration.hpp), and the spheres that changed owner with them
+  std::uint64_t rebalances = 0, migratedSpheres = 0;
 
   bool several() const { return ranks->size() > 1; }
   bool owned(Index i) const { return i >= ownedBegin && i < ownedEnd; }
@@ -74,5 +76,13 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
 
 // the ghosts' positions, velocities and spins from their owners
 void exchangeGhosts(Domain& d, Particles& p);
+
+// a value per local sphere: the ghosts' from their owners (a snapshot's point numbers, the
+// masses of density scaling); `itemBytes` per sphere at `values`
+void exchangeGhostBytes(const Domain& d, char* values, std::size_t itemBytes);
+template <class T>
+void exchangeGhostValues(const Domain& d, std::vector<T>& values) {
+  exchangeGhostBytes(d, reinterpret_cast<char*>(values.data()), sizeof(T));
+}
 
 }  // namespace demcrete

@@ -24,6 +24,8 @@
 #include "sim/interaction_loop.hpp"
 #include "sim/link_loop.hpp"
 #include "sim/membrane_loop.hpp"
+#include "sim/migration.hpp"
+#include "sim/sphere_record.hpp"
 
 namespace demcrete {
 
@@ -133,6 +135,7 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
       detection_(stored.skin),
       damping_(material.damping),
       safety_(settings.timeStepSafety),
+      rebalanceThreshold_(settings.rebalanceThreshold),
       simdPath_(settings.simdPath),
       timeStepCheckInterval_(
           settings.timeStep > 0 || settings.densityScaling ? 0 : settings.timeStepCheckInterval) {
@@ -140,10 +143,6 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
   domain_ = std::move(stored.domain);
   removedPerSphere_.assign(particles.size(), 0);
   if (domain_.several()) {
-    if (settings.densityScaling)
-      throw std::invalid_argument(
-          "density scaling on several ranks: allowed: one rank (its target is a median over "
-          "every sphere)");
     keepOwnLinks(domain_, links);
     refreshHalo(domain_, particles, links, contacts, bodyContacts, removedPerSphere_,
                 haloWidth(particles, links, detection_.skin(), *domain_.ranks));
@@ -161,12 +160,14 @@ Simulation::Simulation(StoredSample&& stored, const Material& material,
     dt_ = settings.timeStep;
   } else if (settings.densityScaling) {
     double target = settings.targetTimeStep;
-    if (target <= 0) {
-      std::vector<double> sorted = critical;
-      std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
-      target = settings.timeStepSafety * sorted[sorted.size() / 2];
-    }
-    scaling_ = scaleDensity(particles, critical, settings.timeStepSafety, target);
+    if (target <= 0)
+      target = settings.timeStepSafety *
+               medianTimeStep(critical, domain_.ownedBegin, domain_.ownedEnd, *domain_.ranks);
+    scaling_ = scaleDensity(particles, critical, settings.timeStepSafety, target,
+                            domain_.ownedBegin, domain_.ownedEnd, *domain_.ranks);
+    // (the ghosts' masses from their owners)
+    for (std::vector<double>* v : {&particles.mass, &particles.inertia, &particles.densityScale})
+      exchangeGhostValues(domain_, *v);
     dt_ = target;
   } else {
     dt_ = settings.timeStepSafety * criticalTimeStep_;
@@ -193,6 +194,7 @@ void Simulation::step() {
     removedLinks_ += std::size_t(domain_.ranks->sum(removed));
     retireLinks(energy_, removedLinkStates_, linkLaw_, particles, share());
     if (domain_.several()) {
+      rebalance();
       refreshHalo(domain_, particles, links, contacts, bodyContacts, removedPerSphere_,
                   haloWidth(particles, links, detection_.skin(), *domain_.ranks));
       detection_.setRanks(*domain_.ranks, domain_.ownedBegin, domain_.ownedEnd);
@@ -290,6 +292,19 @@ void Simulation::rebuildContacts() {
   if (membrane) rebuildMembraneContacts(particles, detection_.skin(), *membrane);
 }
 
+// the cuts moved when the ranks' work is uneven beyond the threshold (a collective, at a
+// rebuild: the halo is drawn next)
+void Simulation::rebalance() {
+  if (!(rebalanceThreshold_ > 0) ||
+      !(workImbalance(domain_, links, contacts) > rebalanceThreshold_))
+    return;
+  const std::vector<std::uint32_t> cut = balancedSplit(domain_, links, contacts);
+  if (cut == domain_.firstGid) return;
+  domain_.migratedSpheres +=
+      migrate(domain_, cut, particles, links, contacts, bodyContacts, removedPerSphere_);
+  ++domain_.rebalances;
+}
+
 // stress: the target, at once (no servo); removed: no pressure; fixed: the pressure stays
 void Simulation::setMembranePressure() {
   const BodyControl& control = bodyControls[membrane->body];
@@ -337,7 +352,29 @@ Index Simulation::addMesh(TriangleMesh mesh) {
 std::vector<Vec3> Simulation::triangleForces(Index body) const {
   if (body >= bodies.size() || bodies[body].shape != BodyShape::mesh)
     throw std::invalid_argument("triangleForces: not a mesh body");
-  return meshTriangleForces(bodyContacts, body, meshes_[bodies[body].mesh]);
+  const BodyMesh& mesh = meshes_[bodies[body].mesh];
+  if (!domain_.several()) return meshTriangleForces(bodyContacts, body, mesh);
+  // each contact's triangle and force, to rank 0 in gid order (a rank's body contacts are
+  // its own spheres', sorted by sphere)
+  std::string mine;
+  for (std::size_t k = 0; k < bodyContacts.size(); ++k)
+    if (bodyContacts.b[k] == body) {
+      putRaw(mine, std::uint32_t(featureTriangle(mesh, meshFeatureOf(bodyContacts.feature[k]))));
+      putRaw(mine, bodyContacts.results.forceOnB[k]);
+    }
+  std::vector<Vec3> force(domain_.ranks->root() ? mesh.local().triangle.size() : 0);
+  std::string carry;  // a record split between two pieces
+  domain_.ranks->gatherToRoot(mine, [&](std::string_view piece) {
+    carry.append(piece);
+    constexpr std::size_t record = sizeof(std::uint32_t) + sizeof(Vec3);
+    std::size_t at = 0;
+    for (; at + record <= carry.size();) {
+      const auto t = takeRaw<std::uint32_t>(carry, at);
+      force[t] += takeRaw<Vec3>(carry, at);
+    }
+    carry.erase(0, at);
+  });
+  return force;
 }
 
 void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
@@ -349,10 +386,10 @@ void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
       throw std::invalid_argument("a mesh body refers to mesh " + std::to_string(b.mesh) +
                                   ": only " + std::to_string(meshes_.size()) + " were added");
   for (const Body& b : next)
-    if (domain_.several() && (b.shape == BodyShape::mesh || b.shape == BodyShape::membrane))
+    if (domain_.several() && b.shape == BodyShape::membrane)
       throw std::invalid_argument(
-          "a mesh or membrane body on several ranks: allowed: planes and cylinders (meshes, "
-          "membranes and projectiles run on one rank in this version)");
+          "a membrane body on several ranks: allowed: planes, cylinders, spheres and meshes "
+          "(membranes run on one rank in this version)");
   bodies = std::move(next);
   loadingAxis_ = loadingAxis;
   bodyControls.assign(bodies.size(), BodyControl{});

@@ -47,7 +47,8 @@ class Simulation {
   Index addMesh(TriangleMesh mesh);
   const std::vector<BodyMesh>& meshes() const { return meshes_; }
   // the force of the spheres on each triangle of mesh body `body` at the last step
-  // (sim/mesh_body_loop.hpp)
+  // (sim/mesh_body_loop.hpp); on several ranks a collective whose whole result is rank 0's
+  // (every rank's contacts added in gid order, as on one), the others' empty
   std::vector<Vec3> triangleForces(Index body) const;
 
   // six planes at the faces of `box` (x-, x+, y-, y+, z-, z+), each driven by the goal of
@@ -110,8 +111,9 @@ class Simulation {
   // same bits as one never saved.
   static const std::vector<std::string>& stateSections();
   void writeState(SectionWriter& out) const;
-  // onto a simulation built from the same sample, material and settings; a section that does
-  // not fit it (another sphere count, an index out of range) is a FormatError naming it.
+  // onto a simulation built from the same sample, material and settings, on any number of
+  // ranks (each keeps its part: sim/migration.hpp); a section that does not fit it (another
+  // sphere count, an index out of range) is a FormatError naming it.
   // It overwrites as it reads (a resume holds one state, not two): after a FormatError the
   // simulation is fit only for another readState.
   void readState(SectionReader& in);
@@ -139,12 +141,18 @@ class Simulation {
   SphereShare share() const { return {domain_.ownedBegin, domain_.ownedEnd, domain_.ranks}; }
   std::size_t ownLinks() const;  // the links whose sphere a is the rank's own
   void rebuildContacts();
+  void rebalance();  // sim/migration.hpp
+  // a resume on several ranks (sim/simulation_state.cpp): room for every sphere, own the run
+  // of an even split; then keep the own spheres and their partners, and draw the halo
+  void holdEverySphere();
+  void keepOwnPart();
   void setMembranePressure();
 
   bool anyHeld_ = false;
   int loadingAxis_ = 1;
   double damping_;
   double safety_;
+  double rebalanceThreshold_;
   SimdPath simdPath_;
   std::int64_t timeStepCheckInterval_;
   std::size_t timeStepReductions_ = 0;

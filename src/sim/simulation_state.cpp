@@ -12,6 +12,7 @@
 #include "detect/incidence.hpp"
 #include "record/binary_sections.hpp"
 #include "record/rank_parts.hpp"
+#include "sim/migration.hpp"
 #include "sim/pair_records.hpp"
 #include "sim/simulation.hpp"
 
@@ -210,10 +211,9 @@ void Simulation::writeState(SectionWriter& out) const {
 // every count and index is checked against what this simulation, built from the same config
 // and sample, has: its spheres, its bodies (each of its shape and goal), its link count
 void Simulation::readState(SectionReader& in) {
-  if (domain_.several())
-    throw std::invalid_argument(
-        "a resume on several ranks: allowed: one rank (in this version a checkpoint is read "
-        "whole by one)");
+  // on several ranks, every rank reads the whole state, holds every sphere and owns its run of
+  // an even split; then each keeps its part (sim/migration.hpp), whatever split wrote it
+  if (domain_.several()) holdEverySphere();
   ByteReader t = in.next("time loop");
   const double dt = t.f64();
   criticalTimeStep_ = t.f64();
@@ -362,8 +362,6 @@ void Simulation::readState(SectionReader& in) {
     d.fail(
         fmt::format("spheres moved {} m at the body contacts' build; allowed: >= 0", spheresMoved));
   d.finish();
-  detection_.restore(std::move(positions), std::move(poses), std::move(bodyPoses), spheresMoved,
-                     rebuilds);
 
   ByteReader m = in.next("membrane");
   if (m.flag() != membrane.has_value())
@@ -400,6 +398,45 @@ void Simulation::readState(SectionReader& in) {
     *sum = ExactSum::fromCanonical(digits, invalid);
   }
   e.finish();
+
+  if (domain_.several()) {
+    keepOwnPart();
+    // (what staleness is measured from, for the spheres kept)
+    std::vector<Vec3> kept;
+    for (const std::uint32_t g : domain_.gid) kept.push_back(positions[g]);
+    positions = std::move(kept);
+    // the ledger's dissipations: rank 0 holds the whole, the others none of it
+    if (!domain_.ranks->root())
+      for (ExactSum* sum :
+           {&energy_.law.friction, &energy_.law.rolling, &energy_.law.softening, &energy_.damping,
+            &energy_.compactionRemoved, &energy_.softeningRemoved})
+        *sum = ExactSum{};
+  }
+  detection_.restore(std::move(positions), std::move(poses), std::move(bodyPoses), spheresMoved,
+                     rebuilds);
+}
+
+void Simulation::holdEverySphere() {
+  const std::size_t n = domain_.spheres();
+  Particles& p = particles;
+  for (auto* v : {&p.position, &p.velocity, &p.spin, &p.force, &p.torque}) v->assign(n, {});
+  for (auto* v : {&p.radius, &p.mass, &p.inertia, &p.densityScale}) v->assign(n, 0.0);
+  p.sampleIndex.assign(n, 0);
+  p.heldBy.assign(n, -1);
+  removedPerSphere_.assign(n, 0);
+  domain_.firstGid = evenSplit(n, domain_.ranks->size());
+  domain_.gid.resize(n);
+  for (std::size_t i = 0; i < n; ++i) domain_.gid[i] = std::uint32_t(i);
+  const auto me = std::size_t(domain_.ranks->rank());
+  domain_.ownedBegin = domain_.firstGid[me];
+  domain_.ownedEnd = domain_.firstGid[me + 1];
+}
+
+void Simulation::keepOwnPart() {
+  migrate(domain_, domain_.firstGid, particles, links, contacts, bodyContacts, removedPerSphere_);
+  refreshHalo(domain_, particles, links, contacts, bodyContacts, removedPerSphere_,
+              haloWidth(particles, links, detection_.skin(), *domain_.ranks));
+  detection_.setRanks(*domain_.ranks, domain_.ownedBegin, domain_.ownedEnd);
 }
 
 }  // namespace demcrete

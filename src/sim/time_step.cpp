@@ -1,8 +1,12 @@
 #include "sim/time_step.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <string>
+#include <string_view>
 
 namespace demcrete {
 
@@ -92,20 +96,41 @@ std::vector<double> contactTimeSteps(const Particles& p, const Contacts& contact
 }
 
 DensityScaling scaleDensity(Particles& p, const std::vector<double>& critical, double safety,
-                            double target) {
+                            double target, Index begin, Index end, const Ranks& ranks) {
   DensityScaling s;
-  double sum = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  std::array<ExactSum, 1> sum;
+  for (Index i = begin; i < end; ++i) {
     const double stable = safety * critical[i];
     const double factor = stable < target ? (target / stable) * (target / stable) : 1.0;
     p.mass[i] *= factor;
     p.inertia[i] *= factor;
     p.densityScale[i] *= factor;
     s.maxFactor = std::max(s.maxFactor, p.densityScale[i]);
-    sum += p.densityScale[i];
+    sum[0].add(p.densityScale[i]);
   }
-  s.meanFactor = p.size() ? sum / double(p.size()) : 1.0;
+  s.maxFactor = ranks.max(s.maxFactor);
+  ranks.sum(sum);
+  const auto spheres = double(ranks.sum(std::int64_t(end - begin)));
+  s.meanFactor = spheres > 0 ? sum[0].value() / spheres : 1.0;
   return s;
+}
+
+double medianTimeStep(const std::vector<double>& critical, Index begin, Index end,
+                      const Ranks& ranks) {
+  const std::string_view mine(reinterpret_cast<const char*>(critical.data() + begin),
+                              std::size_t(end - begin) * sizeof(double));
+  std::string all, median(sizeof(double), '\0');
+  ranks.gatherToRoot(mine, [&](std::string_view piece) { all.append(piece); });
+  if (ranks.root()) {
+    std::vector<double> sorted(all.size() / sizeof(double));
+    std::memcpy(sorted.data(), all.data(), all.size());
+    std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+    std::memcpy(median.data(), &sorted[sorted.size() / 2], sizeof(double));
+  }
+  ranks.broadcast(median);
+  double m;
+  std::memcpy(&m, median.data(), sizeof m);
+  return m;
 }
 
 }  // namespace demcrete

@@ -4,6 +4,8 @@
 // scaling: the per-sphere mass factor that makes every sphere stable at a target step.
 #include <vector>
 
+#include "core/ranks.hpp"
+
 #include "laws/contact_law.hpp"
 #include "laws/link_law.hpp"
 #include "model/body.hpp"
@@ -36,8 +38,14 @@ struct DensityScaling {
   double maxFactor = 1, meanFactor = 1;
 };
 
-// multiplies mass and inertia of each sphere by max(1, (target / (safety dt_i))^2)
+// multiplies mass and inertia of each sphere of [begin, end) (a rank's own: sim/domain.hpp)
+// by max(1, (target / (safety dt_i))^2); the factors' largest and mean over every rank's (a
+// collective: the mean's sum exact)
 DensityScaling scaleDensity(Particles& p, const std::vector<double>& critical, double safety,
-                            double target);
+                            double target, Index begin, Index end, const Ranks& ranks);
+
+// the median of every rank's critical steps [begin, end) (a collective: rank 0 finds it)
+double medianTimeStep(const std::vector<double>& critical, Index begin, Index end,
+                      const Ranks& ranks);
 
 }  // namespace demcrete

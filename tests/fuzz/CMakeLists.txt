@@ -16,7 +16,7 @@ if(DEMCRETE_FUZZ)
     calibrate/target_curves
     core/simd_path core/ranks
     sim/simulation sim/simulation_state sim/motion_check sim/link_loop sim/lanes_avx2
-    sim/lanes_avx512 sim/integrator sim/time_step sim/energy sim/domain
+    sim/lanes_avx512 sim/integrator sim/time_step sim/energy sim/domain sim/migration
     detect/cell_grid detect/contact_detection detect/incidence detect/body_detection
     detect/link_detection detect/spatial_order detect/mesh_topology laws/material_laws
     protocol/protocol protocol/analysis protocol/macro_state protocol/interior_strain protocol/snapshots

@@ -3,13 +3,16 @@
 # - `demcrete bench` under mpirun on 1, 2, 3 and 4 ranks gives the state hash of the run on
 #   one process, in compression (contacts made, links broken, the halo drawn again at every
 #   rebuild) and in tension (links breaking across the ranks' boundaries), with 1 and 2
-#   threads and the scalar link loop;
+#   threads and the scalar link loop, the cuts moved at every rebuild (forced rebalances:
+#   spheres migrate with their links and contacts), and with density scaling;
 # - `demcrete run` of a triaxial test to 10 % axial strain (plates touching the spheres
-#   of every rank, whose summary says so) and of the quick uniaxial tension test (held layers,
-#   links breaking across boundaries) writes the curve.csv and summary.json of one process;
-# - a checkpoint written on 4 ranks resumes on one to the bits of a run never stopped, and so
-#   does a run one of whose ranks was killed (kill -9): mpirun ends the others at once;
-# - what several ranks cannot run yet is refused in one line.
+#   of every rank, whose summary says so; forced rebalances) and of the quick uniaxial
+#   tension test (held layers, links breaking across boundaries, a slice) writes the
+#   curve.csv, summary.json and snapshots of one process;
+# - a checkpoint written on 4 ranks resumes on 3 to the bits of a run never stopped, and so
+#   does a run one of whose ranks was killed (kill -9), on one: mpirun ends the others at once;
+# - a mesh body's run, and its snapshots, are those of one process;
+# - what several ranks cannot run yet (a membrane) is refused in one line.
 # OpenMPI refuses to run as root and to start more ranks than cores unless told: the
 # variables below tell it (CI runs as root on 2 cores).
 set -u
@@ -28,7 +31,7 @@ fi
 "$bin" pack "$root/examples/pack/small.toml" --out "$work/s.sample" > /dev/null || fail "pack"
 hash_of() { grep '"state_hash"' "$1" | tr -d ' ,"' | cut -d: -f2; }
 for rate in 2000 -2000; do
-  args=(bench --sample "$work/s.sample" --steps 600 --strain-rate "$rate")
+  args=(bench --sample "$work/s.sample" --steps 600 --strain-rate "$rate" --rebalance-threshold 1)
   "$bin" "${args[@]}" --threads 1 > "$work/one.json" || fail "bench on one process"
   want=$(hash_of "$work/one.json")
   grep -q '"broken_links": 0,' "$work/one.json" && fail "rate $rate: no link broke"
@@ -37,6 +40,8 @@ for rate in 2000 -2000; do
     timeout 300 mpirun -n "$1" "$bin" "${args[@]}" --threads "$2" > "$work/r.json" 2> "$work/r.err" ||
       fail "mpirun -n $1 --threads $2: $(tail -3 "$work/r.err")"
     grep -q "\"ranks\": $1," "$work/r.json" || fail "mpirun -n $1 reports $(grep ranks "$work/r.json")"
+    [ "$1" -eq 1 ] || ! grep -Eq '"(rebalances|migrated_spheres)": 0,' "$work/r.json" ||
+      fail "mpirun -n $1: the cuts never moved: $(grep -E 'rebalances|migrated' "$work/r.json")"
     [ "$(hash_of "$work/r.json")" = "$want" ] ||
       fail "rate $rate, $1 ranks x $2 threads: $(hash_of "$work/r.json"), one process $want"
   done
@@ -44,15 +49,33 @@ for rate in 2000 -2000; do
     > "$work/r.json" 2> /dev/null || fail "mpirun -n 3, scalar"
   [ "$(hash_of "$work/r.json")" = "$want" ] || fail "rate $rate, 3 ranks, scalar loop differs"
 done
+# density scaling: the median of every rank's critical steps, the ghosts' masses from their
+# owners
+"$bin" bench --sample "$work/s.sample" --steps 300 --density-scaling --threads 1 > "$work/one.json" ||
+  fail "bench with density scaling"
+timeout 300 mpirun -n 3 "$bin" bench --sample "$work/s.sample" --steps 300 --density-scaling \
+  --threads 1 > "$work/r.json" 2> /dev/null || fail "mpirun -n 3 with density scaling"
+[ "$(hash_of "$work/r.json")" = "$(hash_of "$work/one.json")" ] || fail "density scaling on 3 ranks differs"
+grep -q '"density_scale_max": 1.0,' "$work/one.json" && fail "density scaling scaled nothing"
+[ "$(grep density_scale_mean "$work/r.json")" = "$(grep density_scale_mean "$work/one.json")" ] ||
+  fail "density scaling on 3 ranks: another mean factor"
+
 # same_run REF DIR: DIR has REF's curve.csv and summary.json (but for the wall time, the
-# ranks, the threads and the ranks each body touches)
+# ranks, the threads, the ranks each body touches and the cuts' moves), and its snapshots,
+# byte for byte
 same_run() {
   cmp -s "$1/curve.csv" "$2/curve.csv" || fail "$2: curve.csv differs from $1's"
+  if [ -e "$1/spheres.pvd" ]; then
+    diff -r "$1/snapshots" "$2/snapshots" > /dev/null || fail "$2: other snapshots than $1's"
+    for f in spheres interactions bodies; do
+      cmp -s "$1/$f.pvd" "$2/$f.pvd" || fail "$2: another $f.pvd"
+    done
+  fi
   /usr/bin/python3 - "$1/summary.json" "$2/summary.json" <<'PY' || fail "$2: summary.json differs"
 import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:])
 for s in (a, b):
-    for k in ("wall_s", "ranks", "threads", "body_ranks"):
+    for k in ("wall_s", "ranks", "threads", "body_ranks", "rebalances", "migrated_spheres"):
         s.pop(k, None)
 diff = [k for k in set(a) | set(b) if a.get(k) != b.get(k)]
 if diff:
@@ -65,20 +88,25 @@ type = "triaxial"
 confinement = "50 MPa"
 strain_rate = "100 1/s"
 axial_strain_limit = 0.1
+[simulation]
+rebalance_threshold = 1
 [output]
-snapshots = false
+snapshot_interval = 1500
 TOML
-{ cat "$root/examples/quick/uniaxial_tension.toml"; printf '\n[output]\nsnapshots = false\n'; } \
+{ cat "$root/examples/quick/uniaxial_tension.toml"; printf '\n[output]\nslice_axis = "z"\n'; } \
   > "$work/tension.toml"
 for test in triaxial tension; do
   "$bin" run "$work/$test.toml" --out "$work/$test" --no-plot --threads 1 > /dev/null 2>&1 ||
     fail "$test on one process"
   grep -q '"broken_links": 0,' "$work/$test/summary.json" && fail "$test: no link broke"
+  [ "$(ls "$work/$test/snapshots" | wc -l)" -ge 6 ] || fail "$test: too few snapshots"
   for n in 2 3 4; do
     timeout 300 mpirun -n $n "$bin" run "$work/$test.toml" --out "$work/$test$n" --no-plot \
       --threads 1 > /dev/null 2> "$work/err" || fail "$test on $n ranks: $(tail -3 "$work/err")"
     same_run "$work/$test" "$work/$test$n"
     grep -q "\"ranks\": $n," "$work/$test$n/summary.json" || fail "$test: not $n ranks"
+    [ "$test" = tension ] || ! grep -Eq '"(rebalances|migrated_spheres)": 0,' "$work/$test$n/summary.json" ||
+      fail "$test on $n ranks: the cuts never moved"
   done
 done
 # some plates of the triaxial test touch spheres of each of the 4 ranks, every plate of
@@ -89,14 +117,14 @@ ranks = json.load(open(sys.argv[1]))["body_ranks"]
 assert len(ranks) == 6 and max(ranks.values()) == 4 and min(ranks.values()) >= 2, ranks
 PY
 
-# a checkpoint on 4 ranks, resumed on one: the bits of a run never stopped (status 4: stopped
+# a checkpoint on 4 ranks, resumed on 3: the bits of a run never stopped (status 4: stopped
 # with its checkpoint written)
 timeout 300 mpirun -n 4 "$bin" run "$work/triaxial.toml" --out "$work/split" --no-plot \
   --threads 1 --stop-at-step 2500 > /dev/null 2> "$work/err"
 [ $? -ne 0 ] && [ -e "$work/split/checkpoint" ] || fail "no checkpoint on 4 ranks: $(tail -3 "$work/err")"
 [ -e "$work/split/summary.json" ] && fail "the run on 4 ranks did not stop at step 2500"
-"$bin" run "$work/triaxial.toml" --out "$work/split" --no-plot --threads 2 --resume \
-  > /dev/null 2> "$work/err" || fail "resume on one rank: $(tail -1 "$work/err")"
+timeout 300 mpirun -n 3 "$bin" run "$work/triaxial.toml" --out "$work/split" --no-plot \
+  --threads 1 --resume > /dev/null 2> "$work/err" || fail "resume on 3 ranks: $(tail -1 "$work/err")"
 same_run "$work/triaxial" "$work/split"
 
 # kill -9 of one rank once a checkpoint exists: the others end within seconds, mpirun names
@@ -121,9 +149,37 @@ cmp -s "$work/triaxial/curve.csv" "$work/killed/curve.csv" || fail "killed and r
 [ "$(grep state_hash "$work/triaxial/summary.json")" = "$(grep state_hash "$work/killed/summary.json")" ] ||
   fail "killed and resumed: another state"
 
-# several ranks on one body: one line, from rank 0 (mpirun adds its own report of the exit)
-timeout 120 mpirun -n 2 "$bin" bench --sample "$work/s.sample" --steps 5 --mesh-triangles 8 \
-  > /dev/null 2> "$work/err" && fail "bodies on two ranks accepted"
+# a mesh body (an STL tetrahedron pressed into the top), its snapshots with the force on each
+# triangle: the files of one process
+cp "$root/tests/fuzz/seeds/stl/tetrahedron_ascii.stl" "$work/tet.stl"
+{ tiny_pack; cat <<'TOML'; } > "$work/mesh.toml"
+[protocol]
+type = "uniaxial-compression"
+strain_rate = "100 1/s"
+[output]
+snapshot_interval = 30
+[[body]]
+name = "tip"
+shape = "mesh"
+file = "tet.stl"
+scale = 0.01
+position = ["5 mm", "38 mm", "5 mm"]
+velocity = [0, "-20 m/s", 0]
+TOML
+"$bin" run "$work/mesh.toml" --out "$work/mesh" --no-plot --threads 1 > /dev/null 2>&1 ||
+  fail "the mesh body on one process"
+grep -q '"tip": 0' "$work/mesh/summary.json" && fail "the mesh body touches nothing"
+timeout 300 mpirun -n 3 "$bin" run "$work/mesh.toml" --out "$work/mesh3" --no-plot --threads 1 \
+  > /dev/null 2> "$work/err" || fail "the mesh body on 3 ranks: $(tail -3 "$work/err")"
+same_run "$work/mesh" "$work/mesh3"
+
+# what several ranks cannot run yet: one line, from rank 0 (mpirun adds its own report of the
+# exit)
+{ cat "$root/examples/cylinder/triaxial_650_membrane.toml"; printf '\n[output]\nsnapshots = false\n'; } \
+  | sed 's|"../paper/calibrated.toml"|"'"$root"'/examples/paper/calibrated.toml"|' > "$work/membrane.toml"
+timeout 120 mpirun -n 2 "$bin" run "$work/membrane.toml" --out "$work/membrane" --no-plot \
+  > /dev/null 2> "$work/err" && fail "a membrane on two ranks accepted"
 [ "$(grep -c "demcrete: error" "$work/err")" -eq 1 ] || fail "not one line: $(cat "$work/err")"
-grep -q "demcrete: error: a mesh or membrane body on several ranks" "$work/err" || fail "unclear: $(cat "$work/err")"
+grep -q 'demcrete: error: specimen.confinement = "membrane" on several ranks: allowed: "rigid"' \
+  "$work/err" || fail "unclear: $(cat "$work/err")"
 echo "ok"

@@ -17,7 +17,9 @@
 # - scancel of one job mid-run is reported as CANCELLED; SIGTERM on the campaign cancels
 #   the other job (scancel) and ends it with status 143;
 # - one run on 2 ranks started by `srun --mpi=pmix` gives the bits of one process, and
-#   srun's singletons (no PMIx) are refused, one line each.
+#   srun's singletons (no PMIx) are refused, one line each;
+# - the tiny campaign with 2 ranks a run (srun in each job) gives the local runs' bits, and a
+#   run on 2 ranks killed mid-run resumes from its checkpoint when the campaign runs again.
 # Exit status 77 (skipped) only where the daemons cannot run: not root, or not installed.
 set -u
 bin=$1
@@ -174,6 +176,49 @@ done
 [ "$(grep -c 'Name=demcrete-campaign JobState=COMPLETED' cluster/jobcomp.log)" -eq 3 ] ||
   fail "the job completion log lacks the campaign's 3 jobs: $(cat cluster/jobcomp.log)"
 grep -q "Slurm jobs" slurm/report.html || fail "the report does not say the runs were Slurm jobs"
+
+if "$bin" --version | grep -q "mpi: yes"; then
+  # the campaign with 2 ranks a run ([launcher] ranks, here --ranks): each job's run started by
+  # srun --mpi=pmix on its 2 tasks, the bits of the local runs
+  "$bin" campaign slurm.toml --out ranks2 --ranks 2 > /dev/null 2> ranks2.log ||
+    fail "Slurm campaign on 2 ranks a run: $(tail -5 ranks2.log)"
+  grep -q 'campaign: 3 run(s) submitted as Slurm job [0-9]* (array 0-2), 2 ranks x 1 CPU(s) each' \
+    ranks2.log || fail "no submission line on 2 ranks: $(cat ranks2.log)"
+  grep -q '^  0) exec srun --mpi=pmix --ntasks=2 --cpus-per-task=1 ' ranks2/slurm/*.sh ||
+    fail "the job script does not start its runs by srun: $(cat ranks2/slurm/*.sh)"
+  for t in tension hydrostatic triaxial_10; do
+    cmp -s "local/$t/curve.csv" "ranks2/$t/curve.csv" || fail "$t on 2 ranks: another curve.csv"
+    [ "$(grep -o '"state_hash": "[0-9a-f]*"' "local/$t/summary.json")" = \
+      "$(grep -o '"state_hash": "[0-9a-f]*"' "ranks2/$t/summary.json")" ] || fail "$t on 2 ranks: another state"
+    grep -q '"ranks": 2,' "ranks2/$t/summary.json" || fail "$t: not run on 2 ranks"
+  done
+  echo "slurm: tiny campaign on 2 ranks a run: the bits of the local runs"
+
+  # a run on 2 ranks killed mid-run (scancel -s KILL), and the campaign run again: it resumes
+  # from its checkpoint on 2 ranks, to the bits of a local run never stopped
+  { tiny_pack; printf '[output]\nsnapshots = false\ncheckpoint_interval = "0.3 s"\n'
+    printf '[[test]]\nname = "slow"\n[test.protocol]\ntype = "triaxial"\nconfinement = "50 MPa"\n'
+    printf 'strain_rate = "10 1/s"\naxial_strain_limit = 0.05\n'; } > slow.toml
+  "$bin" campaign slow.toml --out slow_local > /dev/null 2> slow_local.log ||
+    fail "the slow campaign locally: $(tail -3 slow_local.log)"
+  { cat slow.toml; printf "$launcher"; printf 'ranks = 2\n'; } > slow_slurm.toml
+  "$bin" campaign slow_slurm.toml --out slow > /dev/null 2> slow.log &
+  pid=$!
+  wait_for 120 test -e slow/slow/checkpoint || fail "no checkpoint of the run on 2 ranks: $(cat slow.log)"
+  job=$(grep -o 'Slurm job [0-9]*' slow.log | cut -d' ' -f3)
+  scancel -s KILL "${job}_0"
+  wait "$pid" && fail "the campaign succeeded with its run killed"
+  [ -e slow/slow/summary.json ] && fail "the run ended before it was killed"
+  "$bin" campaign slow_slurm.toml --out slow > /dev/null 2> slow2.log ||
+    fail "the campaign run again: $(tail -5 slow2.log)"
+  grep -q 'campaign: slow resumes from its checkpoint at step' slow2.log ||
+    fail "the killed run did not resume: $(cat slow2.log)"
+  cmp -s slow_local/slow/curve.csv slow/slow/curve.csv || fail "killed on 2 ranks and resumed: another curve"
+  [ "$(grep -o '"state_hash": "[0-9a-f]*"' slow_local/slow/summary.json)" = \
+    "$(grep -o '"state_hash": "[0-9a-f]*"' slow/slow/summary.json)" ] ||
+    fail "killed on 2 ranks and resumed: another state"
+  echo "slurm: a run on 2 ranks killed, resumed by the campaign: the bits of one never stopped"
+fi
 
 # targets through Slurm on 2 CPUs per run: the local targets, each run with 2 threads
 "$bin" targets truth.toml --out targets_slurm --launcher slurm --cpus-per-run 2 > /dev/null \
