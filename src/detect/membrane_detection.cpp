@@ -49,7 +49,7 @@ NodeGrid binNodes(const std::vector<Vec3>& nodes, double cell) {
 }  // namespace
 
 std::vector<IndexPair> sphereNodePairs(const Particles& particles, const std::vector<Vec3>& nodes,
-                                       double nodeRadius, double skin) {
+                                       double nodeRadius, double skin, Index begin, Index end) {
   std::vector<IndexPair> pairs;
   if (nodes.empty() || particles.size() == 0) return pairs;
   const double largest = *std::max_element(particles.radius.begin(), particles.radius.end());
@@ -57,7 +57,7 @@ std::vector<IndexPair> sphereNodePairs(const Particles& particles, const std::ve
   // candidates
   const NodeGrid g = binNodes(nodes, largest + nodeRadius + skin);
   std::vector<Index> near;
-  for (Index i = 0; i < particles.size(); ++i) {
+  for (Index i = begin; i < std::min<std::size_t>(end, particles.size()); ++i) {
     const Vec3& x = particles.position[i];
     const double reach = particles.radius[i] + nodeRadius + skin;
     const long cx = long(std::floor((x.x - g.lo.x) / g.cell)),
@@ -79,9 +79,10 @@ std::vector<IndexPair> sphereNodePairs(const Particles& particles, const std::ve
   return pairs;
 }
 
-void rebuildMembraneContacts(const Particles& particles, double skin, MembraneBoundary& m) {
+void rebuildMembraneContacts(const Particles& particles, double skin, MembraneBoundary& m,
+                             Index begin, Index end) {
   const std::vector<IndexPair> pairs =
-      sphereNodePairs(particles, m.position, m.membrane.nodeRadius, skin);
+      sphereNodePairs(particles, m.position, m.membrane.nodeRadius, skin, begin, end);
   MembraneContacts next;
   std::size_t c = 0;  // cursor in the old list, sorted like the new one
   const MembraneContacts& old = m.contacts;

@@ -23,6 +23,13 @@ namespace demcrete {
 // incidence over spheres (as body contacts)
 using MembraneContacts = PairList<TangentialState>;
 
+// a contact's force on its node, as the nodes take them: every rank's contacts of the step, in
+// the order of one rank (sim/membrane_loop.hpp)
+struct NodeLoad {
+  Index node;
+  Vec3 force;  // on the node [N]
+};
+
 struct MembraneBoundary {
   Membrane membrane;
   // per node, leapfrog: positions, velocities at the last half step, the step's force
@@ -34,8 +41,9 @@ struct MembraneBoundary {
   double volume = 0;                            // enclosed with the end caps, now [m^3]
   int body = -1;                                // its body in Simulation::bodies
   std::array<int, 2> platen{-1, -1};            // the bodies its end rings are tied to
-  MembraneContacts contacts;
-  std::vector<Vec3> positionAtBuild;  // the nodes at the last contact detection [m]
+  MembraneContacts contacts;                    // of the rank's own spheres (sim/domain.hpp)
+  std::vector<NodeLoad> loads;                  // the contacts' forces of the step, every rank's
+  std::vector<Vec3> positionAtBuild;            // the nodes at the last contact detection [m]
 
   std::size_t size() const { return position.size(); }
 };

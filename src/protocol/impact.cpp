@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
@@ -11,6 +13,7 @@
 #include "protocol/runner.hpp"
 #include "setup/config_reader.hpp"
 #include "setup/mesh_solid.hpp"
+#include "sim/sphere_record.hpp"
 
 namespace demcrete {
 
@@ -199,7 +202,33 @@ Craters cratersOf(const Simulation& sim, const std::vector<Vec3>& start, const B
     ++now[l.a[k]];
     ++now[l.b[k]];
   }
-  return cratersOf(sim.particles, start, atStart, now, box, shot);
+  const Domain& d = sim.domain();
+  if (!d.several()) return cratersOf(sim.particles, start, atStart, now, box, shot);
+  // on several ranks: every rank's own spheres to rank 0, in gid order, and the craters of
+  // one rank there (`start` is the rank's own: protocol/macro_state.hpp)
+  struct Own {
+    Vec3 position, start;
+    double radius;
+    std::uint32_t atStart, now;
+  };
+  std::string mine, all;
+  for (Index i = d.ownedBegin; i < d.ownedEnd; ++i)
+    putRaw(mine, Own{sim.particles.position[i], start[i - d.ownedBegin], sim.particles.radius[i],
+                     atStart[i], now[i]});
+  d.ranks->gatherToRoot(mine, [&](std::string_view piece) { all.append(piece); });
+  if (!d.ranks->root()) return {};
+  Particles p;
+  std::vector<Vec3> from;
+  std::vector<std::uint32_t> linksThen, linksNow;
+  for (std::size_t at = 0; at < all.size();) {
+    const Own o = takeRaw<Own>(all, at);
+    p.position.push_back(o.position);
+    p.radius.push_back(o.radius);
+    from.push_back(o.start);
+    linksThen.push_back(o.atStart);
+    linksNow.push_back(o.now);
+  }
+  return cratersOf(p, from, linksThen, linksNow, box, shot);
 }
 
 namespace {

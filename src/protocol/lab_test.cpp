@@ -98,19 +98,6 @@ std::string signalName(int signal) {
                              : fmt::format("signal {}", signal);
 }
 
-// what one run on several ranks cannot do yet, refused before it starts (every rank finds
-// the same: rank 0 says it)
-void checkSeveralRanks(const RunConfig& c, const Sample& sample) {
-  auto refuse = [](const std::string& what, const std::string& allowed) {
-    throw ConfigError(
-        fmt::format("{} on several ranks: allowed: {} (docs/CLUSTER.md)", what, allowed));
-  };
-  if (c.confinement.membrane) refuse("specimen.confinement = \"membrane\"", "\"rigid\"");
-  if (c.protocol.type == "impact" || loadedAcrossDiameter(sample.shape, 1))
-    refuse(fmt::format("protocol.type = \"{}\"", c.protocol.type),
-           "the lab tests of a prism or cylinder between platens");
-}
-
 }  // namespace
 
 RunIdentity labTestIdentity(const RunConfig& c, const Sample& sample, std::uint64_t build) {
@@ -178,7 +165,6 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
         throw ConfigError(
             "body.name = \"projectile\": the name of the impact's projectile; allowed: another "
             "name");
-  if (ranks.size() > 1) checkSeveralRanks(c, sample);
   Material material = c.material;
   material.interaction_range = interactionRangeOf(c, sample);
   if (impact) material.damping = c.protocol.impact.damping;
@@ -242,6 +228,15 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   if (options.resume) {
     const auto begin = Clock::now();
     const Resumed resumed = resumeCheckpoint(dir, identity, sim, runner, saved);
+    // every rank read the same file (a file system that shows the ranks different ones, or
+    // a read failing on one rank alone, would mix two states)
+    const double fromMain = resumed.file == checkpointFile(dir) ? 1 : 0;
+    if (ranks.min(double(resumed.step)) != ranks.max(double(resumed.step)) ||
+        ranks.min(fromMain) != ranks.max(fromMain))
+      throw std::runtime_error(fmt::format(
+          "--resume: the ranks read different checkpoints ({} at step {} on rank {}); the "
+          "output folder must be one file system that every rank sees alike",
+          resumed.file.string(), resumed.step, ranks.rank()));
     const double restoring = std::chrono::duration<double>(Clock::now() - begin).count();
     for (const std::string& w : resumed.warnings) warn(w);
     // a damaged checkpoint goes, so that the next one does not push the good previous out
@@ -290,8 +285,8 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   };
   auto checkpointNow = [&] {
     if (writes) curve.sync();
-    CheckpointOutputs now{curve.length(),        curve.hash(),  {}, {}, elapsed(),
-                          saved.initialTimeStep, cracks.links()};
+    CheckpointOutputs now{curve.length(),        curve.hash(),       {}, {}, elapsed(),
+                          saved.initialTimeStep, cracks.whole(ranks)};
     if (snapshots) {
       now.spheres = snapshots->sphereEntries();
       now.interactions = snapshots->interactionEntries();
@@ -365,6 +360,12 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     test.results.poisson.reset();
     test.results.modulusBasis.clear();
   }
+  // (on several ranks, rank 0's: the record and the craters of one rank)
+  const std::vector<BrokenLink> crackLinks =
+      breaks ? cracks.whole(ranks) : std::vector<BrokenLink>{};
+  const Craters craters = impact ? cratersOf(sim, test.log.reference.position0, sample.box,
+                                             shotAt(c.protocol.impact, sample.box))
+                                 : Craters{};
   nlohmann::ordered_json& summary = test.summary;
   summary = resultsJson(test.protocol, test.log, test.results);
   if (split) {
@@ -374,17 +375,15 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
     summary["splitting_peak_found"] = split->peakFound;
   }
   if (splitting) {
-    summary["crack_links"] = cracks.links().size();
+    summary["crack_links"] = crackLinks.size();
     summary["crack_band_fraction"] =
-        crackBandFraction(cracks.links(), sample.box, sample.shape, sim.loadingAxis());
+        crackBandFraction(crackLinks, sample.box, sample.shape, sim.loadingAxis());
     summary["crack_band_width"] = crackBandWidthFraction * sample.shape.diameter;
   }
   if (impact)
     summary["impact"] = impactJson(c.protocol.impact, sample, test.log, runner.impact(),
                                    sim.bodies[std::size_t(runner.impact().projectile)],
-                                   saved.initialTimeStep, cracks.links(),
-                                   cratersOf(sim, test.log.reference.position0, sample.box,
-                                             shotAt(c.protocol.impact, sample.box)));
+                                   saved.initialTimeStep, crackLinks, craters);
   summary["n_particles"] = sample.size();
   summary["n_links"] = sim.initialLinks();
   summary["links"] = material.links;
@@ -458,7 +457,7 @@ LabTest runLabTest(const RunConfig& c, const LabTestOptions& options) {
   std::optional<AtomicFile> cracksFile;
   if (breaks) {
     cracksFile.emplace(dir / "broken_links.csv");
-    cracksFile->stream() << brokenLinksCsv(cracks.links());
+    cracksFile->stream() << brokenLinksCsv(crackLinks);
     files.push_back(&*cracksFile);
   }
   for (AtomicFile* f : files) f->close();

@@ -1,6 +1,7 @@
 #include "protocol/snapshots.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -61,8 +62,8 @@ std::string bodyFile(std::size_t body, const std::string& step) {
 // the box of the spheres, what a plane or an unbounded wall is drawn across (over the ranks'
 // own spheres: a collective)
 Box sphereExtent(const Particles& p, const Domain& d) {
-  if (p.size() == 0) return {};
-  Box b{p.position[d.ownedBegin], p.position[d.ownedBegin]};
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Box b{{inf, inf, inf}, {-inf, -inf, -inf}};
   for (std::size_t i = d.ownedBegin; i < d.ownedEnd; ++i) {
     const Vec3& x = p.position[i];
     const double r = p.radius[i];
@@ -72,7 +73,7 @@ Box sphereExtent(const Particles& p, const Domain& d) {
   const Ranks& ranks = *d.ranks;
   b.lo = {ranks.min(b.lo.x), ranks.min(b.lo.y), ranks.min(b.lo.z)};
   b.hi = {ranks.max(b.hi.x), ranks.max(b.hi.y), ranks.max(b.hi.z)};
-  return b;
+  return b.lo.x <= b.hi.x ? b : Box{};
 }
 
 // the membrane as it is: its triangles over the nodes' current positions, each with the

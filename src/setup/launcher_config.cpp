@@ -36,7 +36,16 @@ SlurmSettings readSlurmKeys(const toml::table& table) {
       if (!a || a->get().empty())
         throw ConfigError(fmt::format("launcher.sbatch_args[{}] = {}: allowed: a non-empty string",
                                       i, describe(*extra->get(i))));
-      s.sbatchArgs.push_back(a->get());
+      // (srun asks each run's tasks of the job: a shape of their own would not fit it)
+      const std::string& arg = a->get();
+      if (s.ranksPerRun > 1)
+        for (const char* shape : {"--ntasks", "-n", "--cpus-per-task", "-c"})
+          if (arg.starts_with(shape))
+            throw ConfigError(fmt::format(
+                "launcher.sbatch_args[{}] = \"{}\": allowed with ranks = {}: no --ntasks or "
+                "--cpus-per-task (ranks and cpus_per_run set them)",
+                i, arg, s.ranksPerRun));
+      s.sbatchArgs.push_back(arg);
     }
   }
   s.pollInterval = r.quantity("poll_interval", Dimension::time, s.pollInterval, atLeast(0.1));

@@ -157,7 +157,8 @@ double haloWidth(const Particles& p, const Links& links, double skin, const Rank
 }
 
 void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
-                 BodyContacts& bodyContacts, std::vector<std::uint32_t>& perSphere, double halo) {
+                 BodyContacts& bodyContacts, std::vector<std::uint32_t>& perSphere, double halo,
+                 MembraneContacts* membraneContacts) {
   const auto start = std::chrono::steady_clock::now();
   const Ranks& ranks = *d.ranks;
   const auto n = std::size_t(ranks.size()), me = std::size_t(ranks.rank());
@@ -272,11 +273,14 @@ void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
   }
   contacts = std::move(kept);
   for (Index& a : bodyContacts.a) a = renumber[a];
+  if (membraneContacts)
+    for (Index& a : membraneContacts->a) a = renumber[a];
 
   p = std::move(next);
   // (a refresh may come between two rebuilds: a resume's, a migration's)
   contacts.incidence = buildIncidence(p.size(), contacts.a, contacts.b);
   bodyContacts.incidence = bodyIncidence(p.size(), bodyContacts.a);
+  if (membraneContacts) membraneContacts->incidence = bodyIncidence(p.size(), membraneContacts->a);
   perSphere = std::move(nextPerSphere);
   d.gid = std::move(nextGid);
   d.ownedBegin = ownedBegin;

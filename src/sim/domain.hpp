@@ -11,8 +11,10 @@
 //     by the owner of its sphere a.
 //   - Every step, the owners send their ghosts' positions, velocities and spins
 //     (exchangeGhosts); at every rebuild of the contacts the halo is drawn again from the
-//     spheres' positions then (refreshHalo): spheres and their records move, never a law
-//     state, so that nothing but the copies can change.
+//     spheres' positions then (refreshHalo): the ghosts' records move, never a law state,
+//     so that nothing but the copies can change. When the cuts move (rebalancing, a resume
+//     on another rank count), the own spheres go to their new owners with their
+//     interactions' law states: sim/migration.hpp.
 // On one rank, every sphere is its own and the domain changes nothing.
 #include <cstdint>
 #include <string>
@@ -22,6 +24,7 @@
 #include "core/vec3.hpp"
 #include "model/body.hpp"
 #include "model/interactions.hpp"
+#include "model/membrane_boundary.hpp"
 #include "model/particles.hpp"
 
 namespace demcrete {
@@ -69,10 +72,11 @@ double haloWidth(const Particles& p, const Links& links, double skin, const Rank
 
 // the halo drawn again from the positions now, the spheres' records sent where they are
 // needed, and every list renumbered: the links (each on the ranks of its spheres), the
-// contacts (those with an own sphere; sorted as before), the body contacts (all of own
-// spheres), the per-sphere counts
+// contacts (those with an own sphere; sorted as before), the body contacts and a membrane's
+// contacts (all of own spheres), the per-sphere counts
 void refreshHalo(Domain& d, Particles& p, Links& links, Contacts& contacts,
-                 BodyContacts& bodyContacts, std::vector<std::uint32_t>& perSphere, double halo);
+                 BodyContacts& bodyContacts, std::vector<std::uint32_t>& perSphere, double halo,
+                 MembraneContacts* membraneContacts = nullptr);
 
 // the ghosts' positions, velocities and spins from their owners
 void exchangeGhosts(Domain& d, Particles& p);

@@ -186,11 +186,11 @@ ExactSum bodyWork(const std::vector<BodyLoad>& before, const std::vector<Body>& 
 ExactSum membraneWork(const MembraneBoundary& m, const std::vector<Vec3>& velocityBefore, double dt,
                       ExactSum& ahead, bool afterOnly) {
   ExactSum w;
-  const MembraneContacts& list = m.contacts;
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const Index j = list.b[k];
-    const double before = dot(list.results.forceOnB[k], velocityBefore[j]);
-    const double after = dot(list.results.forceOnB[k], m.velocity[j]);
+  // (every rank's contacts: the work is the same on every rank, sim/energy_ledger.hpp)
+  for (const NodeLoad& l : m.loads) {
+    const Index j = l.node;
+    const double before = dot(l.force, velocityBefore[j]);
+    const double after = dot(l.force, m.velocity[j]);
     if (before != 0 && !afterOnly) w.add(-0.5 * dt * before);
     if (after != 0) {
       w.add(-0.5 * dt * after);

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include "boundary/membrane_pressure.hpp"
 #include "boundary/specimen_geometry.hpp"
@@ -104,6 +106,24 @@ void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts) {
   }
 }
 
+void collectNodeLoads(MembraneBoundary& m, const Domain& d) {
+  const MembraneContacts& list = m.contacts;
+  m.loads.clear();
+  for (std::size_t k = 0; k < list.size(); ++k)
+    m.loads.push_back({list.b[k], list.results.forceOnB[k]});
+  if (!d.several()) return;
+  const std::string mine(reinterpret_cast<const char*>(m.loads.data()),
+                         m.loads.size() * sizeof(NodeLoad));
+  const std::vector<std::string> all =
+      d.ranks->exchange(std::vector<std::string>(std::size_t(d.ranks->size()), mine));
+  m.loads.clear();
+  for (const std::string& part : all) {
+    const std::size_t old = m.loads.size();
+    m.loads.resize(old + part.size() / sizeof(NodeLoad));
+    std::memcpy(static_cast<void*>(m.loads.data() + old), part.data(), part.size());
+  }
+}
+
 double midSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
                         int loadingAxis) {
   return std::sqrt(m.volume / (std::numbers::pi * specimenLength(bodies, loadingAxis)));
@@ -144,8 +164,7 @@ void membraneNodeForces(MembraneBoundary& m, std::vector<Body>& bodies, int load
   const double scale =
       innerSurfaceRadius(m, bodies, loadingAxis) / midSurfaceRadius(m, bodies, loadingAxis);
   addPressureForces(m.membrane, m.position, m.pressure * scale, m.force);
-  const MembraneContacts& list = m.contacts;
-  for (std::size_t k = 0; k < list.size(); ++k) m.force[list.b[k]] += list.results.forceOnB[k];
+  for (const NodeLoad& l : m.loads) m.force[l.node] += l.force;
   addPlatenContacts(m, bodies, contactLaw);
 }
 
@@ -168,7 +187,7 @@ void updateMembraneBody(MembraneBoundary& m, std::vector<Body>& bodies, int load
   b.radius = innerSurfaceRadius(m, bodies, loadingAxis);
   b.normalForce = m.pressure * 2.0 * std::numbers::pi * b.radius * height;
   b.force = {};
-  for (std::size_t k = 0; k < m.contacts.size(); ++k) b.force += m.contacts.results.forceOnB[k];
+  for (const NodeLoad& l : m.loads) b.force += l.force;
   b.torque = {};
   b.stiffness = 0;
   b.radialVelocity = 0;

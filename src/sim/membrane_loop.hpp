@@ -22,6 +22,7 @@
 #include "model/body.hpp"
 #include "model/membrane_boundary.hpp"
 #include "model/particles.hpp"
+#include "sim/domain.hpp"
 #include "sim/energy_ledger.hpp"
 #include "sim/time_step.hpp"
 
@@ -46,6 +47,11 @@ void evaluateMembraneContacts(MembraneBoundary& m, const ContactLaw& sphereLaw, 
 // adds each sphere's membrane contacts to its force and torque, in incidence order
 void gatherMembraneContacts(Particles& p, const MembraneContacts& contacts);
 
+// the step's forces of the contacts on the nodes (m.loads): on several ranks every rank's, in
+// the order of one rank (each rank's contacts are its own spheres', in gid order), so that
+// every rank moves the same nodes (a collective)
+void collectNodeLoads(MembraneBoundary& m, const Domain& d);
+
 // the radius of the cylinder of the membrane's enclosed volume V between the platens H
 // apart, sqrt(V / (pi H)): the nodes' mid-surface [m]
 double midSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
@@ -54,8 +60,8 @@ double midSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodi
 double innerSurfaceRadius(const MembraneBoundary& m, const std::vector<Body>& bodies,
                           int loadingAxis);
 
-// the nodes' forces: links, pressure, contacts with the spheres, contacts with the platens
-// (in that order); the pressure acts on the mid-surface scaled by R_inner / R_mid, so that
+// the nodes' forces: links, pressure, contacts with the spheres (m.loads), contacts with the
+// platens (in that order); the pressure acts on the mid-surface scaled by R_inner / R_mid, so that
 // the specimen's surface takes p whatever the nodes' thickness
 void membraneNodeForces(MembraneBoundary& m, std::vector<Body>& bodies, int loadingAxis,
                         const ContactLaw& contactLaw);

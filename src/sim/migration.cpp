@@ -83,7 +83,7 @@ struct Parcel {
   std::vector<Index> partners;  // local indices here; records when packed
   std::vector<SphereRecord> partnerRecords;
   std::vector<MovedLink> links;
-  std::vector<MovedPair> contacts, bodyContacts;
+  std::vector<MovedPair> contacts, bodyContacts, membraneContacts;
 };
 
 template <class T>
@@ -187,7 +187,7 @@ std::vector<std::uint32_t> balancedSplit(const Domain& d, const Links& links,
 
 std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Particles& p,
                     Links& links, Contacts& contacts, BodyContacts& bodyContacts,
-                    std::vector<std::uint32_t>& perSphere) {
+                    std::vector<std::uint32_t>& perSphere, MembraneContacts* membraneContacts) {
   const Ranks& ranks = *d.ranks;
   const auto n = std::size_t(ranks.size()), me = std::size_t(ranks.rank());
   auto owner = [&](Index i) { return std::size_t(ownerUnder(firstGid, d.gid[i])); };
@@ -234,6 +234,12 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
         movedPair(bodyContacts, k, d.gid[bodyContacts.a[k]], bodyContacts.b[k],
                   bodyContacts.feature.empty() ? 0 : bodyContacts.feature[k]));
   }
+  for (std::size_t k = 0; membraneContacts && k < membraneContacts->size(); ++k) {
+    const MembraneContacts& list = *membraneContacts;
+    if (!d.owned(list.a[k])) continue;
+    out[owner(list.a[k])].membraneContacts.push_back(
+        movedPair(list, k, d.gid[list.a[k]], list.b[k], std::uint64_t(0)));
+  }
   std::vector<std::string> send(n);
   for (std::size_t q = 0; q < n; ++q) {
     Parcel& c = out[q];
@@ -245,6 +251,7 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
     putAll(send[q], c.links);
     putAll(send[q], c.contacts);
     putAll(send[q], c.bodyContacts);
+    putAll(send[q], c.membraneContacts);
     d.haloBytesSent += q == me ? 0 : send[q].size();
     c = Parcel{};
   }
@@ -258,6 +265,7 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
     takeAll(received[r], at, in.links);
     takeAll(received[r], at, in.contacts);
     takeAll(received[r], at, in.bodyContacts);
+    takeAll(received[r], at, in.membraneContacts);
   }
 
   // the local spheres in gid order: the own ones and, once each, the partners
@@ -303,6 +311,7 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
   };
   std::sort(in.contacts.begin(), in.contacts.end(), pairOrder);
   std::sort(in.bodyContacts.begin(), in.bodyContacts.end(), pairOrder);
+  std::sort(in.membraneContacts.begin(), in.membraneContacts.end(), pairOrder);
   links = Links{};
   links.state.resize(in.links.size());
   links.results.resize(in.links.size());
@@ -320,6 +329,10 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
   bodyContacts.feature.clear();
   for (const MovedPair& m : in.bodyContacts) bodyContacts.feature.push_back(m.feature);
   bodyContacts.incidence = bodyIncidence(next.size(), bodyContacts.a);
+  if (membraneContacts) {
+    rebuildPairs(*membraneContacts, in.membraneContacts, gid, false);
+    membraneContacts->incidence = bodyIncidence(next.size(), membraneContacts->a);
+  }
 
   p = std::move(next);
   perSphere = std::move(nextPerSphere);

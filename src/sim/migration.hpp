@@ -17,6 +17,7 @@
 
 #include "model/body.hpp"
 #include "model/interactions.hpp"
+#include "model/membrane_boundary.hpp"
 #include "model/particles.hpp"
 #include "sim/domain.hpp"
 
@@ -35,14 +36,16 @@ std::vector<std::uint32_t> balancedSplit(const Domain& d, const Links& links,
 
 // Every own sphere sent to its owner under `firstGid` (its record, force, torque and
 // per-sphere count), every interaction whose sphere a is the rank's own sent to the owners of
-// its spheres (with its partner's record), every body contact to its sphere's owner. The rank
+// its spheres (with its partner's record), every body contact (and membrane contact) to its
+// sphere's owner. The rank
 // then holds its new own spheres and their interactions' partners, in gid order, and
 // `d.firstGid` is the new split; refreshHalo must draw the halo before the next step. `d` may
 // hold every sphere (a checkpoint read whole), as long as it holds every partner of its
 // own. Returns how many spheres changed owner, over every rank (a collective).
 std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Particles& p,
                     Links& links, Contacts& contacts, BodyContacts& bodyContacts,
-                    std::vector<std::uint32_t>& perSphere);
+                    std::vector<std::uint32_t>& perSphere,
+                    MembraneContacts* membraneContacts = nullptr);
 
 // the values kept per own sphere in gid order under the split `from`, at their owners under
 // `to` (a collective): what a caller keeps of its own spheres moves with them

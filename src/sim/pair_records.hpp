@@ -74,13 +74,6 @@ inline void writePairRecord(ByteWriter& w, const PairList<State>& list, std::siz
   w.f64(out.normalForce[k]);
   w.u8(std::uint8_t(out.state[k]));
 }
-template <class State>
-inline void writePairs(ByteWriter& w, const PairList<State>& list,
-                       const std::vector<std::uint64_t>* feature = nullptr) {
-  w.u64(list.size());
-  for (std::size_t k = 0; k < list.size(); ++k)
-    writePairRecord(w, list, k, list.a[k], list.b[k], feature);
-}
 
 // the links in their order: each pair, its law state and what its last step kept (Fn and
 // the state; its forces went to the spheres)

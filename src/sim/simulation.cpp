@@ -196,7 +196,8 @@ void Simulation::step() {
     if (domain_.several()) {
       rebalance();
       refreshHalo(domain_, particles, links, contacts, bodyContacts, removedPerSphere_,
-                  haloWidth(particles, links, detection_.skin(), *domain_.ranks));
+                  haloWidth(particles, links, detection_.skin(), *domain_.ranks),
+                  membrane ? &membrane->contacts : nullptr);
       detection_.setRanks(*domain_.ranks, domain_.ownedBegin, domain_.ownedEnd);
     }
     rebuildContacts();
@@ -212,7 +213,10 @@ void Simulation::step() {
   meshContactGeometry(bodyContacts, bodies, meshes_, particles, meshGeometry_);
   evaluateBodyContacts(bodyContacts, bodies, contactLaw_, particles, dt_, meshGeometry_, bodySums_,
                        &dissipated);
-  if (membrane) evaluateMembraneContacts(*membrane, contactLaw_, particles, dt_, &dissipated);
+  if (membrane) {
+    evaluateMembraneContacts(*membrane, contactLaw_, particles, dt_, &dissipated);
+    collectNodeLoads(*membrane, domain_);
+  }
   gatherForces(particles, contacts, bodyContacts);
   if (membrane) gatherMembraneContacts(particles, membrane->contacts);
   if (anyHeld_)
@@ -289,7 +293,9 @@ EnergyBalance Simulation::energy() const {
 
 void Simulation::rebuildContacts() {
   detection_.rebuild(particles, links, contacts, bodies, meshes_, bodyContacts);
-  if (membrane) rebuildMembraneContacts(particles, detection_.skin(), *membrane);
+  if (membrane)
+    rebuildMembraneContacts(particles, detection_.skin(), *membrane, domain_.ownedBegin,
+                            domain_.ownedEnd);
 }
 
 // the cuts moved when the ranks' work is uneven beyond the threshold (a collective, at a
@@ -300,8 +306,8 @@ void Simulation::rebalance() {
     return;
   const std::vector<std::uint32_t> cut = balancedSplit(domain_, links, contacts);
   if (cut == domain_.firstGid) return;
-  domain_.migratedSpheres +=
-      migrate(domain_, cut, particles, links, contacts, bodyContacts, removedPerSphere_);
+  domain_.migratedSpheres += migrate(domain_, cut, particles, links, contacts, bodyContacts,
+                                     removedPerSphere_, membrane ? &membrane->contacts : nullptr);
   ++domain_.rebalances;
 }
 
@@ -324,10 +330,12 @@ void Simulation::attachMembrane(Membrane sheet, int body, double friction) {
       bodies[body].shape != BodyShape::membrane)
     throw std::invalid_argument(
         "a membrane needs its body of shape membrane and two platens along the loading axis");
-  const double largest = *std::max_element(particles.radius.begin(), particles.radius.end());
+  const double largest =
+      domain_.ranks->max(*std::max_element(particles.radius.begin(), particles.radius.end()));
   membrane = membraneBoundary(std::move(sheet), friction, body, {platens.lo, platens.hi},
                               contactLaw_, largest, dt_);
   rebuildContacts();
+  collectNodeLoads(*membrane, domain_);
   updateMembraneBody(*membrane, bodies, loadingAxis_);
   if (timeStepCheckInterval_ > 0) checkTimeStep();
 }
@@ -385,11 +393,6 @@ void Simulation::setBodies(std::vector<Body> next, int loadingAxis) {
     if (b.shape == BodyShape::mesh && b.mesh >= meshes_.size())
       throw std::invalid_argument("a mesh body refers to mesh " + std::to_string(b.mesh) +
                                   ": only " + std::to_string(meshes_.size()) + " were added");
-  for (const Body& b : next)
-    if (domain_.several() && b.shape == BodyShape::membrane)
-      throw std::invalid_argument(
-          "a membrane body on several ranks: allowed: planes, cylinders, spheres and meshes "
-          "(membranes run on one rank in this version)");
   bodies = std::move(next);
   loadingAxis_ = loadingAxis;
   bodyControls.assign(bodies.size(), BodyControl{});

@@ -193,7 +193,12 @@ void Simulation::writeState(SectionWriter& out) const {
     }
     m.f64(b.pressure);
     m.f64(b.volume);
-    writePairs(m, b.contacts);
+    // (its contacts: each rank's own spheres', in gid order)
+    first = ownInteractions(b.contacts.a, count);
+    distributed(m, count, [&](ByteWriter& w) {
+      for (std::size_t k = first; k < first + count; ++k)
+        writePairRecord(w, b.contacts, k, dom.gid[b.contacts.a[k]], b.contacts.b[k]);
+    });
   }
 
   // the energy balance's ledger (sim/energy_ledger.hpp): exact sums as their digits
@@ -433,9 +438,11 @@ void Simulation::holdEverySphere() {
 }
 
 void Simulation::keepOwnPart() {
-  migrate(domain_, domain_.firstGid, particles, links, contacts, bodyContacts, removedPerSphere_);
+  MembraneContacts* onMembrane = membrane ? &membrane->contacts : nullptr;
+  migrate(domain_, domain_.firstGid, particles, links, contacts, bodyContacts, removedPerSphere_,
+          onMembrane);
   refreshHalo(domain_, particles, links, contacts, bodyContacts, removedPerSphere_,
-              haloWidth(particles, links, detection_.skin(), *domain_.ranks));
+              haloWidth(particles, links, detection_.skin(), *domain_.ranks), onMembrane);
   detection_.setRanks(*domain_.ranks, domain_.ownedBegin, domain_.ownedEnd);
 }
 

@@ -11,8 +11,9 @@
 #   curve.csv, summary.json and snapshots of one process;
 # - a checkpoint written on 4 ranks resumes on 3 to the bits of a run never stopped, and so
 #   does a run one of whose ranks was killed (kill -9), on one: mpirun ends the others at once;
-# - a mesh body's run, and its snapshots, are those of one process;
-# - what several ranks cannot run yet (a membrane) is refused in one line.
+# - a mesh body's run, the splitting test and a small impact (their broken links' records and
+#   craters), a cylinder in a membrane (and its checkpoint of 3 ranks resumed on 2), and
+#   their snapshots, are those of one process.
 # OpenMPI refuses to run as root and to start more ranks than cores unless told: the
 # variables below tell it (CI runs as root on 2 cores).
 set -u
@@ -173,13 +174,70 @@ timeout 300 mpirun -n 3 "$bin" run "$work/mesh.toml" --out "$work/mesh3" --no-pl
   > /dev/null 2> "$work/err" || fail "the mesh body on 3 ranks: $(tail -3 "$work/err")"
 same_run "$work/mesh" "$work/mesh3"
 
-# what several ranks cannot run yet: one line, from rank 0 (mpirun adds its own report of the
-# exit)
-{ cat "$root/examples/cylinder/triaxial_650_membrane.toml"; printf '\n[output]\nsnapshots = false\n'; } \
-  | sed 's|"../paper/calibrated.toml"|"'"$root"'/examples/paper/calibrated.toml"|' > "$work/membrane.toml"
-timeout 120 mpirun -n 2 "$bin" run "$work/membrane.toml" --out "$work/membrane" --no-plot \
-  > /dev/null 2> "$work/err" && fail "a membrane on two ranks accepted"
-[ "$(grep -c "demcrete: error" "$work/err")" -eq 1 ] || fail "not one line: $(cat "$work/err")"
-grep -q 'demcrete: error: specimen.confinement = "membrane" on several ranks: allowed: "rigid"' \
-  "$work/err" || fail "unclear: $(cat "$work/err")"
+# the splitting test of a disc and a small impact (spheres flying): the broken links' record,
+# the craters, the snapshots and the summary of one process, the cuts moved as they go
+{ printf '[pack]\nshape = "disc"\ndiameter = "30 mm"\nthickness = "12 mm"\nn_particles = 400\n'
+  printf 'compacity = 0.55\nseed = 3\n[material]\nfile = "%s"\n' "$root/examples/paper/calibrated.toml"
+  printf '[protocol]\ntype = "brazilian"\nstrain_rate = "20 1/s"\n[simulation]\nrecord_interval = 20\n'
+  printf 'rebalance_threshold = 1\n[output]\nsnapshot_interval = 300\n'; } > "$work/disc.toml"
+cat > "$work/shot.toml" <<'TOML'
+[pack]
+n_particles = 600
+box = ["40 mm", "12 mm", "40 mm"]
+radius_ratio = 2
+compacity = 0.55
+seed = 1
+[protocol]
+type = "impact"
+velocity = "606 m/s"
+face = "y_hi"
+duration = "0.05 ms"
+damping = 0
+[protocol.projectile]
+nose = "ogive"
+crh = 3.0
+diameter = "8 mm"
+shank_length = "20 mm"
+mass = "0.01 kg"
+freedom = "axial"
+[simulation]
+record_interval = 20
+rebalance_threshold = 1
+[output]
+snapshot_interval = 200
+TOML
+for test in disc shot; do
+  "$bin" run "$work/$test.toml" --out "$work/$test" --no-plot --threads 1 > /dev/null 2>&1 ||
+    fail "$test on one process"
+  [ -s "$work/$test/broken_links.csv" ] || fail "$test: no broken links recorded"
+  timeout 300 mpirun -n 2 "$bin" run "$work/$test.toml" --out "$work/${test}2" --no-plot \
+    --threads 1 > /dev/null 2> "$work/err" || fail "$test on 2 ranks: $(tail -3 "$work/err")"
+  same_run "$work/$test" "$work/${test}2"
+  cmp -s "$work/$test/broken_links.csv" "$work/${test}2/broken_links.csv" ||
+    fail "$test on 2 ranks: another broken_links.csv"
+done
+grep -q '"migrated_spheres": 0,' "$work/shot2/summary.json" && fail "the shot's cuts never moved"
+
+# a cylinder in a membrane (its nodes loaded by the spheres of every rank): the run of one
+# process, and a checkpoint of 3 ranks resumed on 2 to the same bits
+sed -e 's|"../paper/calibrated.toml"|"'"$root"'/examples/paper/calibrated.toml"|' \
+  -e 's|^n_particles = 1571|n_particles = 400|' -e 's|^diameter = "70 mm"|diameter = "30 mm"|' \
+  -e 's|^height = "140 mm"|height = "60 mm"|' -e 's|^compacity = 0.59|compacity = 0.55|' \
+  -e 's|^confinement = "650 MPa"|confinement = "50 MPa"|' -e 's|^strain_rate = "2 1/s"|strain_rate = "20 1/s"|' \
+  -e 's|^axial_strain_limit = .*|axial_strain_limit = 0.01|' \
+  "$root/examples/cylinder/triaxial_650_membrane.toml" > "$work/membrane.toml"
+printf '[simulation]\nrecord_interval = 50\nrebalance_threshold = 1\n[output]\nsnapshot_interval = 1000\n' \
+  >> "$work/membrane.toml"
+"$bin" run "$work/membrane.toml" --out "$work/membrane" --no-plot --threads 1 > /dev/null 2>&1 ||
+  fail "the membrane on one process"
+head -1 "$work/membrane/curve.csv" | grep -q membrane_x || fail "no membrane in the run"
+timeout 300 mpirun -n 3 "$bin" run "$work/membrane.toml" --out "$work/membrane3" --no-plot \
+  --threads 1 > /dev/null 2> "$work/err" || fail "the membrane on 3 ranks: $(tail -3 "$work/err")"
+same_run "$work/membrane" "$work/membrane3"
+timeout 300 mpirun -n 3 "$bin" run "$work/membrane.toml" --out "$work/membrane_split" --no-plot \
+  --threads 1 --stop-at-step 1200 > /dev/null 2>&1
+[ -e "$work/membrane_split/checkpoint" ] || fail "no checkpoint of the membrane on 3 ranks"
+timeout 300 mpirun -n 2 "$bin" run "$work/membrane.toml" --out "$work/membrane_split" --no-plot \
+  --threads 1 --resume > /dev/null 2> "$work/err" || fail "the membrane resumed on 2 ranks: $(tail -1 "$work/err")"
+same_run "$work/membrane" "$work/membrane_split"
 echo "ok"
