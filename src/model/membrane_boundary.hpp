@@ -27,8 +27,10 @@ using MembraneContacts = PairList<TangentialState>;
 // the order of one rank (sim/membrane_loop.hpp)
 struct NodeLoad {
   Index node;
-  Vec3 force;  // on the node [N]
+  std::uint32_t padding = 0;  // (sent between ranks: no byte left unset)
+  Vec3 force;                 // on the node [N]
 };
+static_assert(sizeof(NodeLoad) == 32);
 
 struct MembraneBoundary {
   Membrane membrane;

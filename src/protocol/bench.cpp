@@ -74,15 +74,20 @@ TriangleMesh flatPlate(std::int64_t triangles, const Vec3& lo, const Vec3& hi, d
 }
 
 // the plate on the sample's top: just touching its highest sphere, a cell beyond its sides
+// (the box of every rank's own spheres)
 void addTopPlate(Simulation& sim, std::int64_t triangles) {
   const Particles& p = sim.particles;
-  Vec3 lo = p.position[0], hi = p.position[0];
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const Domain& d = sim.domain();
+  Vec3 lo = p.position[d.ownedBegin], hi = p.position[d.ownedBegin];
+  for (std::size_t i = d.ownedBegin; i < d.ownedEnd; ++i) {
     const Vec3& x = p.position[i];
     const double r = p.radius[i];
     lo = {std::min(lo.x, x.x - r), std::min(lo.y, x.y - r), std::min(lo.z, x.z - r)};
     hi = {std::max(hi.x, x.x + r), std::max(hi.y, x.y + r), std::max(hi.z, x.z + r)};
   }
+  const Ranks& ranks = *d.ranks;
+  lo = {ranks.min(lo.x), ranks.min(lo.y), ranks.min(lo.z)};
+  hi = {ranks.max(hi.x), ranks.max(hi.y), ranks.max(hi.z)};
   const double margin = 0.05 * (hi.x - lo.x);
   const Vec3 grow{margin, 0, margin};
   Body plate;

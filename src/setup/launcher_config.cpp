@@ -38,13 +38,15 @@ SlurmSettings readSlurmKeys(const toml::table& table) {
                                       i, describe(*extra->get(i))));
       // (srun asks each run's tasks of the job: a shape of their own would not fit it)
       const std::string& arg = a->get();
-      if (s.ranksPerRun > 1)
-        for (const char* shape : {"--ntasks", "-n", "--cpus-per-task", "-c"})
-          if (arg.starts_with(shape))
-            throw ConfigError(fmt::format(
-                "launcher.sbatch_args[{}] = \"{}\": allowed with ranks = {}: no --ntasks or "
-                "--cpus-per-task (ranks and cpus_per_run set them)",
-                i, arg, s.ranksPerRun));
+      const std::string name = arg.substr(0, arg.find('='));
+      const bool shortShape = arg.size() >= 2 && (arg.starts_with("-n") || arg.starts_with("-c")) &&
+                              arg.find_first_not_of("0123456789", 2) == std::string::npos;
+      if (s.ranksPerRun > 1 && (shortShape || name == "--ntasks" || name == "--ntasks-per-node" ||
+                                name == "--cpus-per-task"))
+        throw ConfigError(fmt::format(
+            "launcher.sbatch_args[{}] = \"{}\": allowed with ranks = {}: no --ntasks or "
+            "--cpus-per-task (ranks and cpus_per_run set them)",
+            i, arg, s.ranksPerRun));
       s.sbatchArgs.push_back(arg);
     }
   }

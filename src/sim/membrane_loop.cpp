@@ -110,7 +110,7 @@ void collectNodeLoads(MembraneBoundary& m, const Domain& d) {
   const MembraneContacts& list = m.contacts;
   m.loads.clear();
   for (std::size_t k = 0; k < list.size(); ++k)
-    m.loads.push_back({list.b[k], list.results.forceOnB[k]});
+    m.loads.push_back({list.b[k], 0, list.results.forceOnB[k]});
   if (!d.several()) return;
   const std::string mine(reinterpret_cast<const char*>(m.loads.data()),
                          m.loads.size() * sizeof(NodeLoad));

@@ -90,7 +90,7 @@ SphereStiffness membraneSphereStiffness(const MembraneBoundary& m, const Particl
                                         const ContactLaw& contactLaw);
 
 // the smallest sqrt(m_j / K_j) of the nodes, K_j their links' and their touching contacts'
-// current stiffness [s]
+// current stiffness [s] (the contacts of this rank's spheres: on one rank, all of them)
 double membraneNodeCriticalStep(const MembraneBoundary& m, const Particles& p,
                                 const ContactLaw& contactLaw);
 

@@ -61,6 +61,13 @@ grep -q '"density_scale_max": 1.0,' "$work/one.json" && fail "density scaling sc
 [ "$(grep density_scale_mean "$work/r.json")" = "$(grep density_scale_mean "$work/one.json")" ] ||
   fail "density scaling on 3 ranks: another mean factor"
 
+# a mesh plate on the top (its triangles where the spheres of every rank put them)
+"$bin" bench --sample "$work/s.sample" --steps 300 --mesh-triangles 500 --strain-rate -2000 \
+  --threads 1 > "$work/one.json" || fail "bench with a mesh plate"
+timeout 300 mpirun -n 3 "$bin" bench --sample "$work/s.sample" --steps 300 --mesh-triangles 500 \
+  --strain-rate -2000 --threads 1 > "$work/r.json" 2> /dev/null || fail "mpirun -n 3 with a mesh plate"
+[ "$(hash_of "$work/r.json")" = "$(hash_of "$work/one.json")" ] || fail "a mesh plate on 3 ranks differs"
+
 # same_run REF DIR: DIR has REF's curve.csv and summary.json (but for the wall time, the
 # ranks, the threads, the ranks each body touches and the cuts' moves), and its snapshots,
 # byte for byte
@@ -217,6 +224,15 @@ for test in disc shot; do
     fail "$test on 2 ranks: another broken_links.csv"
 done
 grep -q '"migrated_spheres": 0,' "$work/shot2/summary.json" && fail "the shot's cuts never moved"
+# the disc stopped on 2 ranks while its links break, resumed on 3: the record of one process
+timeout 300 mpirun -n 2 "$bin" run "$work/disc.toml" --out "$work/disc_split" --no-plot \
+  --threads 1 --stop-at-step 700 > /dev/null 2>&1
+[ -e "$work/disc_split/checkpoint" ] || fail "no checkpoint of the disc on 2 ranks"
+timeout 300 mpirun -n 3 "$bin" run "$work/disc.toml" --out "$work/disc_split" --no-plot \
+  --threads 1 --resume > /dev/null 2> "$work/err" || fail "the disc resumed on 3 ranks: $(tail -1 "$work/err")"
+same_run "$work/disc" "$work/disc_split"
+cmp -s "$work/disc/broken_links.csv" "$work/disc_split/broken_links.csv" ||
+  fail "the disc resumed on 3 ranks: another broken_links.csv"
 
 # a cylinder in a membrane (its nodes loaded by the spheres of every rank): the run of one
 # process, and a checkpoint of 3 ranks resumed on 2 to the same bits

@@ -31,14 +31,15 @@ TEST(LauncherConfig, LocalWithoutATable) {
 TEST(LauncherConfig, ReadsEverySlurmKey) {
   const LauncherSettings l = read(
       "type = \"slurm\"\npartition = \"batch\"\naccount = \"concrete\"\ntime_limit = "
-      "\"1-02:00:00\"\ncpus_per_run = 8\nsbatch_args = [\"--qos=short\", \"--mem=4G\"]\n"
-      "poll_interval = \"500 ms\"\n");
+      "\"1-02:00:00\"\ncpus_per_run = 8\nranks = 16\n"
+      "sbatch_args = [\"--qos=short\", \"--mem=4G\", \"--nodes=4\"]\npoll_interval = \"500 ms\"\n");
   EXPECT_EQ(l.kind, LauncherKind::slurm);
   EXPECT_EQ(l.slurm.partition, "batch");
   EXPECT_EQ(l.slurm.account, "concrete");
   EXPECT_EQ(l.slurm.timeLimit, "1-02:00:00");
   EXPECT_EQ(l.slurm.cpusPerRun, 8);
-  EXPECT_EQ(l.slurm.sbatchArgs, (std::vector<std::string>{"--qos=short", "--mem=4G"}));
+  EXPECT_EQ(l.slurm.ranksPerRun, 16);
+  EXPECT_EQ(l.slurm.sbatchArgs, (std::vector<std::string>{"--qos=short", "--mem=4G", "--nodes=4"}));
   EXPECT_DOUBLE_EQ(l.slurm.pollInterval, 0.5);
 }
 
@@ -47,6 +48,7 @@ TEST(LauncherConfig, SlurmDefaults) {
   EXPECT_EQ(l.slurm.partition, "");
   EXPECT_EQ(l.slurm.timeLimit, "");
   EXPECT_EQ(l.slurm.cpusPerRun, 1);
+  EXPECT_EQ(l.slurm.ranksPerRun, 1);
   EXPECT_TRUE(l.slurm.sbatchArgs.empty());
   EXPECT_DOUBLE_EQ(l.slurm.pollInterval, 2.0);
 }
@@ -98,6 +100,18 @@ TEST(LauncherConfig, RefusesBadInput) {
               {"launcher.sbatch_args = \"--qos=x\"", "an array"});
   expectError("type = \"slurm\"\npoll_interval = \"10 ms\"", "",
               {"launcher.poll_interval = \"10 ms\"", ">= 0.1"});
+  expectError("type = \"slurm\"\nranks = 0", "", {"launcher.ranks = 0", "an integer > 0"});
+  expectError("ranks = 2", "", {"launcher.ranks = 2", "allowed only with launcher.type"});
+  // the shape of each run's tasks is ranks' and cpus_per_run's: srun asks it of the job
+  for (const char* shape : {"--ntasks=8", "-n8", "--cpus-per-task=2", "-c", "--ntasks-per-node=4"})
+    expectError(
+        "type = \"slurm\"\nranks = 4\nsbatch_args = [\"--qos=x\", \"" + std::string(shape) + "\"]",
+        "",
+        {"launcher.sbatch_args[1] = \"" + std::string(shape) + "\"", "ranks = 4",
+         "no --ntasks or --cpus-per-task"});
+  // (one rank a run: the job's own shape, as before)
+  EXPECT_EQ(read("type = \"slurm\"\nsbatch_args = [\"--ntasks=2\"]\n").slurm.sbatchArgs,
+            std::vector<std::string>{"--ntasks=2"});
 }
 
 }  // namespace
