@@ -90,6 +90,22 @@ if diff:
     sys.exit(f"differ: {diff}")
 PY
 }
+# resumed_elsewhere NAME STEP FROM TO: NAME.toml stopped at STEP on FROM ranks (status 4:
+# stopped with its checkpoint written), resumed on TO ranks: the run of one process, NAME
+resumed_elsewhere() {
+  local name=$1 step=$2 from=$3 to=$4 dir="$work/$1_split"
+  timeout 300 mpirun -n "$from" "$bin" run "$work/$name.toml" --out "$dir" --no-plot \
+    --threads 1 --stop-at-step "$step" > /dev/null 2> "$work/err"
+  [ $? -ne 0 ] && [ -e "$dir/checkpoint" ] || fail "$name: no checkpoint on $from ranks: $(tail -3 "$work/err")"
+  [ -e "$dir/summary.json" ] && fail "$name on $from ranks did not stop at step $step"
+  timeout 300 mpirun -n "$to" "$bin" run "$work/$name.toml" --out "$dir" --no-plot \
+    --threads 1 --resume > /dev/null 2> "$work/err" || fail "$name resumed on $to ranks: $(tail -1 "$work/err")"
+  same_run "$work/$name" "$dir"
+  if [ -e "$work/$name/broken_links.csv" ]; then
+    cmp -s "$work/$name/broken_links.csv" "$dir/broken_links.csv" ||
+      fail "$name resumed on $to ranks: another broken_links.csv"
+  fi
+}
 { tiny_pack; cat <<'TOML'; } > "$work/triaxial.toml"
 [protocol]
 type = "triaxial"
@@ -125,15 +141,8 @@ ranks = json.load(open(sys.argv[1]))["body_ranks"]
 assert len(ranks) == 6 and max(ranks.values()) == 4 and min(ranks.values()) >= 2, ranks
 PY
 
-# a checkpoint on 4 ranks, resumed on 3: the bits of a run never stopped (status 4: stopped
-# with its checkpoint written)
-timeout 300 mpirun -n 4 "$bin" run "$work/triaxial.toml" --out "$work/split" --no-plot \
-  --threads 1 --stop-at-step 2500 > /dev/null 2> "$work/err"
-[ $? -ne 0 ] && [ -e "$work/split/checkpoint" ] || fail "no checkpoint on 4 ranks: $(tail -3 "$work/err")"
-[ -e "$work/split/summary.json" ] && fail "the run on 4 ranks did not stop at step 2500"
-timeout 300 mpirun -n 3 "$bin" run "$work/triaxial.toml" --out "$work/split" --no-plot \
-  --threads 1 --resume > /dev/null 2> "$work/err" || fail "resume on 3 ranks: $(tail -1 "$work/err")"
-same_run "$work/triaxial" "$work/split"
+# a checkpoint on 4 ranks, resumed on 3: the bits of a run never stopped
+resumed_elsewhere triaxial 2500 4 3
 
 # kill -9 of one rank once a checkpoint exists: the others end within seconds, mpirun names
 # the lost one, and the run resumes on one rank to the same bits
@@ -225,14 +234,7 @@ for test in disc shot; do
 done
 grep -q '"migrated_spheres": 0,' "$work/shot2/summary.json" && fail "the shot's cuts never moved"
 # the disc stopped on 2 ranks while its links break, resumed on 3: the record of one process
-timeout 300 mpirun -n 2 "$bin" run "$work/disc.toml" --out "$work/disc_split" --no-plot \
-  --threads 1 --stop-at-step 700 > /dev/null 2>&1
-[ -e "$work/disc_split/checkpoint" ] || fail "no checkpoint of the disc on 2 ranks"
-timeout 300 mpirun -n 3 "$bin" run "$work/disc.toml" --out "$work/disc_split" --no-plot \
-  --threads 1 --resume > /dev/null 2> "$work/err" || fail "the disc resumed on 3 ranks: $(tail -1 "$work/err")"
-same_run "$work/disc" "$work/disc_split"
-cmp -s "$work/disc/broken_links.csv" "$work/disc_split/broken_links.csv" ||
-  fail "the disc resumed on 3 ranks: another broken_links.csv"
+resumed_elsewhere disc 700 2 3
 
 # a cylinder in a membrane (its nodes loaded by the spheres of every rank): the run of one
 # process, and a checkpoint of 3 ranks resumed on 2 to the same bits
@@ -250,10 +252,5 @@ head -1 "$work/membrane/curve.csv" | grep -q membrane_x || fail "no membrane in 
 timeout 300 mpirun -n 3 "$bin" run "$work/membrane.toml" --out "$work/membrane3" --no-plot \
   --threads 1 > /dev/null 2> "$work/err" || fail "the membrane on 3 ranks: $(tail -3 "$work/err")"
 same_run "$work/membrane" "$work/membrane3"
-timeout 300 mpirun -n 3 "$bin" run "$work/membrane.toml" --out "$work/membrane_split" --no-plot \
-  --threads 1 --stop-at-step 1200 > /dev/null 2>&1
-[ -e "$work/membrane_split/checkpoint" ] || fail "no checkpoint of the membrane on 3 ranks"
-timeout 300 mpirun -n 2 "$bin" run "$work/membrane.toml" --out "$work/membrane_split" --no-plot \
-  --threads 1 --resume > /dev/null 2> "$work/err" || fail "the membrane resumed on 2 ranks: $(tail -1 "$work/err")"
-same_run "$work/membrane" "$work/membrane_split"
+resumed_elsewhere membrane 1200 3 2
 echo "ok"
