@@ -340,7 +340,7 @@ void exchangeGhostBytes(const Domain& d, char* values, std::size_t itemBytes) {
   }
   const std::vector<std::string> received = d.ranks->exchange(send, expected);
   for (std::size_t r = 0; r < n; ++r)
-    if (r != std::size_t(d.ranks->rank()))
+    if (r != std::size_t(d.ranks->rank()) && !received[r].empty())
       std::memcpy(values + d.receiveBegin[r] * itemBytes, received[r].data(), received[r].size());
 }
 

@@ -112,12 +112,15 @@ void collectNodeLoads(MembraneBoundary& m, const Domain& d) {
   for (std::size_t k = 0; k < list.size(); ++k)
     m.loads.push_back({list.b[k], 0, list.results.forceOnB[k]});
   if (!d.several()) return;
-  const std::string mine(reinterpret_cast<const char*>(m.loads.data()),
-                         m.loads.size() * sizeof(NodeLoad));
+  const std::string mine = m.loads.empty()
+                               ? std::string()
+                               : std::string(reinterpret_cast<const char*>(m.loads.data()),
+                                             m.loads.size() * sizeof(NodeLoad));
   const std::vector<std::string> all =
       d.ranks->exchange(std::vector<std::string>(std::size_t(d.ranks->size()), mine));
   m.loads.clear();
   for (const std::string& part : all) {
+    if (part.empty()) continue;
     const std::size_t old = m.loads.size();
     m.loads.resize(old + part.size() / sizeof(NodeLoad));
     std::memcpy(static_cast<void*>(m.loads.data() + old), part.data(), part.size());

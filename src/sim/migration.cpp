@@ -89,11 +89,13 @@ struct Parcel {
 template <class T>
 void putAll(std::string& out, const std::vector<T>& items) {
   putRaw(out, std::uint64_t(items.size()));
-  out.append(reinterpret_cast<const char*>(items.data()), items.size() * sizeof(T));
+  if (!items.empty())
+    out.append(reinterpret_cast<const char*>(items.data()), items.size() * sizeof(T));
 }
 template <class T>
 void takeAll(const std::string& in, std::size_t& at, std::vector<T>& items) {
   const auto n = std::size_t(takeRaw<std::uint64_t>(in, at));
+  if (n == 0) return;
   const std::size_t old = items.size();
   items.resize(old + n);
   std::memcpy(static_cast<void*>(items.data() + old), in.data() + at, n * sizeof(T));

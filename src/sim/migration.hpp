@@ -60,7 +60,7 @@ std::vector<T> moveOwnValues(const Ranks& ranks, const std::vector<std::uint32_t
       std::string_view(reinterpret_cast<const char*>(mine.data()), mine.size() * sizeof(T)),
       sizeof(T));
   std::vector<T> out(moved.size() / sizeof(T));
-  std::memcpy(static_cast<void*>(out.data()), moved.data(), moved.size());
+  if (!out.empty()) std::memcpy(static_cast<void*>(out.data()), moved.data(), moved.size());
   return out;
 }
 
