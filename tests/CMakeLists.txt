@@ -128,8 +128,10 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     demcrete_cli_test(${name})
   endforeach()
   # one run on 1-4 ranks under mpirun: thousands of steps on 4 ranks (and OpenMPI's own
-  # allocations left at exit would be the Debug build's LeakSanitizer reports)
+  # allocations left at exit would be the Debug build's LeakSanitizer reports); alone, since
+  # its ranks oversubscribe the cores already (beside the others it took 300 s, not 40)
   demcrete_cli_test(ranks)
+  set_tests_properties(cli.ranks PROPERTIES RUN_SERIAL TRUE)
 endif()
 
 # the Debian package (cpack -G DEB) unpacked into a scratch root and run from there: the
