@@ -7,6 +7,7 @@
 // zero, whatever the thread count: the order of a gather over the incidence, bit for bit. Baseline
 // code, also called from the lanes builds (sim/link_kernel.hpp) for the links they leave to the
 // scalar law.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -40,6 +41,7 @@ struct LinkChunk {
   LinkLoopCounts counts;
   // a link whose sphere a is below this one is another rank's to count (sim/domain.hpp)
   Index countedFrom;
+  bool prefetchPartners;       // ask for the spheres b ahead (partnerPrefetchSpheres)
   DissipationSums dissipated;  // what the chunk's links dissipated this step
 };
 
@@ -56,6 +58,37 @@ inline constexpr std::size_t linkPrefetchDistance = 32;
   const char* block = reinterpret_cast<const char*>(&c.links.state.blocks()[k / linkBlockSize]);
   for (std::size_t line = 0; line < sizeof(LinkStateBlock); line += 64)
     __builtin_prefetch(block + line, 1, 3);
+}
+
+// From this many spheres on (ghosts included), the partners b of the links linkPrefetchDistance
+// ahead are asked for too: their position, velocity, spin and radius (stage 1 of the lanes) and
+// force and torque (stage 3), each Vec3 by its first and last byte (one in four straddles two
+// lines). At 10^6 spheres the partners' misses were the next stall once the states came
+// early; below the caches' size the prefetches are pure cost (docs/PERFORMANCE.md, "A rank's
+// own speed": 10^4 spheres 7 % slower with them, 10^5 18 % and 10^6 27 % faster).
+inline constexpr std::size_t partnerPrefetchSpheres = 50000;
+
+// the lines of the spheres b of links [from, to) (always inlined, as prefetchLinkStates)
+[[gnu::always_inline]] inline void prefetchLinkPartners(const LinkChunk& c, std::size_t from,
+                                                        std::size_t to) {
+  to = std::min(to, c.end);
+  const Particles& p = c.p;
+  auto bytes = [](const Vec3& v) { return reinterpret_cast<const char*>(&v); };
+  constexpr std::size_t last = sizeof(Vec3) - 1;
+  for (std::size_t k = from; k < to; ++k) {
+    const Index j = c.links.b[k];
+    __builtin_prefetch(bytes(p.position[j]), 0, 3);
+    __builtin_prefetch(bytes(p.position[j]) + last, 0, 3);
+    __builtin_prefetch(bytes(p.velocity[j]), 0, 3);
+    __builtin_prefetch(bytes(p.velocity[j]) + last, 0, 3);
+    __builtin_prefetch(bytes(p.spin[j]), 0, 3);
+    __builtin_prefetch(bytes(p.spin[j]) + last, 0, 3);
+    __builtin_prefetch(&p.radius[j], 0, 3);
+    __builtin_prefetch(bytes(p.force[j]), 1, 3);
+    __builtin_prefetch(bytes(p.force[j]) + last, 1, 3);
+    __builtin_prefetch(bytes(p.torque[j]), 1, 3);
+    __builtin_prefetch(bytes(p.torque[j]) + last, 1, 3);
+  }
 }
 
 // what the gather did for one entry: force -= forceOnB (side a) or += (side b), torque +=

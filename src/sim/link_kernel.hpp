@@ -13,7 +13,8 @@
 // and two independent chains side by side let the processor overlap them (4-6 % faster
 // than one group at a time, medians; docs/PERFORMANCE.md). The forces still go in link
 // order. Each batch asks for the states of the batch linkPrefetchDistance links ahead
-// (sim/link_chunk.hpp): at 10^5 and 10^6 spheres their misses were most of the cost.
+// (sim/link_chunk.hpp): at 10^5 and 10^6 spheres their misses were most of the cost. In a
+// large sample it asks for those links' partner spheres too (prefetchLinkPartners).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -234,6 +235,8 @@ void evaluateChunk(LinkChunk& c) {
     for (std::size_t k = k0 + linkPrefetchDistance; k < k0 + linkPrefetchDistance + batch;
          k += linkBlockSize)
       prefetchLinkStates(c, k);
+    if (c.prefetchPartners)
+      prefetchLinkPartners(c, k0 + linkPrefetchDistance, k0 + linkPrefetchDistance + batch);
     for (int g = 0; g < groups; ++g) groupKinematics<W>(c, k0 + std::size_t(g * W), work[g]);
     for (int g = 0; g < groups; ++g) groupLaw<W>(c, k0 + std::size_t(g * W), work[g]);
     for (int g = 0; g < groups; ++g) {

@@ -17,7 +17,11 @@ namespace demcrete {
 
 void evaluateLinkChunkScalar(LinkChunk& c) {
   for (std::size_t k = c.begin; k < c.end; ++k) {
-    if (k % linkBlockSize == 0) prefetchLinkStates(c, k + linkPrefetchDistance);
+    if (k % linkBlockSize == 0) {
+      prefetchLinkStates(c, k + linkPrefetchDistance);
+      if (c.prefetchPartners)
+        prefetchLinkPartners(c, k + linkPrefetchDistance, k + linkPrefetchDistance + linkBlockSize);
+    }
     evaluateLinkScalar(c, k);
   }
   c.counts.scalarLinks += c.end - c.begin;
@@ -110,6 +114,7 @@ LinkLoopCounts evaluateLinks(Links& links, const LinkLaw& law, Particles& p, dou
                     &part.queues[std::size_t(c)],
                     {},
                     countedFrom,
+                    spheres >= partnerPrefetchSpheres,
                     {}};
     evaluateChunk(chunk);
     counts[std::size_t(c)] = chunk.counts;
