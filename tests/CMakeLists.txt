@@ -28,6 +28,7 @@ demcrete_test(sim_tests unit
   sim/apart_contact_test.cpp
   sim/domain_test.cpp
   sim/migration_test.cpp
+  sim/pair_records_test.cpp
   unit/core/exact_sum_test.cpp
 )
 demcrete_test(sample_tests unit

@@ -144,24 +144,27 @@ void ProtocolRunner::readState(SectionReader& in) {
   MacroReference& ref = log.reference;
   for (int& a : ref.axes) a = w.below(3, "axis");
   for (double& l : ref.length0) l = w.f64();
-  ref.position0 = w.list<Vec3>(24, [&] { return w.vec3(); });
-  ref.interior = w.list<Index>(4, [&] { return Index(w.u32()); });
-  ref.interiorSpheres = ref.interior.size();
-  for (bool& f : ref.fromPlates) f = w.flag();
-  if (ref.position0.size() != spheres)
-    w.fail(fmt::format("reference positions of {} spheres; this sample has {}",
-                       ref.position0.size(), spheres));
-  for (Index i : ref.interior)
-    if (i >= spheres) w.fail(fmt::format("interior sphere {}: no such sphere", i));
-  // the rank's own part (sim/migration.hpp: the simulation has kept its own spheres)
+  // the rank's own part, read as it passes (sim/simulation_state.cpp: the simulation has kept
+  // its own spheres, a run of gids)
   const Domain& d = sim_.domain();
   const std::uint32_t first = d.firstGid[std::size_t(d.ranks->rank())];
   const std::uint32_t last = d.firstGid[std::size_t(d.ranks->rank()) + 1];
-  ref.position0 = std::vector<Vec3>(ref.position0.begin() + first, ref.position0.begin() + last);
-  std::vector<Index> interior;
-  for (const Index i : ref.interior)
-    if (i >= first && i < last) interior.push_back(i - first);
-  ref.interior = std::move(interior);
+  const std::size_t referenced = w.count(24);
+  if (referenced != spheres)
+    w.fail(
+        fmt::format("reference positions of {} spheres; this sample has {}", referenced, spheres));
+  ref.position0.reserve(last - first);
+  for (std::size_t g = 0; g < referenced; ++g) {
+    const Vec3 x = w.vec3();
+    if (g >= first && g < last) ref.position0.push_back(x);
+  }
+  ref.interiorSpheres = w.count(4);
+  for (std::size_t k = 0; k < ref.interiorSpheres; ++k) {
+    const Index i = w.u32();
+    if (i >= spheres) w.fail(fmt::format("interior sphere {}: no such sphere", i));
+    if (i >= first && i < last) ref.interior.push_back(i - first);
+  }
+  for (bool& f : ref.fromPlates) f = w.flag();
   ref.firstGid = d.firstGid;
   const std::size_t rows = w.count(rowBytes);
   for (std::size_t k = 0; k < rows; ++k) {

@@ -242,12 +242,21 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
     out[owner(list.a[k])].membraneContacts.push_back(
         movedPair(list, k, d.gid[list.a[k]], list.b[k], std::uint64_t(0)));
   }
+  // (from here on, each copy goes as soon as the next is made: the lists, the parcels, the
+  // bytes sent and received; a rank holds at most about two copies of its part at a time)
+  links = Links{};
+  contacts = Contacts{};
+  bodyContacts = BodyContacts{};
+  if (membraneContacts) *membraneContacts = MembraneContacts{};
   std::vector<std::string> send(n);
   for (std::size_t q = 0; q < n; ++q) {
     Parcel& c = out[q];
     std::sort(c.partners.begin(), c.partners.end());
     c.partners.erase(std::unique(c.partners.begin(), c.partners.end()), c.partners.end());
     for (const Index i : c.partners) c.partnerRecords.push_back(recordOf(p, d.gid[i], i));
+    auto bytes = [](const auto& items) { return 8 + items.size() * sizeof(items[0]); };
+    send[q].reserve(bytes(c.own) + bytes(c.partnerRecords) + bytes(c.links) + bytes(c.contacts) +
+                    bytes(c.bodyContacts) + bytes(c.membraneContacts));
     putAll(send[q], c.own);
     putAll(send[q], c.partnerRecords);
     putAll(send[q], c.links);
@@ -257,8 +266,8 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
     d.haloBytesSent += q == me ? 0 : send[q].size();
     c = Parcel{};
   }
-  const std::vector<std::string> received = ranks.exchange(send);
-  send.clear();
+  std::vector<std::string> received = ranks.exchange(send);
+  send = {};
   Parcel in;
   for (std::size_t r = 0; r < n; ++r) {
     std::size_t at = 0;
@@ -268,6 +277,7 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
     takeAll(received[r], at, in.contacts);
     takeAll(received[r], at, in.bodyContacts);
     takeAll(received[r], at, in.membraneContacts);
+    received[r] = std::string{};
   }
 
   // the local spheres in gid order: the own ones and, once each, the partners
@@ -325,7 +335,9 @@ std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Parti
     links.results.normalForce[k] = m.normalForce;
     links.results.state[k] = m.result;
   }
+  in.links = {};
   rebuildPairs(contacts, in.contacts, gid, true);
+  in.contacts = {};
   contacts.incidence = buildIncidence(next.size(), contacts.a, contacts.b);
   rebuildPairs(bodyContacts, in.bodyContacts, gid, false);
   bodyContacts.feature.clear();

@@ -8,7 +8,8 @@
 //     (SimulationSettings::rebalanceThreshold), the cuts move to split the work evenly
 //     along the gid order (a space-filling curve: the Morton order of the sample).
 //   - A checkpoint is cut the same way into each rank's part (a resume on any number of
-//     ranks): every rank reads it whole, holds every sphere, owns its run, and migrates.
+//     ranks): every rank reads the spheres of its run of an even split, their interactions
+//     and those interactions' partners (sim/simulation_state.cpp), and migrates.
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -40,8 +41,9 @@ std::vector<std::uint32_t> balancedSplit(const Domain& d, const Links& links,
 // sphere's owner. The rank
 // then holds its new own spheres and their interactions' partners, in gid order, and
 // `d.firstGid` is the new split; refreshHalo must draw the halo before the next step. `d` may
-// hold every sphere (a checkpoint read whole), as long as it holds every partner of its
-// own. Returns how many spheres changed owner, over every rank (a collective).
+// hold any spheres beside its own (a checkpoint's part), as long as it holds every partner
+// of its own. The lists given are emptied as soon as their parcels are made. Returns how many
+// spheres changed owner, over every rank (a collective).
 std::size_t migrate(Domain& d, const std::vector<std::uint32_t>& firstGid, Particles& p,
                     Links& links, Contacts& contacts, BodyContacts& bodyContacts,
                     std::vector<std::uint32_t>& perSphere,

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "detect/body_detection.hpp"
+#include "detect/cell_grid.hpp"
 #include "detect/incidence.hpp"
 #include "model/interactions.hpp"
 #include "record/binary_sections.hpp"
@@ -87,6 +89,11 @@ inline void writeLinkRecord(ByteWriter& w, const Links& links, std::size_t k, st
   w.u8(std::uint8_t(links.results.state[k]));
 }
 
+// an interaction's last state, checked
+inline InteractionState readInteractionState(ByteReader& r) {
+  return InteractionState(r.below(std::uint8_t(allInteractionStates.size()), "state"));
+}
+
 // a pair (a, b) of a sorted list, checked: below the limits (and a below b for two
 // spheres), after the pair before it
 inline IndexPair readPair(ByteReader& r, std::size_t k, const IndexPair* before, std::size_t aLimit,
@@ -99,53 +106,74 @@ inline IndexPair readPair(ByteReader& r, std::size_t k, const IndexPair* before,
   return {a, b};
 }
 
+// the pairs a rank keeps of a list in the file: those whose sphere a is in [from, to) (a
+// resume on several ranks reads its run of gids: sim/simulation_state.cpp); every pair is
+// checked all the same
+struct KeptRun {
+  std::uint32_t from = 0, to = ~std::uint32_t(0);
+  bool all() const { return from == 0 && to == ~std::uint32_t(0); }
+  bool keeps(std::uint32_t a) const { return a >= from && a < to; }
+};
+
 // the links must be sorted by (a, b), a < b below `spheres`; the link loop's partition is
 // derived from them at the next step
-inline void readLinks(ByteReader& r, Links& links, std::size_t spheres) {
+inline void readLinks(ByteReader& r, Links& links, std::size_t spheres, KeptRun kept = {}) {
   const std::size_t n = r.count(8 + linkStateBytes + 8 + 1);
   // the links they replace go first, so that a resume never holds two sets (a restore that
   // fails leaves the simulation to another restore or to nothing, as with the spheres)
   links = Links{};
   Links next;
-  next.a.resize(n);
-  next.b.resize(n);
-  next.state.resize(n);
-  next.results.resize(n);
+  if (kept.all()) {
+    next.a.reserve(n);
+    next.b.reserve(n);
+    next.state.reserve(n);
+    next.results.normalForce.reserve(n);
+    next.results.state.reserve(n);
+  }
+  IndexPair before{};
   for (std::size_t k = 0; k < n; ++k) {
-    const IndexPair before{k > 0 ? next.a[k - 1] : 0, k > 0 ? next.b[k - 1] : 0};
     const IndexPair ab = readPair(r, k, k > 0 ? &before : nullptr, spheres, spheres, true);
-    next.a[k] = ab.a;
-    next.b[k] = ab.b;
+    before = ab;
     LinkState state;
     read(r, state);
-    next.state.set(k, state);
-    next.results.normalForce[k] = r.f64();
-    next.results.state[k] =
-        InteractionState(r.below(std::uint8_t(allInteractionStates.size()), "state"));
+    const double normalForce = r.f64();
+    const InteractionState result = readInteractionState(r);
+    if (!kept.keeps(ab.a)) continue;
+    next.a.push_back(ab.a);
+    next.b.push_back(ab.b);
+    next.state.push_back(state);
+    next.results.normalForce.push_back(normalForce);
+    next.results.state.push_back(result);
   }
   r.finish();
   links = std::move(next);
 }
 
 // the pairs must be sorted by (a, b), a below `aLimit` and b below `bLimit` (and above a
-// for two spheres); the incidence is rebuilt from them. With `feature` (body contacts), each
-// pair's feature follows it, and the list is sorted by (a, b, feature): `validFeature` says
-// whether a feature fits body b
+// for two spheres); the incidence is rebuilt from them, unless only a run is kept (its
+// reader renumbers the pairs first). With `feature` (body contacts), each pair's feature
+// follows it, and the list is sorted by (a, b, feature): `validFeature` says whether a
+// feature fits body b
 template <class List, class FeatureCheck>
 inline void readPairs(ByteReader& r, List& list, std::size_t aLimit, std::size_t bLimit,
                       bool spherePairs, std::size_t stateBytes, std::vector<std::uint64_t>* feature,
-                      const FeatureCheck& validFeature) {
+                      const FeatureCheck& validFeature, KeptRun kept = {}) {
   const std::size_t n = r.count(8 + (feature ? 8 : 0) + stateBytes + resultBytes);
   list = List{};
   List next;
-  std::vector<std::uint64_t> features(feature ? n : 0);
-  next.a.resize(n);
-  next.b.resize(n);
-  next.state.resize(n);
-  next.results.resize(n);
+  std::vector<std::uint64_t> features;
+  const std::size_t reserved = kept.all() ? n : 0;
+  features.reserve(feature ? reserved : 0);
+  next.a.reserve(reserved);
+  next.b.reserve(reserved);
+  next.state.reserve(reserved);
   InteractionResults& out = next.results;
+  for (auto* v : {&out.forceOnB, &out.torqueOnA, &out.torqueOnB}) v->reserve(reserved);
+  out.normalForce.reserve(reserved);
+  out.state.reserve(reserved);
+  IndexPair before{};
+  std::uint64_t featureBefore = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const IndexPair before{k > 0 ? next.a[k - 1] : 0, k > 0 ? next.b[k - 1] : 0};
     IndexPair ab;
     if (feature) {  // one pair for several features: checked with the features below
       ab = {r.u32(), r.u32()};
@@ -156,27 +184,38 @@ inline void readPairs(ByteReader& r, List& list, std::size_t aLimit, std::size_t
     } else {
       ab = readPair(r, k, k > 0 ? &before : nullptr, aLimit, bLimit, spherePairs);
     }
-    next.a[k] = ab.a;
-    next.b[k] = ab.b;
+    std::uint64_t f = 0;
     if (feature) {
-      features[k] = r.u64();
-      if (!validFeature(ab.b, features[k]))
+      f = r.u64();
+      if (!validFeature(ab.b, f))
         r.fail(fmt::format("pair {} is ({}, {}) with feature {:#x}: no such feature of the body", k,
-                           ab.a, ab.b, features[k]));
-      if (k > 0 && before == ab && !(features[k - 1] < features[k]))
+                           ab.a, ab.b, f));
+      if (k > 0 && before == ab && !(featureBefore < f))
         r.fail(fmt::format("pair {} is ({}, {}) with feature {:#x}: not after the one before it", k,
-                           ab.a, ab.b, features[k]));
+                           ab.a, ab.b, f));
     }
-    read(r, next.state[k]);
-    out.forceOnB[k] = r.vec3();
-    out.torqueOnA[k] = r.vec3();
-    out.torqueOnB[k] = r.vec3();
-    out.normalForce[k] = r.f64();
-    out.state[k] = InteractionState(r.below(std::uint8_t(allInteractionStates.size()), "state"));
+    before = ab;
+    featureBefore = f;
+    typename decltype(next.state)::value_type state;
+    read(r, state);
+    const Vec3 forceOnB = r.vec3(), torqueOnA = r.vec3(), torqueOnB = r.vec3();
+    const double normalForce = r.f64();
+    const InteractionState result = readInteractionState(r);
+    if (!kept.keeps(ab.a)) continue;
+    next.a.push_back(ab.a);
+    next.b.push_back(ab.b);
+    if (feature) features.push_back(f);
+    next.state.push_back(state);
+    out.forceOnB.push_back(forceOnB);
+    out.torqueOnA.push_back(torqueOnA);
+    out.torqueOnB.push_back(torqueOnB);
+    out.normalForce.push_back(normalForce);
+    out.state.push_back(result);
   }
   r.finish();
-  next.incidence =
-      spherePairs ? buildIncidence(aLimit, next.a, next.b) : bodyIncidence(aLimit, next.a);
+  if (kept.all())
+    next.incidence =
+        spherePairs ? buildIncidence(aLimit, next.a, next.b) : bodyIncidence(aLimit, next.a);
   list = std::move(next);
   if (feature) *feature = std::move(features);
 }

@@ -142,9 +142,10 @@ class Simulation {
   std::size_t ownLinks() const;  // the links whose sphere a is the rank's own
   void rebuildContacts();
   void rebalance();  // sim/migration.hpp
-  // a resume on several ranks (sim/simulation_state.cpp): room for every sphere, own the run
-  // of an even split; then keep the own spheres and their partners, and draw the halo
-  void holdEverySphere();
+  // a resume on several ranks (sim/simulation_state.cpp): the partners of the interactions
+  // read, from the file, and every list numbered over the spheres held; then the interactions
+  // sent to their partners' owners, and the halo drawn
+  void holdPartners(SectionReader& in);
   void keepOwnPart();
   void setMembranePressure();
 

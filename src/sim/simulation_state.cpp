@@ -15,6 +15,7 @@
 #include "sim/migration.hpp"
 #include "sim/pair_records.hpp"
 #include "sim/simulation.hpp"
+#include "sim/stored_sphere.hpp"
 
 namespace demcrete {
 
@@ -216,9 +217,18 @@ void Simulation::writeState(SectionWriter& out) const {
 // every count and index is checked against what this simulation, built from the same config
 // and sample, has: its spheres, its bodies (each of its shape and goal), its link count
 void Simulation::readState(SectionReader& in) {
-  // on several ranks, every rank reads the whole state, holds every sphere and owns its run of
-  // an even split; then each keeps its part (sim/migration.hpp), whatever split wrote it
-  if (domain_.several()) holdEverySphere();
+  // On several ranks, each rank owns the run of an even split of the gids, whatever split wrote
+  // the file: it keeps the spheres of its run, the interactions of their spheres a, and those
+  // interactions' partners b, and checks everything else as it passes; then the interactions
+  // go to the owners of their partners too and the halo is drawn (keepOwnPart). So what a
+  // rank keeps of the file is its part, whatever the file's size (it still reads all of it).
+  const bool several = domain_.several();
+  KeptRun run;
+  if (several) {
+    domain_.firstGid = evenSplit(domain_.spheres(), domain_.ranks->size());
+    const auto me = std::size_t(domain_.ranks->rank());
+    run = {domain_.firstGid[me], domain_.firstGid[me + 1]};
+  }
   ByteReader t = in.next("time loop");
   const double dt = t.f64();
   criticalTimeStep_ = t.f64();
@@ -301,24 +311,15 @@ void Simulation::readState(SectionReader& in) {
 
   ByteReader s = in.next("particles");
   const std::size_t n = s.count(sphereBytes);
-  if (n != particles.size())
-    s.fail(fmt::format("{} spheres; this sample has {}", n, particles.size()));
+  if (n != domain_.spheres())
+    s.fail(fmt::format("{} spheres; this sample has {}", n, domain_.spheres()));
   Particles& p = particles;
+  holdSpheres(p, removedPerSphere_, several ? run.to - run.from : n);
   std::uint64_t removedEnds = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (Vec3* v : {&p.position[i], &p.velocity[i], &p.spin[i], &p.force[i], &p.torque[i]})
-      *v = s.vec3();
-    p.radius[i] = s.f64();
-    p.mass[i] = s.f64();
-    p.inertia[i] = s.f64();
-    p.densityScale[i] = s.f64();
-    p.sampleIndex[i] = s.u32();
-    const auto held = std::int8_t(s.u8());
-    if (held < -1 || int(held) >= int(bodies.size()))
-      s.fail(fmt::format("sphere {} held by body {}: no such body", i, held));
-    p.heldBy[i] = held;
-    removedPerSphere_[i] = s.u32();
-    removedEnds += removedPerSphere_[i];
+  for (std::size_t g = 0; g < n; ++g) {
+    const StoredSphere r = readSphere(s, g, bodies.size());
+    removedEnds += r.removed;
+    if (run.keeps(std::uint32_t(g))) put(p, removedPerSphere_, g - run.from, r);
   }
   if (removedEnds != 2 * removedLinks_)
     s.fail(
@@ -326,24 +327,36 @@ void Simulation::readState(SectionReader& in) {
   s.finish();
 
   ByteReader l = in.next("links");
-  readLinks(l, links, n);
-  if (links.size() + removedLinks_ != initialLinks_)
-    l.fail(fmt::format("{} links and {} removed; this sample has {}", links.size(), removedLinks_,
+  readLinks(l, links, n, run);
+  const auto linksRead = std::size_t(domain_.ranks->sum(std::int64_t(links.size())));
+  if (linksRead + removedLinks_ != initialLinks_)
+    l.fail(fmt::format("{} links and {} removed; this sample has {}", linksRead, removedLinks_,
                        initialLinks_));
   ByteReader c = in.next("contacts");
-  readPairs(c, contacts, n, n, true, tangentialBytes, nullptr,
-            [](Index, std::uint64_t) { return true; });
+  readPairs(
+      c, contacts, n, n, true, tangentialBytes, nullptr, [](Index, std::uint64_t) { return true; },
+      run);
   ByteReader pc = in.next("body contacts");
   std::vector<std::uint64_t> features;
-  readPairs(pc, bodyContacts, n, bodies.size(), false, tangentialBytes, &features,
-            [&](Index body, std::uint64_t key) {
-              const Body& b = bodies[body];
-              return b.shape == BodyShape::mesh ? validFeature(meshes_[b.mesh], key) : key == 0;
-            });
+  readPairs(
+      pc, bodyContacts, n, bodies.size(), false, tangentialBytes, &features,
+      [&](Index body, std::uint64_t key) {
+        const Body& b = bodies[body];
+        return b.shape == BodyShape::mesh ? validFeature(meshes_[b.mesh], key) : key == 0;
+      },
+      run);
   bodyContacts.feature = std::move(features);
+  if (several) holdPartners(in);
 
   ByteReader d = in.next("detection");
-  std::vector<Vec3> positions = d.list<Vec3>(vec3Bytes, [&] { return d.vec3(); });
+  // (on several ranks, the run's)
+  const std::size_t atBuild = d.count(vec3Bytes);
+  std::vector<Vec3> positions;
+  positions.reserve(several ? run.to - run.from : atBuild);
+  for (std::size_t g = 0; g < atBuild; ++g) {
+    const Vec3 x = d.vec3();
+    if (run.keeps(std::uint32_t(g))) positions.push_back(x);
+  }
   auto readPose = [&] {
     BodyPose pose;
     pose.position = d.vec3();
@@ -358,11 +371,11 @@ void Simulation::readState(SectionReader& in) {
   std::vector<BodyPose> bodyPoses = d.list<BodyPose>(poseBytes, readPose);
   const double spheresMoved = d.f64();
   const std::size_t rebuilds = std::size_t(d.u64());
-  if (positions.size() != n || poses.size() != bodies.size() || bodyPoses.size() != bodies.size())
+  if (atBuild != n || poses.size() != bodies.size() || bodyPoses.size() != bodies.size())
     d.fail(fmt::format(
         "positions of {} spheres and {} bodies ({} at the body contacts' build) at the last "
         "build; allowed: {} and {}",
-        positions.size(), poses.size(), bodyPoses.size(), n, bodies.size()));
+        atBuild, poses.size(), bodyPoses.size(), n, bodies.size()));
   if (!(spheresMoved >= 0))
     d.fail(
         fmt::format("spheres moved {} m at the body contacts' build; allowed: >= 0", spheresMoved));
@@ -385,8 +398,11 @@ void Simulation::readState(SectionReader& in) {
     }
     b.pressure = m.f64();
     b.volume = m.f64();
-    readPairs(m, b.contacts, n, nodes, false, tangentialBytes, nullptr,
-              [](Index, std::uint64_t) { return true; });
+    readPairs(
+        m, b.contacts, n, nodes, false, tangentialBytes, nullptr,
+        [](Index, std::uint64_t) { return true; }, run);
+    // (sphere a is of the run: the first local spheres)
+    for (Index& a : b.contacts.a) a -= run.from;
   } else {
     m.finish();
   }
@@ -404,11 +420,15 @@ void Simulation::readState(SectionReader& in) {
   }
   e.finish();
 
-  if (domain_.several()) {
+  if (several) {
     keepOwnPart();
-    // (what staleness is measured from, for the spheres kept)
-    std::vector<Vec3> kept;
-    for (const std::uint32_t g : domain_.gid) kept.push_back(positions[g]);
+    // (what staleness is measured from: the own spheres', still those of the run, and the
+    // ghosts' from their owners)
+    std::vector<Vec3> kept(domain_.gid.size());
+    for (Index i = domain_.ownedBegin; i < domain_.ownedEnd; ++i)
+      kept[i] = positions[domain_.gid[i] - run.from];
+    positions = {};
+    exchangeGhostValues(domain_, kept);
     positions = std::move(kept);
     // the ledger's dissipations: rank 0 holds the whole, the others none of it
     if (!domain_.ranks->root())
@@ -421,20 +441,40 @@ void Simulation::readState(SectionReader& in) {
                      rebuilds);
 }
 
-void Simulation::holdEverySphere() {
-  const std::size_t n = domain_.spheres();
-  Particles& p = particles;
-  for (auto* v : {&p.position, &p.velocity, &p.spin, &p.force, &p.torque}) v->assign(n, {});
-  for (auto* v : {&p.radius, &p.mass, &p.inertia, &p.densityScale}) v->assign(n, 0.0);
-  p.sampleIndex.assign(n, 0);
-  p.heldBy.assign(n, -1);
-  removedPerSphere_.assign(n, 0);
-  domain_.firstGid = evenSplit(n, domain_.ranks->size());
-  domain_.gid.resize(n);
-  for (std::size_t i = 0; i < n; ++i) domain_.gid[i] = std::uint32_t(i);
+void Simulation::holdPartners(SectionReader& in) {
+  // the partners b of the interactions kept that are not of the run (b > a, so after it),
+  // found on a second pass over the spheres, which stops at the last of them
   const auto me = std::size_t(domain_.ranks->rank());
-  domain_.ownedBegin = domain_.firstGid[me];
-  domain_.ownedEnd = domain_.firstGid[me + 1];
+  const std::uint32_t from = domain_.firstGid[me], to = domain_.firstGid[me + 1];
+  std::vector<std::uint32_t> partners;
+  for (const std::vector<Index>* b : {&links.b, &contacts.b})
+    for (const Index g : *b)
+      if (g >= to) partners.push_back(g);
+  std::sort(partners.begin(), partners.end());
+  partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+  const Index own = to - from;
+  Particles& p = particles;
+  holdSpheres(p, removedPerSphere_, own + partners.size());
+  ByteReader s = in.section("particles");
+  const std::size_t n = s.count(sphereBytes);
+  std::size_t next = 0;
+  for (std::size_t g = 0; g < n && next < partners.size(); ++g) {
+    const StoredSphere r = readSphere(s, g, bodies.size());
+    if (g == partners[next]) put(p, removedPerSphere_, own + next++, r);
+  }
+  // the local spheres in gid order: the run, then the partners
+  domain_.gid.resize(own + partners.size());
+  for (Index i = 0; i < own; ++i) domain_.gid[i] = from + i;
+  std::copy(partners.begin(), partners.end(), domain_.gid.begin() + own);
+  domain_.ownedBegin = 0;
+  domain_.ownedEnd = own;
+  auto local = [&](Index g) {
+    return g < to ? g - from
+                  : own + Index(std::lower_bound(partners.begin(), partners.end(), g) -
+                                partners.begin());
+  };
+  for (std::vector<Index>* v : {&links.a, &links.b, &contacts.a, &contacts.b, &bodyContacts.a})
+    for (Index& i : *v) i = local(i);
 }
 
 void Simulation::keepOwnPart() {
