@@ -20,6 +20,7 @@
 #include "detect/incidence.hpp"
 #include "laws/material_laws.hpp"
 #include "sim/gather.hpp"
+#include "sim/link_chunk.hpp"
 #include "sim/link_loop.hpp"
 
 namespace demcrete {
@@ -270,6 +271,15 @@ TEST_P(LinkLoop, GivesTheScalarLawsBitsOnEveryBranch) {
   } else {
     EXPECT_EQ(counts.laneLinks, 0u);
   }
+}
+
+// from partnerPrefetchSpheres on, the loop asks for the partners ahead (sim/link_chunk.hpp):
+// the same bits, and (in the sanitizers' build) no read outside the lists
+TEST_P(LinkLoop, GivesTheScalarLawsBitsWhereItAsksForThePartnersAhead) {
+  const LinkLaw law = linkLawOf(Material{});
+  const LinkSet set = linkSet(law, 40001, 7, false);
+  ASSERT_GE(set.particles.position.size(), partnerPrefetchSpheres);
+  compare(law, set, 2, GetParam());
 }
 
 TEST_P(LinkLoop, IntactLinksOnEveryBranchRunInLanes) {
